@@ -1,0 +1,441 @@
+"""LeggedRobot: the rsl_rl 5 VecEnv every skill and task env derives from.
+
+One step reads like the paper: actions -> PD targets -> physics -> observations, rewards, resets.
+Subclasses add a goal (first in the policy observation), their reward terms and their scene
+objects through the hooks at the bottom of this file.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+
+import torch
+from rsl_rl.env import VecEnv
+from tensordict import TensorDict
+
+from humanoid_gym.envs.base.base_config import to_dict
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
+from humanoid_gym.sim import Simulator, build_scene
+from humanoid_gym.utils.math import heading_yaw, quat_rotate_inverse, quat_to_euler_xyz, yaw_quat
+
+
+class LeggedRobot(VecEnv):
+    def __init__(self, cfg: LeggedRobotCfg, device: str = "cpu") -> None:
+        self.cfg = cfg
+        self.device = torch.device(device)
+        self.num_envs = int(cfg.env.num_envs)
+        self.dt = cfg.sim.dt * cfg.control.decimation
+        self.max_episode_length = int(math.ceil(cfg.env.episode_length_s / self.dt))
+        self.reward_scales = {k: float(v) * self.dt for k, v in to_dict(cfg.rewards.scales).items() if v != 0}
+
+        robot_file = cfg.asset.file
+        if not os.path.isfile(robot_file):
+            raise FileNotFoundError(f"robot model not found: {robot_file}")
+        mj_model = build_scene(
+            robot_file,
+            timestep=cfg.sim.dt,
+            integrator=cfg.sim.integrator,
+            cone=cfg.sim.cone,
+            iterations=cfg.sim.iterations,
+            ls_iterations=cfg.sim.ls_iterations,
+            ground_friction=cfg.terrain.friction,
+            root_height=cfg.init_state.pos[2],
+            add_objects=self._add_scene_objects,
+        )
+        self.sim = Simulator(
+            mj_model,
+            self.num_envs,
+            str(self.device),
+            decimation=cfg.control.decimation,
+            nconmax=cfg.sim.nconmax,
+            njmax=cfg.sim.njmax,
+            batched_fields=("geom_friction", "body_mass"),
+            use_graphs=cfg.sim.use_graphs,
+        )
+        self._find_indices()
+        self._init_buffers()
+        self._randomize_model()
+        self._prepare_rewards()
+        self.reset_idx(torch.ones(self.num_envs, dtype=torch.bool, device=self.device))
+        self._compute_observations()
+
+    # =================================================================================== setup
+    def _find_indices(self) -> None:
+        """Joints, bodies and sites by name, once; index tensors from here on."""
+        sim, dev = self.sim, self.device
+        self.dof_names, qadr, dadr = sim.actuated_joints()
+        self.num_dofs = self.num_actions = len(self.dof_names)
+        self.dof_qpos_idx = torch.as_tensor(qadr, device=dev, dtype=torch.long)
+        self.dof_qvel_idx = torch.as_tensor(dadr, device=dev, dtype=torch.long)
+        self.body_names = sim.body_names()
+        self.root_body = 1  # the robot is the first body under the world
+
+        def bodies_matching(substrings):
+            ids = [i for i, n in enumerate(self.body_names) if i > 0 and any(s in n for s in substrings)]
+            return torch.as_tensor(ids, device=dev, dtype=torch.long)
+
+        self.termination_bodies = bodies_matching(self.cfg.asset.terminate_after_contacts_on)
+        self.penalized_bodies = bodies_matching(self.cfg.asset.penalize_contacts_on)
+        self.knee_bodies = bodies_matching([self.cfg.asset.knee_body_substring])
+        self.foot_sites = torch.as_tensor([sim.site_id(n) for n in self.cfg.asset.foot_sites], device=dev)
+        self.wrist_sites = torch.as_tensor([sim.site_id(n) for n in self.cfg.asset.wrist_sites], device=dev)
+        self.torso_site = sim.site_id(self.cfg.asset.torso_site)
+        site_body = sim.mj_model.site_bodyid
+        self.foot_bodies = torch.as_tensor([int(site_body[int(s)]) for s in self.foot_sites], device=dev)
+        # robot geoms are the ones whose body is in the robot's subtree (task objects are not)
+        rootid = sim.mj_model.body_rootid
+        self.robot_geoms = torch.as_tensor(
+            [g for g in range(sim.mj_model.ngeom) if rootid[sim.mj_model.geom_bodyid[g]] == self.root_body],
+            device=dev,
+        )
+
+        self.default_dof_pos = torch.zeros(self.num_dofs, device=dev)
+        for key, angle in self.cfg.init_state.default_joint_angles.items():
+            for i, name in enumerate(self.dof_names):
+                if key in name:
+                    self.default_dof_pos[i] = angle
+
+    def _init_buffers(self) -> None:
+        n, d, dev = self.num_envs, self.num_dofs, self.device
+        self.actions = torch.zeros(n, d, device=dev)
+        self.last_actions = torch.zeros(n, d, device=dev)
+        self.last_last_actions = torch.zeros(n, d, device=dev)
+        self.last_dof_vel = torch.zeros(n, d, device=dev)
+        self.last_root_vel = torch.zeros(n, 6, device=dev)
+        self.last_foot_pos = torch.zeros(n, len(self.foot_sites), 3, device=dev)
+        self.rew_buf = torch.zeros(n, device=dev)
+        self.reset_buf = torch.zeros(n, dtype=torch.bool, device=dev)
+        self.time_out_buf = torch.zeros(n, dtype=torch.bool, device=dev)
+        self.episode_length_buf = torch.zeros(n, dtype=torch.long, device=dev)
+        self.common_step_counter = 0
+        self.push_vel = torch.zeros(n, 5, device=dev)
+        self.friction_coeffs = torch.ones(n, 1, device=dev)
+        self.added_mass = torch.zeros(n, 1, device=dev)
+        self.bad_world_count = torch.zeros((), device=dev)
+        self.extras = {"time_outs": self.time_out_buf, "log": {}}
+        self._update_state()
+        self.critic_history = None  # sized on first observation
+
+    def _randomize_model(self) -> None:
+        """Per-world friction and base mass, drawn once at creation (as the reference)."""
+        dr, n, dev = self.cfg.domain_rand, self.num_envs, self.device
+        changed = False
+        if dr.randomize_friction:
+            lo, hi = dr.friction_range
+            self.friction_coeffs = lo + (hi - lo) * torch.rand(n, 1, device=dev)
+            self.sim.geom_friction[:, self.robot_geoms, 0] = self.friction_coeffs
+        if dr.randomize_base_mass:
+            lo, hi = dr.added_mass_range
+            self.added_mass = lo + (hi - lo) * torch.rand(n, 1, device=dev)
+            self.sim.body_mass[:, self.root_body] += self.added_mass[:, 0]
+            changed = True
+        if changed:
+            self.sim.set_const()
+
+    # ==================================================================================== step
+    def step(self, actions: torch.Tensor):
+        clip = self.cfg.normalization.clip_actions
+        actions = torch.clamp(actions.to(self.device), -clip, clip)
+        dr = self.cfg.domain_rand
+        if dr.action_delay:
+            delay = torch.rand(self.num_envs, 1, device=self.device)
+            actions = (1 - delay) * actions + delay * self.actions
+        if dr.action_noise > 0:
+            actions = actions + dr.action_noise * torch.randn_like(actions) * actions
+        self.actions = actions
+
+        self.sim.ctrl[:] = self.default_dof_pos + self.cfg.control.action_scale * actions
+        self.sim.step()
+        self._post_physics_step()
+        clip_obs = self.cfg.normalization.clip_observations
+        obs = self.get_observations()
+        obs["policy"].clamp_(-clip_obs, clip_obs)
+        obs["critic"].clamp_(-clip_obs, clip_obs)
+        return obs, self.rew_buf, self.reset_buf.long(), self.extras
+
+    def _post_physics_step(self) -> None:
+        self.episode_length_buf += 1
+        self.common_step_counter += 1
+        self._update_state()
+        bad = self.sim.bad_worlds()
+        self._post_physics_step_callback()
+        self._check_termination()
+        self._compute_reward(bad)
+        self.extras["log"] = {}
+        self.bad_world_count = bad.sum()
+        self.extras["log"]["Sim/bad_world_resets"] = self.bad_world_count.float()
+        # a bad world ends as a failure: its state is garbage and must not be bootstrapped
+        self.reset_buf |= bad
+        self.time_out_buf &= ~bad
+        self.extras["time_outs"] = self.time_out_buf
+        self._log_episode_sums(self.reset_buf)
+        self.reset_idx(self.reset_buf)
+        self._compute_observations()
+        self.last_last_actions[:] = self.last_actions
+        self.last_actions[:] = self.actions
+        self.last_dof_vel[:] = self.dof_vel
+        self.last_root_vel[:] = self.root_vel
+        self.last_foot_pos[:] = self.foot_pos
+
+    def _update_state(self) -> None:
+        """Read the simulator's views into named quantities (no host copies)."""
+        s = self.sim
+        self.root_pos = s.qpos[:, 0:3]
+        self.root_quat = s.qpos[:, 3:7]
+        self.root_vel = s.qvel[:, 0:6]  # world linear, body angular (MuJoCo free joint)
+        self.dof_pos = s.qpos[:, self.dof_qpos_idx]
+        self.dof_vel = s.qvel[:, self.dof_qvel_idx]
+        self.base_lin_vel = quat_rotate_inverse(self.root_quat, s.qvel[:, 0:3])
+        self.base_ang_vel = s.qvel[:, 3:6]
+        gravity = torch.tensor([0.0, 0.0, -1.0], device=self.device).expand(self.num_envs, 3)
+        self.projected_gravity = quat_rotate_inverse(self.root_quat, gravity)
+        self.base_euler = quat_to_euler_xyz(self.root_quat)
+        self.heading = heading_yaw(self.root_quat)
+        self.torques = s.actuator_force
+        self.foot_pos = s.site_xpos[:, self.foot_sites]
+        self.wrist_pos = s.site_xpos[:, self.wrist_sites]
+        self.torso_pos = s.site_xpos[:, self.torso_site]
+        self.contact_forces = s.cfrc_ext[:, :, 3:6]  # world-frame force part of each body's external wrench
+        self.foot_contact = self.contact_forces[:, self.foot_bodies, 2] > 5.0
+
+    def _check_termination(self) -> None:
+        if len(self.termination_bodies) > 0:
+            forces = torch.norm(self.contact_forces[:, self.termination_bodies], dim=-1)
+            terminated = (forces > 1.0).any(dim=1)
+        else:
+            terminated = torch.zeros_like(self.reset_buf)
+        self.time_out_buf = self.episode_length_buf >= self.max_episode_length
+        self.extras["time_outs"] = self.time_out_buf
+        self.reset_buf = terminated | self.time_out_buf
+
+    # ================================================================================== resets
+    def reset_idx(self, mask: torch.Tensor) -> None:
+        """Reset the envs where `mask` is True; vectorised, the others are untouched."""
+        s, dev, n = self.sim, self.device, self.num_envs
+        s.reset_worlds(mask)
+        qpos = s.qpos.clone()
+        noise = self.cfg.init_state.joint_pos_noise
+        qpos[:, self.dof_qpos_idx] = self.default_dof_pos + noise * (2 * torch.rand(n, self.num_dofs, device=dev) - 1)
+        qpos[:, 0:3] = torch.tensor(self.cfg.init_state.pos, device=dev)
+        quat = torch.tensor(self.cfg.init_state.rot, device=dev).expand(n, 4)
+        if self.cfg.init_state.random_yaw:
+            quat = yaw_quat((2 * torch.rand(n, device=dev) - 1) * math.pi)
+        qpos[:, 3:7] = quat
+        m = mask[:, None]
+        s.qpos[:] = torch.where(m, qpos, s.qpos)
+        s.qvel[:] = torch.where(m, torch.zeros_like(s.qvel), s.qvel)
+        s.ctrl[:] = torch.where(m, self.default_dof_pos.expand(n, -1), s.ctrl)
+        self._reset_objects(mask)
+        s.forward()
+        self._update_state()
+
+        zero = torch.zeros((), device=dev)
+        for buf in (self.actions, self.last_actions, self.last_last_actions, self.last_dof_vel):
+            buf[:] = torch.where(m, zero, buf)
+        self.last_root_vel[:] = torch.where(m, zero, self.last_root_vel)
+        self.last_foot_pos[:] = torch.where(m[:, :, None], self.foot_pos, self.last_foot_pos)
+        self.push_vel[:] = torch.where(m, zero, self.push_vel)
+        self.episode_length_buf[:] = torch.where(mask, 0, self.episode_length_buf)
+        for buf in self.episode_sums.values() if hasattr(self, "episode_sums") else ():
+            buf[:] = torch.where(mask, zero, buf)
+        self._reset_goals(mask)
+        if self.critic_history is not None:
+            self._critic_history_reset = mask.clone()
+
+    def _log_episode_sums(self, mask: torch.Tensor) -> None:
+        # boolean indexing syncs once per step; rsl_rl's logger already does the same
+        count = mask.sum().clamp(min=1)
+        for name, total in self.episode_sums.items():
+            self.extras["log"][f"Episode_Reward/{name}"] = (total * mask).sum() / count / self.cfg.env.episode_length_s
+
+    # ============================================================================ observations
+    def proprioception(self) -> torch.Tensor:
+        """[q - q_default, dq * 0.05, last action, base angular velocity, projected gravity]: 3d + 6."""
+        sc = self.cfg.normalization.obs_scales
+        return torch.cat(
+            (
+                (self.dof_pos - self.default_dof_pos) * sc.dof_pos,
+                self.dof_vel * sc.dof_vel,
+                self.actions,
+                self.base_ang_vel * sc.ang_vel,
+                self.projected_gravity * sc.gravity,
+            ),
+            dim=-1,
+        )
+
+    def _proprio_noise_std(self) -> torch.Tensor:
+        ns, sc, level = self.cfg.noise.noise_scales, self.cfg.normalization.obs_scales, self.cfg.noise.noise_level
+        d = self.num_dofs
+        return torch.cat(
+            (
+                torch.full((d,), ns.dof_pos * sc.dof_pos),
+                torch.full((d,), ns.dof_vel * sc.dof_vel),
+                torch.zeros(d),
+                torch.full((3,), ns.ang_vel * sc.ang_vel),
+                torch.full((3,), ns.gravity * sc.gravity),
+            )
+        ).to(self.device) * level
+
+    def _compute_observations(self) -> None:
+        proprio = self.proprioception()
+        goal = self._goal_obs()
+        critic_frame = torch.cat(
+            (
+                goal,
+                proprio,
+                self.base_lin_vel * self.cfg.normalization.obs_scales.lin_vel,
+                self.foot_contact.float(),
+                self.friction_coeffs,
+                self.added_mass,
+                self.push_vel,
+                self._critic_extras(),
+            ),
+            dim=-1,
+        )
+        if self.cfg.noise.add_noise:
+            if not hasattr(self, "_noise_std"):
+                self._noise_std = self._proprio_noise_std()
+            proprio = proprio + torch.randn_like(proprio) * self._noise_std
+        self.policy_obs = torch.cat((goal, proprio), dim=-1)
+
+        k = self.cfg.env.critic_frame_stack
+        if self.critic_history is None:
+            self.critic_history = critic_frame[:, None].repeat(1, k, 1)
+        else:
+            self.critic_history = torch.cat((self.critic_history[:, 1:], critic_frame[:, None]), dim=1)
+            # a new episode starts with its history filled by its first frame
+            fresh = getattr(self, "_critic_history_reset", None)
+            if fresh is not None:
+                self.critic_history = torch.where(fresh[:, None, None], critic_frame[:, None], self.critic_history)
+                self._critic_history_reset = None
+        self.critic_obs = self.critic_history.reshape(self.num_envs, -1)
+
+    def get_observations(self) -> TensorDict:
+        return TensorDict(
+            {"policy": self.policy_obs, "critic": self.critic_obs}, batch_size=[self.num_envs], device=self.device
+        )
+
+    @property
+    def goal_dim(self) -> int:
+        return self._goal_obs().shape[1]
+
+    # ================================================================================= rewards
+    def _prepare_rewards(self) -> None:
+        self.reward_functions = {}
+        for name in self.reward_scales:
+            fn = getattr(self, f"_reward_{name}", None)
+            if fn is None:
+                raise AttributeError(f"{type(self).__name__} has a scale for '{name}' but no _reward_{name}()")
+            self.reward_functions[name] = fn
+        self.episode_sums = {name: torch.zeros(self.num_envs, device=self.device) for name in self.reward_scales}
+
+    def _compute_reward(self, bad: torch.Tensor) -> None:
+        """Sum of scaled terms; worlds flagged bad (non-finite, overflowed) get zero."""
+        self.rew_buf = torch.zeros(self.num_envs, device=self.device)
+        for name, fn in self.reward_functions.items():
+            term = torch.where(bad, 0.0, fn() * self.reward_scales[name])
+            self.rew_buf += term
+            self.episode_sums[name] += term
+        if self.cfg.rewards.only_positive_rewards:
+            self.rew_buf = torch.clamp(self.rew_buf, min=0.0)
+
+    # shared regularisers (legged_gym / SkillBlender definitions)
+    def _reward_torques(self):
+        return torch.sum(self.torques**2, dim=1)
+
+    def _reward_dof_vel(self):
+        return torch.sum(self.dof_vel**2, dim=1)
+
+    def _reward_dof_acc(self):
+        return torch.sum(((self.last_dof_vel - self.dof_vel) / self.dt) ** 2, dim=1)
+
+    def _reward_orientation(self):
+        roll_pitch = torch.abs(self.base_euler[:, :2]).sum(dim=1)
+        return 0.5 * (torch.exp(-10.0 * roll_pitch) + torch.exp(-20.0 * torch.norm(self.projected_gravity[:, :2], dim=1)))
+
+    def _reward_collision(self):
+        if len(self.penalized_bodies) == 0:
+            return torch.zeros(self.num_envs, device=self.device)
+        forces = torch.norm(self.contact_forces[:, self.penalized_bodies], dim=-1)
+        return (forces > 0.1).float().sum(dim=1)
+
+    def _reward_action_smoothness(self):
+        a, a1, a2 = self.actions, self.last_actions, self.last_last_actions
+        return (
+            torch.sum((a - a1) ** 2, dim=1)
+            + torch.sum((a - 2 * a1 + a2) ** 2, dim=1)
+            + 0.05 * torch.sum(torch.abs(a), dim=1)
+        )
+
+    def _reward_base_acc(self):
+        return torch.exp(-3.0 * torch.norm(self.last_root_vel - self.root_vel, dim=1))
+
+    def _reward_feet_distance(self):
+        d = torch.norm(self.foot_pos[:, 0, :2] - self.foot_pos[:, 1, :2], dim=1)
+        r = self.cfg.rewards
+        low = torch.exp(-100 * torch.abs(torch.clamp(d - r.min_feet_dist, -0.5, 0.0)))
+        high = torch.exp(-100 * torch.abs(torch.clamp(d - r.max_feet_dist, 0.0, 0.5)))
+        return 0.5 * (low + high)
+
+    def _reward_feet_contact_forces(self):
+        forces = torch.norm(self.contact_forces[:, self.foot_bodies], dim=-1)
+        return torch.clamp(forces - self.cfg.rewards.max_contact_force, 0.0, 400.0).sum(dim=1)
+
+    def _reward_default_joint_pos(self):
+        """Keep hip yaw and roll near default (joints found by name, not index)."""
+        if not hasattr(self, "_hip_yaw_roll_idx"):
+            idx = [i for i, n in enumerate(self.dof_names) if "hip_yaw" in n or "hip_roll" in n]
+            self._hip_yaw_roll_idx = torch.as_tensor(idx, device=self.device)
+            self._left_mask = torch.as_tensor(["left" in self.dof_names[i] for i in idx], device=self.device)
+        dq = self.dof_pos - self.default_dof_pos
+        hips = dq[:, self._hip_yaw_roll_idx]
+        y = torch.norm(hips * self._left_mask, dim=1) + torch.norm(hips * ~self._left_mask, dim=1)
+        return torch.exp(-100 * torch.clamp(y - 0.1, 0, 50)) - 0.01 * torch.norm(dq, dim=1)
+
+    def _reward_upper_body_pos(self):
+        if not hasattr(self, "_upper_body_idx"):
+            self._upper_body_idx = torch.as_tensor(self._upper_body_joints(), device=self.device)
+        dq = self.dof_pos[:, self._upper_body_idx] - self.default_dof_pos[self._upper_body_idx]
+        return torch.exp(-4.0 * torch.mean(torch.abs(dq), dim=1))
+
+    def _upper_body_joints(self) -> list[int]:
+        """Torso/waist and arm joints (the skill config may narrow this to the torso)."""
+        keys = ("torso", "waist", "shoulder", "elbow")
+        return [i for i, n in enumerate(self.dof_names) if any(k in n for k in keys)]
+
+    # =================================================================================== hooks
+    def _add_scene_objects(self, spec) -> None:
+        """Tasks add their objects to the MjSpec here."""
+
+    def _reset_objects(self, mask: torch.Tensor) -> None:
+        """Tasks write their objects' initial state for the masked worlds here."""
+
+    def _post_physics_step_callback(self) -> None:
+        """Commands, goal updates and pushes; called after physics, before rewards."""
+        dr = self.cfg.domain_rand
+        if dr.push_robots:
+            interval = max(int(round(dr.push_interval_s / self.dt)), 1)
+            push = (self.episode_length_buf % interval) == 0
+            self._push_robots(push)
+
+    def _push_robots(self, mask: torch.Tensor) -> None:
+        """Set the base velocity of the masked envs to a random one (the reference's push)."""
+        dr, n = self.cfg.domain_rand, self.num_envs
+        lin = dr.max_push_vel_xy * (2 * torch.rand(n, 2, device=self.device) - 1)
+        ang = dr.max_push_ang_vel * (2 * torch.rand(n, 3, device=self.device) - 1)
+        m = mask[:, None]
+        qvel = self.sim.qvel
+        qvel[:, 0:2] = torch.where(m, lin, qvel[:, 0:2])
+        qvel[:, 3:6] = torch.where(m, ang, qvel[:, 3:6])
+        self.push_vel[:] = torch.where(m, torch.cat((lin, ang), dim=1), self.push_vel)
+
+    def _reset_goals(self, mask: torch.Tensor) -> None:
+        """Skills and tasks draw new goals for the masked envs here."""
+
+    def _goal_obs(self) -> torch.Tensor:
+        """The goal that comes first in the policy observation (relative, heading frame)."""
+        return torch.zeros(self.num_envs, 0, device=self.device)
+
+    def _critic_extras(self) -> torch.Tensor:
+        return torch.zeros(self.num_envs, 0, device=self.device)

@@ -1,0 +1,136 @@
+"""Default configuration of every humanoid env (LeggedRobotCfg) and of its PPO run (LeggedRobotCfgPPO).
+
+Numbers follow the SkillBlender reference implementation unless a comment says why not.
+"""
+
+from humanoid_gym.envs.base.base_config import BaseConfig
+
+
+class LeggedRobotCfg(BaseConfig):
+    class env:
+        num_envs = 4096
+        episode_length_s = 24.0
+        critic_frame_stack = 3  # privileged frames stacked for the critic, oldest first
+        send_timeouts = True
+
+    class terrain:
+        mesh_type = "plane"  # only flat ground is implemented
+        friction = 1.0  # robot geoms' friction is randomised; feet have contact priority over the ground
+
+    class init_state:
+        pos = [0.0, 0.0, 1.0]  # root position at reset; robots set it to the standing height
+        rot = [1.0, 0.0, 0.0, 0.0]  # w, x, y, z
+        default_joint_angles = {}  # joint-name substring -> angle [rad]; later keys win
+        joint_pos_noise = 0.1  # q = q_default + U(-noise, noise) at reset
+        random_yaw = False
+
+    class control:
+        action_scale = 0.25  # PD target = q_default + action_scale * action
+        decimation = 2  # physics steps per policy step: 2 x 5 ms = 100 Hz policy
+
+    class asset:
+        file = ""
+        name = ""
+        foot_sites = ["left_foot", "right_foot"]
+        wrist_sites = ["left_wrist", "right_wrist"]
+        torso_site = "torso"
+        knee_body_substring = "knee"
+        terminate_after_contacts_on = []  # body-name substrings
+        penalize_contacts_on = []
+
+    class domain_rand:
+        randomize_friction = True
+        friction_range = [0.1, 2.0]
+        randomize_base_mass = True
+        added_mass_range = [-5.0, 5.0]
+        push_robots = True
+        push_interval_s = 4.0
+        max_push_vel_xy = 0.2
+        max_push_ang_vel = 0.4
+        action_delay = True  # a <- (1-d) a + d a_prev, d ~ U(0, 1) per env and step
+        action_noise = 0.02  # a <- a + action_noise * N(0, 1) * a
+
+    class rewards:
+        only_positive_rewards = True
+        tracking_sigma = 5.0
+        max_contact_force = 700.0
+        base_height_target = 0.89
+        min_feet_dist = 0.2
+        max_feet_dist = 0.5
+        cycle_time = 0.64
+        target_joint_pos_scale = 0.17
+        target_feet_height = 0.06
+
+        class scales:
+            pass
+
+    class normalization:
+        class obs_scales:
+            lin_vel = 2.0
+            ang_vel = 1.0
+            dof_pos = 1.0
+            dof_vel = 0.05
+            gravity = 1.0
+
+        clip_observations = 18.0
+        clip_actions = 18.0
+
+    class noise:
+        add_noise = True
+        noise_level = 0.6  # Gaussian, std = noise_level * scale (in observation units before scaling)
+
+        class noise_scales:
+            dof_pos = 0.05
+            dof_vel = 0.5
+            ang_vel = 0.1
+            gravity = 0.03
+
+    class sim:
+        dt = 0.005
+        integrator = "implicitfast"
+        cone = "pyramidal"
+        iterations = 10
+        ls_iterations = 20
+        nconmax = 32  # expected contacts per world (pooled over worlds)
+        njmax = 192  # hard per-world constraint rows: 4 per pyramidal contact + joint limits
+        use_graphs = True
+
+
+class LeggedRobotCfgPPO(BaseConfig):
+    seed = 5
+
+    class runner:
+        num_steps_per_env = 24
+        max_iterations = 1500
+        save_interval = 100
+        experiment_name = ""
+        run_name = ""
+        resume = False
+        load_run = -1
+        checkpoint = -1
+        logger = "tensorboard"
+
+    class algorithm:
+        class_name = "PPO"
+        learning_rate = 1e-3
+        schedule = "adaptive"
+        desired_kl = 0.01
+        num_learning_epochs = 5
+        num_mini_batches = 4
+        clip_param = 0.2
+        gamma = 0.994
+        lam = 0.9
+        value_loss_coef = 1.0
+        entropy_coef = 0.001
+        max_grad_norm = 1.0
+        use_clipped_value_loss = True
+        optimizer = "adam"
+
+    class policy:
+        actor_class_name = "MLPModel"
+        actor_hidden_dims = [512, 256, 128]
+        critic_hidden_dims = [768, 256, 128]
+        activation = "elu"
+        init_noise_std = 1.0
+        actor_obs_normalization = True
+        critic_obs_normalization = True

@@ -1,0 +1,241 @@
+"""Walking: track a commanded base velocity (v_x, v_y, yaw rate), with the humanoid-gym gait shaping.
+
+Goal in the policy observation: the scaled command (v_x * 2, v_y * 2, yaw rate * 1), which is
+what the blender feeds as walking's subgoal.
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+
+from humanoid_gym.envs.base.legged_robot import LeggedRobot
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
+from humanoid_gym.utils.math import wrap_to_pi
+
+
+class WalkingCfg(LeggedRobotCfg):
+    class env(LeggedRobotCfg.env):
+        episode_length_s = 24.0
+
+    class commands:
+        resampling_time = 8.0  # [s]
+        heading_command = True  # yaw rate from a heading error
+        min_norm_xy = 0.2  # smaller xy commands become 0 (standing still is a command too)
+        fixed = None  # e.g. [1.0, 0.0, 0.0]: the evaluation protocol's constant command
+
+        class ranges:
+            lin_vel_x = [-1.0, 2.0]
+            lin_vel_y = [-1.0, 1.0]
+            ang_vel_yaw = [-1.0, 1.0]
+            heading = [-math.pi, math.pi]
+
+    class rewards(LeggedRobotCfg.rewards):
+        # the reference halves the knee band's upper bound, which makes that term dead (its defect 15)
+        max_knee_dist = 0.5
+
+        class scales:
+            joint_pos = 1.6
+            feet_clearance = 2.0
+            feet_contact_number = 2.4
+            feet_air_time = 1.0
+            foot_slip = -0.05
+            feet_distance = 0.2
+            knee_distance = 0.2
+            feet_contact_forces = -0.01
+            tracking_lin_vel = 2.4
+            tracking_ang_vel = 2.2
+            vel_mismatch_exp = 0.5
+            low_speed = 0.2
+            track_vel_hard = 1.0
+            default_joint_pos = 0.5
+            upper_body_pos = 0.5
+            orientation = 1.0
+            base_height = 0.2
+            base_acc = 0.2
+            action_smoothness = -0.002
+            torques = -1e-5
+            dof_vel = -5e-4
+            dof_acc = -1e-7
+            collision = -1.0
+
+
+class WalkingCfgPPO(LeggedRobotCfgPPO):
+    class runner(LeggedRobotCfgPPO.runner):
+        experiment_name = "walking"
+
+
+class WalkingEnv(LeggedRobot):
+    cfg: WalkingCfg
+
+    def _init_buffers(self) -> None:
+        super()._init_buffers()
+        n, dev = self.num_envs, self.device
+        self.commands = torch.zeros(n, 4, device=dev)  # v_x, v_y, yaw rate, heading
+        self.feet_air_time = torch.zeros(n, 2, device=dev)
+        self.feet_height = torch.zeros(n, 2, device=dev)
+        self.last_contacts = torch.zeros(n, 2, dtype=torch.bool, device=dev)
+        self._init_gait_joints()
+
+    def _init_gait_joints(self) -> None:
+        """Gait reference joints by name: (hip pitch, knee, ankle pitch) per leg.
+
+        The swing offset of each joint has the sign of its default angle (hip flexes further,
+        knee bends further, ankle keeps the foot parallel), so the same rule fits every robot.
+        """
+        def find(side, key):
+            for i, n in enumerate(self.dof_names):
+                if side in n and key in n and "roll" not in n:
+                    return i
+            raise KeyError(f"no {side} {key} joint among {self.dof_names}")
+
+        legs = []
+        for side in ("left", "right"):
+            legs.append([find(side, "hip_pitch"), find(side, "knee"), find(side, "ankle")])
+        self.gait_idx = torch.as_tensor(legs, device=self.device)  # (2 legs, 3 joints)
+        sign = torch.sign(self.default_dof_pos[self.gait_idx])
+        self.gait_gain = sign * torch.tensor([1.0, 2.0, 1.0], device=self.device)  # hip : knee : ankle = 1 : 2 : 1
+
+    # ------------------------------------------------------------------------------- commands
+    def _resample_commands(self, mask: torch.Tensor) -> None:
+        r, n, dev = self.cfg.commands.ranges, self.num_envs, self.device
+
+        def uniform(lo_hi):
+            return lo_hi[0] + (lo_hi[1] - lo_hi[0]) * torch.rand(n, device=dev)
+
+        new = torch.stack((uniform(r.lin_vel_x), uniform(r.lin_vel_y), uniform(r.ang_vel_yaw), uniform(r.heading)), 1)
+        small = torch.norm(new[:, :2], dim=1) <= self.cfg.commands.min_norm_xy
+        new[:, :2] *= (~small)[:, None]
+        self.commands[:] = torch.where(mask[:, None], new, self.commands)
+
+    def _post_physics_step_callback(self) -> None:
+        interval = max(int(round(self.cfg.commands.resampling_time / self.dt)), 1)
+        self._resample_commands((self.episode_length_buf % interval) == 0)
+        if self.cfg.commands.heading_command:
+            err = wrap_to_pi(self.commands[:, 3] - self.heading)
+            lo, hi = self.cfg.commands.ranges.ang_vel_yaw
+            self.commands[:, 2] = torch.clamp(0.5 * err, lo, hi)
+        self._apply_fixed_command()
+        super()._post_physics_step_callback()
+
+    def _apply_fixed_command(self) -> None:
+        if self.cfg.commands.fixed is not None:
+            self.commands[:, :3] = torch.tensor(self.cfg.commands.fixed, device=self.device)
+
+    def _reset_goals(self, mask: torch.Tensor) -> None:
+        self._resample_commands(mask)
+        self._apply_fixed_command()
+        zero = torch.zeros((), device=self.device)
+        m = mask[:, None]
+        self.feet_air_time[:] = torch.where(m, zero, self.feet_air_time)
+        self.feet_height[:] = torch.where(m, zero, self.feet_height)
+        self.last_contacts[:] = torch.where(m, False, self.last_contacts)
+
+    # ------------------------------------------------------------------------------------ gait
+    def _gait_phase(self) -> torch.Tensor:
+        return self.episode_length_buf * self.dt / self.cfg.rewards.cycle_time
+
+    def _stance_mask(self) -> torch.Tensor:
+        """(n, 2): left stands while sin(2 pi phase) >= 0, right while < 0, both near the switch."""
+        s = torch.sin(2 * math.pi * self._gait_phase())
+        stance = torch.stack((s >= 0, s < 0), dim=1)
+        return stance | (torch.abs(s) < 0.1)[:, None]
+
+    def _reference_dof_pos(self) -> torch.Tensor:
+        """Default pose plus a sinusoidal swing of the leg that is in the air."""
+        s = torch.sin(2 * math.pi * self._gait_phase())
+        swing = torch.stack((torch.clamp(-s, min=0), torch.clamp(s, min=0)), dim=1)  # left, right
+        swing = swing * (torch.abs(s) >= 0.1)[:, None]
+        ref = self.default_dof_pos.expand(self.num_envs, -1).clone()
+        offset = self.cfg.rewards.target_joint_pos_scale * swing[:, :, None] * self.gait_gain
+        ref[:, self.gait_idx.flatten()] += offset.reshape(self.num_envs, -1)
+        return ref
+
+    # ---------------------------------------------------------------------------- observations
+    def _goal_obs(self) -> torch.Tensor:
+        sc = self.cfg.normalization.obs_scales
+        return self.commands[:, :3] * torch.tensor([sc.lin_vel, sc.lin_vel, sc.ang_vel], device=self.device)
+
+    def _critic_extras(self) -> torch.Tensor:
+        phase = 2 * math.pi * self._gait_phase()
+        return torch.cat(
+            (
+                torch.sin(phase)[:, None],
+                torch.cos(phase)[:, None],
+                self.dof_pos - self._reference_dof_pos(),
+                self._stance_mask().float(),
+            ),
+            dim=1,
+        )
+
+    # --------------------------------------------------------------------------------- rewards
+    def _reward_joint_pos(self):
+        e = torch.norm(self.dof_pos - self._reference_dof_pos(), dim=1)
+        return torch.exp(-2 * e) - 0.2 * torch.clamp(e, 0, 0.5)
+
+    def _reward_feet_clearance(self):
+        feet_z = self.foot_pos[:, :, 2]
+        self.feet_height += feet_z - self.last_foot_pos[:, :, 2]
+        swing = ~self._stance_mask()
+        hit = torch.abs(self.feet_height - self.cfg.rewards.target_feet_height) < 0.01
+        reward = (hit & swing).float().sum(dim=1)
+        self.feet_height *= ~self.foot_contact
+        return reward
+
+    def _reward_feet_contact_number(self):
+        match = self.foot_contact == self._stance_mask()
+        return torch.where(match, 1.0, -0.3).mean(dim=1)
+
+    def _reward_feet_air_time(self):
+        contact_filt = self.foot_contact | self._stance_mask() | self.last_contacts
+        self.last_contacts = self.foot_contact.clone()
+        first_contact = (self.feet_air_time > 0) & contact_filt
+        self.feet_air_time += self.dt
+        air_time = self.feet_air_time.clamp(0, 0.5) * first_contact
+        self.feet_air_time *= ~contact_filt
+        return air_time.sum(dim=1)
+
+    def _reward_foot_slip(self):
+        foot_vel = (self.foot_pos - self.last_foot_pos)[:, :, :2] / self.dt
+        return (torch.sqrt(torch.norm(foot_vel, dim=2)) * self.foot_contact).sum(dim=1)
+
+    def _reward_knee_distance(self):
+        knees = self.sim.xpos[:, self.knee_bodies, :2]
+        d = torch.norm(knees[:, 0] - knees[:, 1], dim=1)
+        r = self.cfg.rewards
+        low = torch.exp(-100 * torch.abs(torch.clamp(d - r.min_feet_dist, -0.5, 0.0)))
+        high = torch.exp(-100 * torch.abs(torch.clamp(d - r.max_knee_dist, 0.0, 0.5)))
+        return 0.5 * (low + high)
+
+    def _reward_tracking_lin_vel(self):
+        err = torch.sum((self.commands[:, :2] - self.base_lin_vel[:, :2]) ** 2, dim=1)
+        return torch.exp(-err * self.cfg.rewards.tracking_sigma)
+
+    def _reward_tracking_ang_vel(self):
+        err = (self.commands[:, 2] - self.base_ang_vel[:, 2]) ** 2
+        return torch.exp(-err * self.cfg.rewards.tracking_sigma)
+
+    def _reward_vel_mismatch_exp(self):
+        lin = torch.exp(-10 * self.base_lin_vel[:, 2] ** 2)
+        ang = torch.exp(-5 * torch.norm(self.base_ang_vel[:, :2], dim=1))
+        return 0.5 * (lin + ang)
+
+    def _reward_low_speed(self):
+        vx, cx = torch.abs(self.base_lin_vel[:, 0]), torch.abs(self.commands[:, 0])
+        reward = torch.zeros_like(vx)
+        reward = torch.where(vx < 0.5 * cx, -1.0, reward)
+        reward = torch.where((vx >= 0.5 * cx) & (vx <= 1.2 * cx), 1.2, reward)
+        reward = torch.where(torch.sign(self.base_lin_vel[:, 0]) != torch.sign(self.commands[:, 0]), -2.0, reward)
+        return reward * (cx > 0.1)
+
+    def _reward_track_vel_hard(self):
+        e_xy = torch.norm(self.commands[:, :2] - self.base_lin_vel[:, :2], dim=1)
+        e_yaw = torch.abs(self.commands[:, 2] - self.base_ang_vel[:, 2])
+        return 0.5 * (torch.exp(-10 * e_xy) + torch.exp(-10 * e_yaw)) - 0.2 * (e_xy + e_yaw)
+
+    def _reward_base_height(self):
+        stance = self._stance_mask().float()
+        feet_z = (self.foot_pos[:, :, 2] * stance).sum(dim=1) / stance.sum(dim=1).clamp(min=1)
+        height = self.root_pos[:, 2] - (feet_z - 0.05)
+        return torch.exp(-100 * torch.abs(height - self.cfg.rewards.base_height_target))

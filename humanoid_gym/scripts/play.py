@@ -1,0 +1,65 @@
+"""Watch a trained policy: records an mp4 of env 0 and exports the policy to TorchScript and ONNX.
+
+    python humanoid_gym/scripts/play.py --task=h1_walking --load_run=-1
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+
+from humanoid_gym.utils.cli import get_args, run_main  # noqa: E402
+
+EXTRA = [
+    {"name": "--steps", "type": int, "default": 500, "help": "policy steps to run"},
+    {"name": "--no_video", "action": "store_true", "help": "skip the mp4"},
+    {"name": "--no_export", "action": "store_true", "help": "skip TorchScript/ONNX export"},
+]
+
+
+def play(args) -> dict:
+    import torch
+
+    from humanoid_gym.rl.export import export_jit, export_onnx
+    from humanoid_gym.utils.loading import load_run
+
+    env, env_cfg, runner, _, run_dir, checkpoint = load_run(args, default_num_envs=1)
+    policy = runner.get_inference_policy(device=str(env.device))
+    out_dir = os.path.join(run_dir, "exported")
+    tag = os.path.splitext(os.path.basename(checkpoint))[0]
+    written = {}
+    if not args.no_export:
+        written["jit"] = export_jit(runner.alg.get_policy(), os.path.join(out_dir, f"{tag}_policy.pt"))
+        written["onnx"] = export_onnx(runner.alg.get_policy(), os.path.join(out_dir, f"{tag}_policy.onnx"))
+
+    video = None
+    if not args.no_video:
+        from humanoid_gym.sim.render import WorldVideo
+
+        video = WorldVideo(env.sim)
+    obs = env.get_observations()
+    total_reward = torch.zeros(env.num_envs, device=env.device)
+    with torch.inference_mode():
+        for _ in range(args.steps):
+            obs, rew, dones, _ = env.step(policy(obs))
+            total_reward += rew
+            if video is not None:
+                video.capture()
+    if video is not None:
+        written["video"] = os.path.join(out_dir, f"{tag}.mp4")
+        os.makedirs(out_dir, exist_ok=True)
+        video.save(written["video"], fps=1.0 / env.dt)
+    print(f"played {args.steps} steps of {args.task} from {checkpoint}: mean return {total_reward.mean().item():.3f}")
+    for kind, path in written.items():
+        print(f"  {kind}: {path}")
+    return written
+
+
+def main() -> None:
+    play(get_args("Play, record and export a trained humanoid_gym policy.", EXTRA))
+
+
+if __name__ == "__main__":
+    run_main(main)

@@ -1,0 +1,50 @@
+"""Train a skill or a task with PPO:  python humanoid_gym/scripts/train.py --task=h1_walking"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+
+from humanoid_gym.utils.cli import get_args, run_main  # noqa: E402
+
+
+def train(args) -> str:
+    """Returns the run folder."""
+    import humanoid_gym.envs  # noqa: F401  (registers the tasks)
+    from humanoid_gym.rl.distributed import local_device_and_seed
+    from humanoid_gym.utils import runs
+    from humanoid_gym.utils.task_registry import apply_train_args, config_dicts, task_registry
+
+    env_cfg, train_cfg = task_registry.get_cfgs(args.task)  # fails fast on an unknown task
+    apply_train_args(train_cfg, args)
+    args.device, args.seed, is_main_rank = local_device_and_seed(args.device, train_cfg.seed)
+    resume_path = None
+    if train_cfg.runner.resume:
+        experiment = train_cfg.runner.experiment_name
+        run = runs.find_run(experiment, train_cfg.runner.load_run if train_cfg.runner.load_run is not None else -1)
+        resume_path = runs.find_checkpoint(run, train_cfg.runner.checkpoint if train_cfg.runner.checkpoint is not None else -1)
+
+    env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
+    run_dir = runs.new_run_dir(train_cfg.runner.experiment_name, train_cfg.runner.run_name) if is_main_rank else None
+    runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, train_cfg, log_dir=run_dir)
+    if resume_path is not None:
+        print(f"resuming from {resume_path}")
+        runner.load(resume_path)
+    try:
+        if run_dir is not None:
+            runs.save_config(run_dir, args.task, *config_dicts(env_cfg, train_cfg))
+        runner.learn(train_cfg.runner.max_iterations, init_at_random_ep_len=True)
+    finally:
+        if run_dir is not None:
+            runs.remove_if_unfinished(run_dir)
+    return run_dir
+
+
+def main() -> None:
+    train(get_args("Train a humanoid_gym task with PPO."))
+
+
+if __name__ == "__main__":
+    run_main(main)

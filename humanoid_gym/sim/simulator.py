@@ -1,0 +1,200 @@
+"""N worlds of MuJoCo Warp on one device, seen from torch without copies.
+
+The env never touches warp arrays: it reads and writes the torch views exposed here, calls
+`step()` (decimation physics steps, one captured graph on CUDA), `reset_worlds(mask)` and
+`forward()`. Views alias warp memory, so they stay valid for the life of the simulator; nothing
+here rebinds a data array, which would silently detach a captured graph.
+"""
+
+from __future__ import annotations
+
+import gc
+from contextlib import contextmanager
+
+import mujoco
+import mujoco_warp as mjw
+import numpy as np
+import torch
+import warp as wp
+
+wp.config.quiet = True
+
+# Buffer overflows corrupt a world's contacts or constraints; solver iteration limits do not.
+BUFFER_OVERFLOWS = int(
+    mjw.OverflowType.NEFC
+    | mjw.OverflowType.NJMAX_NNZ
+    | mjw.OverflowType.BROADPHASE
+    | mjw.OverflowType.NARROWPHASE
+    | mjw.OverflowType.CCD
+    | mjw.OverflowType.HFIELD
+    | mjw.OverflowType.CONTACT_MATCH
+    | mjw.OverflowType.NVMAX
+    | mjw.OverflowType.EPA_HORIZON
+)
+
+
+@contextmanager
+def _gc_paused():
+    # destructors of stale warp objects must not be recorded into a graph being captured
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
+
+
+class Simulator:
+    """`num_worlds` copies of one MjModel stepped together on `device` ("cpu" or "cuda[:i]")."""
+
+    def __init__(
+        self,
+        mj_model: mujoco.MjModel,
+        num_worlds: int,
+        device: str,
+        decimation: int,
+        nconmax: int,
+        njmax: int,
+        batched_fields: tuple[str, ...] = (),
+        use_graphs: bool = True,
+    ) -> None:
+        self.mj_model = mj_model
+        self.num_worlds = num_worlds
+        self.decimation = decimation
+        self.device = torch.device(device)
+        self.wp_device = wp.get_device("cpu" if self.device.type == "cpu" else f"cuda:{self.device.index or 0}")
+        with wp.ScopedDevice(self.wp_device):
+            self.model = mjw.put_model(mj_model, batch_sizes={name: num_worlds for name in batched_fields})
+            # cfrc_ext (contact forces per body) is only filled when rne_postconstraint runs
+            self.model.opt.run_rne_postconstraint = True
+            # overflows are detected and counted per world instead of printed every step
+            self.model.opt.warn_overflow = 0
+            self.data = mjw.make_data(mj_model, nworld=num_worlds, nconmax=nconmax, njmax=njmax)
+            self._reset_mask_wp = wp.zeros(num_worlds, dtype=bool)
+
+        d = self.data
+        view = wp.to_torch
+        self.qpos = view(d.qpos)
+        self.qvel = view(d.qvel)
+        self.ctrl = view(d.ctrl)
+        self.xpos = view(d.xpos)
+        self.xquat = view(d.xquat)
+        self.site_xpos = view(d.site_xpos)
+        self.site_xmat = view(d.site_xmat)
+        self.cvel = view(d.cvel)
+        self.cfrc_ext = view(d.cfrc_ext)
+        self.actuator_force = view(d.actuator_force)
+        self.overflow = view(d.overflow)
+        self.nacon = view(d.nacon)
+        self.reset_mask = view(self._reset_mask_wp)
+        self.body_mass = view(self.model.body_mass)
+        self.geom_friction = view(self.model.geom_friction)
+
+        self.use_graphs = use_graphs
+        self._graphs: dict[str, object] = {}
+        if use_graphs:
+            self._capture_all()
+
+    # ----------------------------------------------------------------------------------- graphs
+    def _physics_steps(self) -> None:
+        for _ in range(self.decimation):
+            mjw.step(self.model, self.data)
+
+    def _forward(self) -> None:
+        mjw.forward(self.model, self.data)
+
+    def _reset_masked(self) -> None:
+        mjw.reset_data(self.model, self.data, reset=self._reset_mask_wp)
+
+    def _capture_all(self) -> None:
+        """Capture step, forward and reset; CUDA graphs on GPU, Warp's API capture on CPU."""
+        # compile every kernel outside capture first (module loading cannot be captured)
+        with wp.ScopedDevice(self.wp_device):
+            for name, fn in (("step", self._physics_steps), ("forward", self._forward), ("reset", self._reset_masked)):
+                fn()
+                try:
+                    with _gc_paused(), wp.ScopedCapture() as capture:
+                        fn()
+                    self._graphs[name] = capture.graph
+                except Exception:  # capture unsupported here: run the kernels directly
+                    self._graphs.clear()
+                    self.use_graphs = False
+                    break
+            self.reset_mask.zero_()
+            self._reset_masked_all()
+
+    def _run(self, name: str, fn) -> None:
+        graph = self._graphs.get(name)
+        with wp.ScopedDevice(self.wp_device):
+            if graph is not None:
+                wp.capture_launch(graph)
+            else:
+                fn()
+
+    def _reset_masked_all(self) -> None:
+        self.reset_mask.fill_(True)
+        self._run("reset", self._reset_masked)
+        self._run("forward", self._forward)
+        self.reset_mask.zero_()
+
+    # ------------------------------------------------------------------------------------- API
+    def step(self) -> None:
+        """`decimation` physics steps with the current `ctrl` (the PD lives in the actuators)."""
+        self._run("step", self._physics_steps)
+
+    def forward(self) -> None:
+        """Recompute derived quantities (xpos, site_xpos, cvel, ...) after writing qpos/qvel."""
+        self._run("forward", self._forward)
+
+    def reset_worlds(self, mask: torch.Tensor) -> None:
+        """Reset the worlds where `mask` is True to qpos0 / zero velocity, clearing contacts,
+        warm starts and overflow flags. The caller then writes its own initial state and calls
+        `forward()`."""
+        self.reset_mask.copy_(mask)
+        self._run("reset", self._reset_masked)
+
+    def bad_worlds(self) -> torch.Tensor:
+        """Worlds whose state is non-finite or whose contact/constraint buffers overflowed."""
+        finite = torch.isfinite(self.qpos).all(dim=1) & torch.isfinite(self.qvel).all(dim=1)
+        return ~finite | ((self.overflow & BUFFER_OVERFLOWS) != 0)
+
+    def set_const(self) -> None:
+        """Recompute model constants after editing batched mass fields."""
+        with wp.ScopedDevice(self.wp_device):
+            mjw.set_const(self.model, self.data)
+        if self.use_graphs:
+            self._graphs.clear()
+            self._capture_all()
+
+    # --------------------------------------------------------------------------------- lookup
+    def names(self, obj: mujoco.mjtObj, count: int) -> list[str]:
+        return [mujoco.mj_id2name(self.mj_model, obj, i) or "" for i in range(count)]
+
+    def body_names(self) -> list[str]:
+        return self.names(mujoco.mjtObj.mjOBJ_BODY, self.mj_model.nbody)
+
+    def body_id(self, name: str) -> int:
+        i = mujoco.mj_name2id(self.mj_model, mujoco.mjtObj.mjOBJ_BODY, name)
+        if i < 0:
+            raise KeyError(f"no body named '{name}' in the model")
+        return i
+
+    def site_id(self, name: str) -> int:
+        i = mujoco.mj_name2id(self.mj_model, mujoco.mjtObj.mjOBJ_SITE, name)
+        if i < 0:
+            raise KeyError(f"no site named '{name}' in the model")
+        return i
+
+    def actuated_joints(self) -> tuple[list[str], np.ndarray, np.ndarray]:
+        """Names, qpos addresses and dof addresses of the joints driven by actuators, in ctrl order."""
+        m = self.mj_model
+        joint_ids = [int(m.actuator_trnid[i, 0]) for i in range(m.nu)]
+        names = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, j) for j in joint_ids]
+        return names, m.jnt_qposadr[joint_ids].copy(), m.jnt_dofadr[joint_ids].copy()
+
+    def host_state(self, world: int = 0) -> mujoco.MjData:
+        """A host MjData copy of one world (video, debugging); not for the training loop."""
+        mjd = mujoco.MjData(self.mj_model)
+        mjw.get_data_into(mjd, self.mj_model, self.data, world_id=world)
+        return mjd

@@ -1,0 +1,35 @@
+"""Rebuild a trained run: its saved config, its env (with play/eval overrides) and its policy."""
+
+from __future__ import annotations
+
+from humanoid_gym.utils import runs
+from humanoid_gym.utils.errors import UserError
+
+
+def disable_training_randomisation(env_cfg) -> None:
+    """The paper's evaluation protocol: observation noise, pushes and friction randomisation off."""
+    env_cfg.noise.add_noise = False
+    env_cfg.domain_rand.push_robots = False
+    env_cfg.domain_rand.randomize_friction = False
+
+
+def load_run(args, default_num_envs: int = 1):
+    """(env, env_cfg, runner, train_cfg, run_dir, checkpoint_path) for --task/--load_run/--checkpoint."""
+    import humanoid_gym.envs  # noqa: F401
+    from humanoid_gym.utils.task_registry import task_registry
+
+    _, train_cfg = task_registry.get_cfgs(args.task)
+    experiment = args.experiment_name or train_cfg.runner.experiment_name
+    run_dir = runs.find_run(experiment, args.load_run if args.load_run is not None else -1)
+    checkpoint = runs.find_checkpoint(run_dir, args.checkpoint if args.checkpoint is not None else -1)
+    saved = runs.load_config(run_dir)
+    if saved.get("task") != args.task:
+        raise UserError(f"run {run_dir} was trained on task '{saved.get('task')}', not '{args.task}'")
+    env_cfg, train_cfg = task_registry.get_cfgs(args.task, saved=saved)
+    env_cfg.env.num_envs = args.num_envs or default_num_envs
+    disable_training_randomisation(env_cfg)
+    args.num_envs = env_cfg.env.num_envs
+    env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
+    runner, train_cfg = task_registry.make_alg_runner(env, train_cfg=train_cfg, log_dir=None)
+    runner.load(checkpoint)
+    return env, env_cfg, runner, train_cfg, run_dir, checkpoint
