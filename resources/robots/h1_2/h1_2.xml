@@ -30,7 +30,7 @@
   <compiler angle="radian" autolimits="true"/>
 
   <default>
-    <joint armature="0.001" damping="0" frictionloss="0"/>
+    <joint armature="0.1" damping="0" frictionloss="0"/>
     <geom density="0" mass="0"/>
     <position forcelimited="true" ctrllimited="false"/>
     <default class="collision">

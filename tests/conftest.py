@@ -1,0 +1,25 @@
+import os
+import sys
+
+import pytest
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+@pytest.fixture(scope="session")
+def h1_walking_env():
+    """One small CPU env shared by the tests that only read it or reset it."""
+    import humanoid_gym.envs  # noqa: F401
+    from types import SimpleNamespace
+
+    from humanoid_gym.utils.task_registry import task_registry
+
+    env, _ = task_registry.make_env("h1_walking", SimpleNamespace(num_envs=4, device="cpu", seed=0))
+    return env
+
+
+@pytest.fixture()
+def logs_root(tmp_path, monkeypatch):
+    root = tmp_path / "logs"
+    monkeypatch.setenv("HUMANOID_GYM_LOGS", str(root))
+    return root

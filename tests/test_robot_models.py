@@ -1,0 +1,115 @@
+"""The project's MJCFs against the published numbers (robots.md): mass, joint order, standing
+height, and PD tracking with the base fixed."""
+
+import os
+
+import mujoco
+import numpy as np
+import pytest
+
+from humanoid_gym import RESOURCES_DIR
+
+H1_JOINTS = [
+    "left_hip_yaw_joint", "left_hip_roll_joint", "left_hip_pitch_joint", "left_knee_joint", "left_ankle_joint",
+    "right_hip_yaw_joint", "right_hip_roll_joint", "right_hip_pitch_joint", "right_knee_joint", "right_ankle_joint",
+    "torso_joint",
+    "left_shoulder_pitch_joint", "left_shoulder_roll_joint", "left_shoulder_yaw_joint", "left_elbow_joint",
+    "right_shoulder_pitch_joint", "right_shoulder_roll_joint", "right_shoulder_yaw_joint", "right_elbow_joint",
+]  # fmt: skip
+
+# robot: (published total mass [kg], joint order, published pelvis height at the SkillBlender default pose [m])
+ROBOTS = {
+    "h1": (51.6499, H1_JOINTS, 0.9810),
+}
+DEFAULT_POSE = {"hip_pitch": -0.4, "knee": 0.8, "ankle": -0.4}
+
+
+def robot_file(robot):
+    return os.path.join(RESOURCES_DIR, "robots", robot, f"{robot}.xml")
+
+
+def default_angles(names):
+    out = np.zeros(len(names))
+    for i, name in enumerate(names):
+        for key, value in DEFAULT_POSE.items():
+            if key in name and "roll" not in name:
+                out[i] = value
+    return out
+
+
+def actuated(m):
+    joint_ids = m.actuator_trnid[:, 0]
+    names = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, int(j)) for j in joint_ids]
+    return names, m.jnt_qposadr[joint_ids], m.jnt_range[joint_ids]
+
+
+@pytest.mark.parametrize("robot", sorted(ROBOTS))
+def test_mass_and_joint_order(robot):
+    mass, joints, _ = ROBOTS[robot]
+    m = mujoco.MjModel.from_xml_path(robot_file(robot))
+    assert abs(m.body_mass.sum() - mass) / mass < 0.01
+    names, _, _ = actuated(m)
+    assert names == joints
+    hinge_names = [m.joint(i).name for i in range(m.njnt) if m.jnt_type[i] == mujoco.mjtJoint.mjJNT_HINGE]
+    assert hinge_names == joints  # qpos order is the reference DoF order too
+    for site in ("left_wrist", "right_wrist", "left_foot", "right_foot", "torso", "imu"):
+        assert mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, site) >= 0, site
+
+
+@pytest.mark.parametrize("robot", sorted(ROBOTS))
+def test_standing_height_at_default_pose(robot):
+    """Pelvis height when the lowest collider touches the ground, as robots.md computes it."""
+    _, _, height = ROBOTS[robot]
+    m = mujoco.MjModel.from_xml_path(robot_file(robot))
+    d = mujoco.MjData(m)
+    names, qadr, _ = actuated(m)
+    d.qpos[qadr] = default_angles(names)
+    d.qpos[2] = 2.0
+    mujoco.mj_forward(m, d)
+    lowest = np.inf
+    for g in range(m.ngeom):
+        if m.geom_contype[g] == 0 and m.geom_conaffinity[g] == 0:
+            continue
+        # lowest point of the geom along world z, from its bounding box in its own frame
+        R = d.geom_xmat[g].reshape(3, 3)
+        size = m.geom_size[g]
+        if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX:
+            extent = np.abs(R[2]) @ size
+        elif m.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE:
+            extent = size[0]
+        elif m.geom_type[g] == mujoco.mjtGeom.mjGEOM_CAPSULE:
+            extent = abs(R[2, 2]) * size[1] + size[0]
+        else:
+            pytest.fail(f"unexpected collider type {m.geom_type[g]}")
+        lowest = min(lowest, d.geom_xpos[g][2] - extent)
+    assert abs((2.0 - lowest) - height) < 0.02
+    assert d.ncon == 0, "self-contacts at the default pose"
+
+
+@pytest.mark.parametrize("robot", sorted(ROBOTS))
+def test_fixed_base_pd_tracks_random_targets(robot):
+    """Position actuators (kp, kv, torque clip) reach random targets within 0.05 rad in 1 s.
+
+    Gravity and contacts are off: with the reference gains a P controller sags by tau_g / kp
+    (up to 0.15 rad on an outstretched arm), which is the controller's nature, not the model's.
+    Targets are default +- 0.4 rad (a policy's action range x action scale)."""
+    spec = mujoco.MjSpec.from_file(robot_file(robot))
+    root = spec.worldbody.first_body()
+    spec.delete(root.first_joint())
+    spec.option.timestep = 0.005
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    spec.option.gravity = [0, 0, 0]
+    spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
+    m = spec.compile()
+    names, qadr, ranges = actuated(m)
+    default = default_angles(names)
+    rng = np.random.default_rng(0)
+    for _ in range(10):
+        d = mujoco.MjData(m)
+        d.qpos[qadr] = default
+        target = np.clip(default + rng.uniform(-0.4, 0.4, len(names)), ranges[:, 0], ranges[:, 1])
+        d.ctrl[:] = target
+        for _ in range(int(1.0 / m.opt.timestep)):
+            mujoco.mj_step(m, d)
+        err = np.abs(d.qpos[qadr] - target)
+        assert err.max() < 0.05, f"{names[int(err.argmax())]} off by {err.max():.3f} rad"

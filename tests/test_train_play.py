@@ -1,0 +1,94 @@
+"""train.py / play.py end to end on the CPU: checkpoints, resume, export, and clear errors."""
+
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+
+from humanoid_gym.utils.cli import get_args
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCRIPTS = os.path.join(ROOT, "humanoid_gym", "scripts")
+FAST = ["--task=h1_walking", "--num_envs=4", "--device=cpu"]
+
+
+def run_train(*extra):
+    from humanoid_gym.scripts.train import train
+
+    return train(get_args(argv=FAST + list(extra)))
+
+
+def test_two_iterations_write_a_checkpoint_and_resume_continues(logs_root):
+    run = run_train("--max_iterations=2", "--run_name=first")
+    assert {"config.yaml", "model_0.pt", "model_1.pt"} <= set(os.listdir(run))
+    assert torch.load(os.path.join(run, "model_1.pt"), weights_only=False)["iter"] == 1
+
+    resumed = run_train("--max_iterations=2", "--resume", "--load_run=-1", "--run_name=second")
+    assert resumed != run
+    final = torch.load(os.path.join(resumed, "model_3.pt"), weights_only=False)
+    assert final["iter"] == 3  # iterations 2 and 3 ran after the loaded iteration 1
+    first = torch.load(os.path.join(run, "model_1.pt"), weights_only=False)
+    assert not torch.equal(first["actor_state_dict"]["mlp.0.weight"], final["actor_state_dict"]["mlp.0.weight"])
+
+
+def test_failed_run_leaves_nothing_behind(logs_root, monkeypatch):
+    from humanoid_gym.rl.runner import Runner
+
+    def crash(self, *args, **kwargs):
+        raise RuntimeError("crash before the first checkpoint")
+
+    monkeypatch.setattr(Runner, "learn", crash)
+    with pytest.raises(RuntimeError):
+        run_train("--max_iterations=2")
+    assert not os.path.exists(os.path.join(logs_root, "h1_walking"))
+
+
+def test_exported_policies_match_the_torch_policy(logs_root):
+    import onnxruntime
+
+    from humanoid_gym.scripts.play import play
+
+    run_train("--max_iterations=1")
+    args = get_args(argv=FAST + ["--load_run=-1", "--steps=3", "--no_video"], extra=[
+        {"name": "--steps", "type": int}, {"name": "--no_video", "action": "store_true"},
+        {"name": "--no_export", "action": "store_true"}])
+    written = play(args)
+    from humanoid_gym.utils.loading import load_run
+
+    env, _, runner, _, _, _ = load_run(get_args(argv=FAST + ["--load_run=-1"]), default_num_envs=4)
+    actor = runner.alg.get_policy()
+    obs = torch.randn(16, env.get_observations()["policy"].shape[1])
+    with torch.no_grad():
+        expected = actor({"policy": obs}).numpy()
+    jit = torch.jit.load(written["jit"])
+    np.testing.assert_allclose(jit(obs).detach().numpy(), expected, rtol=1e-5, atol=1e-5)
+    session = onnxruntime.InferenceSession(written["onnx"])
+    for i in range(4):  # the ONNX graph is exported with batch size 1
+        out = session.run(None, {"obs": obs[i : i + 1].numpy()})[0]
+        np.testing.assert_allclose(out[0], expected[i], rtol=1e-4, atol=1e-4)
+
+
+def _cli(script, *args, env_extra=None):
+    env = dict(os.environ, **(env_extra or {}))
+    return subprocess.run([sys.executable, os.path.join(SCRIPTS, script), *args], capture_output=True, text=True,
+                          env=env, cwd="/")
+
+
+def test_unknown_task_prints_one_line_listing_known_tasks(logs_root):
+    result = _cli("train.py", "--task=h1_flying", "--device=cpu")
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1
+    assert "unknown task 'h1_flying'" in lines[0] and "h1_walking" in lines[0]
+    assert not os.path.exists(logs_root)
+
+
+def test_missing_load_run_says_where_it_looked(logs_root):
+    result = _cli("play.py", "--task=h1_walking", "--load_run=nope", "--device=cpu")
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1
+    assert os.path.join(str(logs_root), "h1_walking", "nope") in lines[0]
