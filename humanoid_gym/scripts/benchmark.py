@@ -1,0 +1,136 @@
+"""Throughput of a task at several env counts, printed as a table:
+
+    python humanoid_gym/scripts/benchmark.py --task=h1_walking --num_envs_list=1024,4096,8192
+
+Columns (env-steps/s; one env step = `decimation` physics steps): physics alone (the captured
+step graph), the full env step (actions -> physics -> observations, rewards, resets), env +
+policy inference, and a whole PPO iteration (rollout + update), plus device memory in use.
+Each env count runs in a fresh process so memory figures do not mix.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+
+from humanoid_gym.utils.cli import get_args, run_main  # noqa: E402
+
+EXTRA = [
+    {"name": "--num_envs_list", "type": str, "default": None, "help": "comma-separated env counts"},
+    {"name": "--steps", "type": int, "default": 200, "help": "timed env steps per measurement"},
+    {"name": "--ppo_iterations", "type": int, "default": 3, "help": "timed PPO iterations"},
+    {"name": "--single", "action": "store_true", "help": "(internal) measure one env count, print JSON"},
+]
+
+
+def _sync(device) -> None:
+    import torch
+    import warp as wp
+
+    if device.type == "cuda":
+        wp.synchronize()
+        torch.cuda.synchronize(device)
+
+
+def _rate(fn, steps: int, num_envs: int, device) -> float:
+    for _ in range(max(steps // 10, 5)):  # warm-up
+        fn()
+    _sync(device)
+    start = time.perf_counter()
+    for _ in range(steps):
+        fn()
+    _sync(device)
+    return num_envs * steps / (time.perf_counter() - start)
+
+
+def measure(args) -> dict:
+    import torch
+
+    import humanoid_gym.envs  # noqa: F401
+    from humanoid_gym.utils.task_registry import task_registry
+
+    t0 = time.perf_counter()
+    env, env_cfg = task_registry.make_env(args.task, args)
+    runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, log_dir=None)
+    setup_s = time.perf_counter() - t0
+    n, dev = env.num_envs, env.device
+    policy = runner.get_inference_policy(device=str(dev))
+    actions = torch.zeros(n, env.num_actions, device=dev)
+    obs = [env.get_observations()]
+
+    def env_step():
+        env.step(actions)
+
+    def env_and_policy():
+        with torch.inference_mode():
+            obs[0], _, _, _ = env.step(policy(obs[0]))
+
+    result = {
+        "num_envs": n,
+        "device": str(dev),
+        "setup_s": setup_s,
+        "physics": _rate(env.sim.step, args.steps, n, dev),
+        "env_step": _rate(env_step, args.steps, n, dev),
+        "env_policy": _rate(env_and_policy, args.steps, n, dev),
+    }
+    runner.alg.train_mode()
+    runner.learn(1)  # warm-up (allocations, autotuning)
+    _sync(dev)
+    start = time.perf_counter()
+    runner.learn(args.ppo_iterations)
+    _sync(dev)
+    per_iteration = (time.perf_counter() - start) / args.ppo_iterations
+    result["ppo_iteration_s"] = per_iteration
+    result["ppo"] = n * train_cfg.runner.num_steps_per_env / per_iteration
+    if dev.type == "cuda":
+        free, total = torch.cuda.mem_get_info(dev)
+        result["memory_gb"] = (total - free) / 1e9
+        result["card"] = torch.cuda.get_device_name(dev)
+    else:
+        result["memory_gb"] = float("nan")
+        result["card"] = "cpu"
+    return result
+
+
+def table(results: list[dict], task: str) -> str:
+    head = f"{task} on {results[0]['card']} ({results[0]['device']}); env-steps/s"
+    lines = [
+        head,
+        "| envs | physics | env step | env + policy | PPO iteration | s / iteration | memory GB |",
+        "|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for r in results:
+        lines.append(
+            f"| {r['num_envs']} | {r['physics']:,.0f} | {r['env_step']:,.0f} | {r['env_policy']:,.0f} "
+            f"| {r['ppo']:,.0f} | {r['ppo_iteration_s']:.2f} | {r['memory_gb']:.2f} |"
+        )
+    return "\n".join(lines)
+
+
+def main() -> None:
+    args = get_args("Benchmark env and training throughput.", EXTRA)
+    if args.single:
+        print("BENCHMARK_JSON " + json.dumps(measure(args)))
+        return
+    counts = [int(c) for c in args.num_envs_list.split(",")] if args.num_envs_list else [args.num_envs or 16]
+    results = []
+    for count in counts:
+        cmd = [sys.executable, os.path.abspath(__file__), "--single", f"--task={args.task}", f"--num_envs={count}",
+               f"--device={args.device}", f"--steps={args.steps}", f"--ppo_iterations={args.ppo_iterations}"]
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        line = [ln for ln in proc.stdout.splitlines() if ln.startswith("BENCHMARK_JSON ")]
+        if proc.returncode != 0 or not line:
+            print(proc.stderr[-2000:], file=sys.stderr)
+            raise SystemExit(f"benchmark at {count} envs failed (exit {proc.returncode})")
+        results.append(json.loads(line[0][len("BENCHMARK_JSON "):]))
+        print(f"{count} envs done: {results[-1]['env_step']:,.0f} env-steps/s", flush=True)
+    print(table(results, args.task))
+
+
+if __name__ == "__main__":
+    run_main(main)
