@@ -18,9 +18,32 @@ H1_JOINTS = [
 ]  # fmt: skip
 
 # robot: (published total mass [kg], joint order, published pelvis height at the SkillBlender default pose [m])
+G1_JOINTS = [
+    "left_hip_pitch_joint", "left_hip_roll_joint", "left_hip_yaw_joint", "left_knee_joint",
+    "left_ankle_pitch_joint", "left_ankle_roll_joint",
+    "right_hip_pitch_joint", "right_hip_roll_joint", "right_hip_yaw_joint", "right_knee_joint",
+    "right_ankle_pitch_joint", "right_ankle_roll_joint",
+    "waist_yaw_joint",
+    "left_shoulder_pitch_joint", "left_shoulder_roll_joint", "left_shoulder_yaw_joint", "left_elbow_joint",
+    "right_shoulder_pitch_joint", "right_shoulder_roll_joint", "right_shoulder_yaw_joint", "right_elbow_joint",
+]  # fmt: skip
+H1_2_JOINTS = [
+    "left_hip_yaw_joint", "left_hip_pitch_joint", "left_hip_roll_joint", "left_knee_joint",
+    "left_ankle_pitch_joint", "left_ankle_roll_joint",
+    "right_hip_yaw_joint", "right_hip_pitch_joint", "right_hip_roll_joint", "right_knee_joint",
+    "right_ankle_pitch_joint", "right_ankle_roll_joint",
+    "torso_joint",
+    "left_shoulder_pitch_joint", "left_shoulder_roll_joint", "left_shoulder_yaw_joint", "left_elbow_pitch_joint",
+    "right_shoulder_pitch_joint", "right_shoulder_roll_joint", "right_shoulder_yaw_joint", "right_elbow_pitch_joint",
+]  # fmt: skip
+
+# robot: (published total mass [kg], joint order, published pelvis height at the SkillBlender default pose [m])
 ROBOTS = {
     "h1": (51.6499, H1_JOINTS, 0.9810),
+    "g1": (33.3411, G1_JOINTS, 0.7416),
+    "h1_2": (67.3676, H1_2_JOINTS, 0.9650),
 }
+SETTLE_TIME_S = {"h1_2": 3.0}
 DEFAULT_POSE = {"hip_pitch": -0.4, "knee": 0.8, "ankle": -0.4}
 
 
@@ -92,7 +115,10 @@ def test_fixed_base_pd_tracks_random_targets(robot):
 
     Gravity and contacts are off: with the reference gains a P controller sags by tau_g / kp
     (up to 0.15 rad on an outstretched arm), which is the controller's nature, not the model's.
-    Targets are default +- 0.4 rad (a policy's action range x action scale)."""
+    Targets are default +- 0.4 rad (a policy's action range x action scale).
+    H1-2 is given 3 s: its published hip damping (kd 2.5 for kp 200, every public H1-2 config)
+    leaves the legs ringing with a damping ratio near 0.07; 1 s is not enough for any armature."""
+    settle_s = SETTLE_TIME_S.get(robot, 1.0)
     spec = mujoco.MjSpec.from_file(robot_file(robot))
     root = spec.worldbody.first_body()
     spec.delete(root.first_joint())
@@ -109,7 +135,7 @@ def test_fixed_base_pd_tracks_random_targets(robot):
         d.qpos[qadr] = default
         target = np.clip(default + rng.uniform(-0.4, 0.4, len(names)), ranges[:, 0], ranges[:, 1])
         d.ctrl[:] = target
-        for _ in range(int(1.0 / m.opt.timestep)):
+        for _ in range(int(settle_s / m.opt.timestep)):
             mujoco.mj_step(m, d)
         err = np.abs(d.qpos[qadr] - target)
         assert err.max() < 0.05, f"{names[int(err.argmax())]} off by {err.max():.3f} rad"

@@ -92,3 +92,13 @@ def test_missing_load_run_says_where_it_looked(logs_root):
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1
     assert os.path.join(str(logs_root), "h1_walking", "nope") in lines[0]
+
+
+@pytest.mark.parametrize("task", ["g1_walking", "h1_2_walking"])
+def test_two_iteration_training_on_the_other_robots(logs_root, task):
+    from humanoid_gym.scripts.train import train
+
+    run = train(get_args(argv=[f"--task={task}", "--num_envs=4", "--device=cpu", "--max_iterations=2"]))
+    assert {"config.yaml", "model_0.pt", "model_1.pt"} <= set(os.listdir(run))
+    saved = torch.load(os.path.join(run, "model_1.pt"), weights_only=False)
+    assert saved["actor_state_dict"]["mlp.6.weight"].shape[0] == 21  # 21 joint targets

@@ -1,0 +1,38 @@
+"""Unitree H1-2 (21 DoF: elbow roll, wrists and hands locked): the robot's numbers and its config
+subclasses of every skill."""
+
+import os
+
+from humanoid_gym import RESOURCES_DIR
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
+from humanoid_gym.envs.skills.walking import WalkingCfg, WalkingCfgPPO
+
+
+class H1_2:
+    """What every H1-2 env shares."""
+
+    class asset(LeggedRobotCfg.asset):
+        file = os.path.join(RESOURCES_DIR, "robots", "h1_2", "h1_2.xml")
+        name = "h1_2"
+        terminate_after_contacts_on = ["pelvis", "torso", "shoulder", "elbow"]
+        penalize_contacts_on = ["hip", "knee", "pelvis", "torso", "shoulder", "elbow"]
+
+    class init_state(LeggedRobotCfg.init_state):
+        pos = [0.0, 0.0, 0.975]  # standing pelvis height at the default pose is 0.965 m
+        default_joint_angles = {"hip_pitch": -0.4, "knee": 0.8, "ankle_pitch": -0.4}
+
+
+class H1_2WalkingCfg(WalkingCfg):
+    asset = H1_2.asset
+    init_state = H1_2.init_state
+
+    class rewards(WalkingCfg.rewards):
+        base_height_target = 1.0
+        min_feet_dist = 0.2
+        max_feet_dist = 0.5
+        max_knee_dist = 0.5
+
+
+class H1_2WalkingCfgPPO(WalkingCfgPPO):
+    class runner(WalkingCfgPPO.runner):
+        experiment_name = "h1_2_walking"
