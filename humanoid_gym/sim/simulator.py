@@ -104,6 +104,9 @@ class Simulator:
     def _forward(self) -> None:
         mjw.forward(self.model, self.data)
 
+    def _kinematics(self) -> None:
+        mjw.kinematics(self.model, self.data)
+
     def _reset_masked(self) -> None:
         mjw.reset_data(self.model, self.data, reset=self._reset_mask_wp)
 
@@ -111,7 +114,13 @@ class Simulator:
         """Capture step, forward and reset; CUDA graphs on GPU, Warp's API capture on CPU."""
         # compile every kernel outside capture first (module loading cannot be captured)
         with wp.ScopedDevice(self.wp_device):
-            for name, fn in (("step", self._physics_steps), ("forward", self._forward), ("reset", self._reset_masked)):
+            stages = (
+                ("step", self._physics_steps),
+                ("forward", self._forward),
+                ("kinematics", self._kinematics),
+                ("reset", self._reset_masked),
+            )
+            for name, fn in stages:
                 fn()
                 try:
                     with _gc_paused(), wp.ScopedCapture() as capture:
@@ -146,6 +155,11 @@ class Simulator:
     def forward(self) -> None:
         """Recompute derived quantities (xpos, site_xpos, cvel, ...) after writing qpos/qvel."""
         self._run("forward", self._forward)
+
+    def refresh_kinematics(self) -> None:
+        """Body and site poses from qpos only: all a freshly reset world needs before its first
+        observation, at a fraction of a full forward (the next step recomputes everything)."""
+        self._run("kinematics", self._kinematics)
 
     def reset_worlds(self, mask: torch.Tensor) -> None:
         """Reset the worlds where `mask` is True to qpos0 / zero velocity, clearing contacts,

@@ -38,8 +38,11 @@ def yaw_quat(yaw: torch.Tensor) -> torch.Tensor:
 
 def heading_yaw(q: torch.Tensor) -> torch.Tensor:
     """Yaw of the body x axis projected on the ground plane."""
-    forward = quat_rotate(q, torch.tensor([1.0, 0.0, 0.0], device=q.device).expand(q.shape[:-1] + (3,)))
-    return torch.atan2(forward[..., 1], forward[..., 0])
+    w, x, y, z = q.unbind(-1)
+    # first column of R(q): the body x axis in the world
+    fx = 1 - 2 * (y * y + z * z)
+    fy = 2 * (x * y + w * z)
+    return torch.atan2(fy, fx)
 
 
 def world_to_heading(yaw: torch.Tensor, v: torch.Tensor) -> torch.Tensor:

@@ -114,6 +114,7 @@ class LeggedRobot(VecEnv):
         self.added_mass = torch.zeros(n, 1, device=dev)
         self.bad_world_count = torch.zeros((), device=dev)
         self.extras = {"time_outs": self.time_out_buf, "log": {}}
+        self._gravity_dir = torch.tensor([0.0, 0.0, -1.0], device=dev).expand(n, 3)
         self._update_state()
         self.critic_history = None  # sized on first observation
 
@@ -188,8 +189,7 @@ class LeggedRobot(VecEnv):
         self.dof_vel = s.qvel[:, self.dof_qvel_idx]
         self.base_lin_vel = quat_rotate_inverse(self.root_quat, s.qvel[:, 0:3])
         self.base_ang_vel = s.qvel[:, 3:6]
-        gravity = torch.tensor([0.0, 0.0, -1.0], device=self.device).expand(self.num_envs, 3)
-        self.projected_gravity = quat_rotate_inverse(self.root_quat, gravity)
+        self.projected_gravity = quat_rotate_inverse(self.root_quat, self._gravity_dir)
         self.base_euler = quat_to_euler_xyz(self.root_quat)
         self.heading = heading_yaw(self.root_quat)
         self.torques = s.actuator_force
@@ -227,7 +227,7 @@ class LeggedRobot(VecEnv):
         s.qvel[:] = torch.where(m, torch.zeros_like(s.qvel), s.qvel)
         s.ctrl[:] = torch.where(m, self.default_dof_pos.expand(n, -1), s.ctrl)
         self._reset_objects(mask)
-        s.forward()
+        s.refresh_kinematics()
         self._update_state()
 
         zero = torch.zeros((), device=dev)
@@ -403,6 +403,17 @@ class LeggedRobot(VecEnv):
         """Torso/waist and arm joints (the skill config may narrow this to the torso)."""
         keys = ("torso", "waist", "shoulder", "elbow")
         return [i for i, n in enumerate(self.dof_names) if any(k in n for k in keys)]
+
+    # ============================================================================== evaluation
+    def evaluation_error(self) -> torch.Tensor:
+        """(num_envs,) the env's Error now, in its own units (metres, m/s, rad); read by evaluate.py
+        at the steps where `rollout_boundary()` is True."""
+        raise NotImplementedError(f"{type(self).__name__} defines no evaluation_error()")
+
+    def rollout_boundary(self) -> torch.Tensor:
+        """(num_envs,) True on the step after which a rollout ends: by default the last step of an
+        episode (the next step times out)."""
+        return self.episode_length_buf >= self.max_episode_length - 1
 
     # =================================================================================== hooks
     def _add_scene_objects(self, spec) -> None:

@@ -96,6 +96,8 @@ class WalkingEnv(LeggedRobot):
         self.gait_idx = torch.as_tensor(legs, device=self.device)  # (2 legs, 3 joints)
         sign = torch.sign(self.default_dof_pos[self.gait_idx])
         self.gait_gain = sign * torch.tensor([1.0, 2.0, 1.0], device=self.device)  # hip : knee : ankle = 1 : 2 : 1
+        sc = self.cfg.normalization.obs_scales
+        self._command_scale = torch.tensor([sc.lin_vel, sc.lin_vel, sc.ang_vel], device=self.device)
 
     # ------------------------------------------------------------------------------- commands
     def _resample_commands(self, mask: torch.Tensor) -> None:
@@ -121,7 +123,7 @@ class WalkingEnv(LeggedRobot):
 
     def _apply_fixed_command(self) -> None:
         if self.cfg.commands.fixed is not None:
-            self.commands[:, :3] = torch.tensor(self.cfg.commands.fixed, device=self.device)
+            self.commands[:, :3] = torch.as_tensor(self.cfg.commands.fixed, device=self.device, dtype=torch.float)
 
     def _reset_goals(self, mask: torch.Tensor) -> None:
         self._resample_commands(mask)
@@ -154,8 +156,7 @@ class WalkingEnv(LeggedRobot):
 
     # ---------------------------------------------------------------------------- observations
     def _goal_obs(self) -> torch.Tensor:
-        sc = self.cfg.normalization.obs_scales
-        return self.commands[:, :3] * torch.tensor([sc.lin_vel, sc.lin_vel, sc.ang_vel], device=self.device)
+        return self.commands[:, :3] * self._command_scale
 
     def _critic_extras(self) -> torch.Tensor:
         phase = 2 * math.pi * self._gait_phase()
