@@ -93,6 +93,7 @@ class Simulator:
 
         self.use_graphs = use_graphs
         self._graphs: dict[str, object] = {}
+        self._torch_capture_stream = None
         if use_graphs:
             self._capture_all()
 
@@ -136,10 +137,27 @@ class Simulator:
     def _run(self, name: str, fn) -> None:
         graph = self._graphs.get(name)
         with wp.ScopedDevice(self.wp_device):
-            if graph is not None:
+            if self._torch_capture_stream is not None:
+                # inside a torch CUDA graph being recorded: record the warp work on its stream
+                with wp.ScopedCapture(stream=self._torch_capture_stream, external=True):
+                    fn()
+            elif graph is not None:
                 wp.capture_launch(graph)
             else:
                 fn()
+
+    @contextmanager
+    def torch_stream_capture(self, graph: "torch.cuda.CUDAGraph"):
+        """Record torch ops and this simulator's warp work, in program order, into one CUDA graph."""
+        side = torch.cuda.Stream(self.device)
+        side.wait_stream(torch.cuda.current_stream(self.device))
+        try:
+            with _gc_paused(), torch.cuda.graph(graph, stream=side):
+                self._torch_capture_stream = wp.stream_from_torch(side)
+                yield
+        finally:
+            self._torch_capture_stream = None
+            torch.cuda.current_stream(self.device).wait_stream(side)
 
     def _reset_masked_all(self) -> None:
         self.reset_mask.fill_(True)

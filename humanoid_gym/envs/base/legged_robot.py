@@ -113,6 +113,10 @@ class LeggedRobot(VecEnv):
         self.friction_coeffs = torch.ones(n, 1, device=dev)
         self.added_mass = torch.zeros(n, 1, device=dev)
         self.bad_world_count = torch.zeros((), device=dev)
+        self._step_graph = None
+        self._eager_steps = 0
+        self._steps_before_capture = 3  # eager steps first: lazy buffers exist before recording
+        self._in_step = False
         self.extras = {"time_outs": self.time_out_buf, "log": {}}
         self._gravity_dir = torch.tensor([0.0, 0.0, -1.0], device=dev).expand(n, 3)
         self._update_state()
@@ -136,8 +140,24 @@ class LeggedRobot(VecEnv):
 
     # ==================================================================================== step
     def step(self, actions: torch.Tensor):
+        actions = actions.to(self.device)
+        if self._step_graph is not None:
+            self._graph_actions.copy_(actions)
+            self._step_graph.replay()
+        else:
+            self._step_once(actions)
+            self._eager_steps += 1
+            if self._eager_steps == self._steps_before_capture:
+                self._capture_step_graph(actions)
+        self.common_step_counter += 1
+        return self._step_outputs()
+
+    def _step_once(self, actions: torch.Tensor) -> None:
+        """One policy step. On CUDA this is recorded once into a CUDA graph and replayed, so it
+        must not sync with the host or branch on changing Python state."""
+        self._in_step = True
         clip = self.cfg.normalization.clip_actions
-        actions = torch.clamp(actions.to(self.device), -clip, clip)
+        actions = torch.clamp(actions, -clip, clip)
         dr = self.cfg.domain_rand
         if dr.action_delay:
             delay = torch.rand(self.num_envs, 1, device=self.device)
@@ -150,14 +170,46 @@ class LeggedRobot(VecEnv):
         self.sim.step()
         self._post_physics_step()
         clip_obs = self.cfg.normalization.clip_observations
-        obs = self.get_observations()
-        obs["policy"].clamp_(-clip_obs, clip_obs)
-        obs["critic"].clamp_(-clip_obs, clip_obs)
-        return obs, self.rew_buf, self.reset_buf.long(), self.extras
+        self.policy_obs.clamp_(-clip_obs, clip_obs)
+        self.critic_obs.clamp_(-clip_obs, clip_obs)
+        self._log_keys = list(self.extras["log"])
+        self._log_values = torch.stack([torch.as_tensor(v, dtype=torch.float, device=self.device).reshape(())
+                                        for v in self.extras["log"].values()])
+        self._in_step = False
+
+    def _step_outputs(self):
+        """Copies of this step's results: a replayed graph overwrites its buffers in place, and
+        rsl_rl keeps the observation until the next step has run."""
+        values = self._log_values.clone()
+        self.extras["log"] = dict(zip(self._log_keys, values.unbind()))
+        self.extras["time_outs"] = self.time_out_buf.clone()
+        return self.get_observations(), self.rew_buf.clone(), self.reset_buf.long(), self.extras
+
+    def _capture_step_graph(self, actions: torch.Tensor) -> None:
+        """Record the whole policy step (torch and MuJoCo Warp) as one CUDA graph."""
+        if self.device.type != "cuda" or not self.cfg.sim.capture_env_step:
+            return
+        self._graph_actions = actions.clone()
+        graph = torch.cuda.CUDAGraph()
+        try:
+            with self.sim.torch_stream_capture(graph):
+                self._step_once(self._graph_actions)
+        except Exception as e:  # an op that cannot be captured: keep stepping eagerly
+            torch.cuda.synchronize(self.device)
+            print(f"[humanoid_gym] env step not captured as a CUDA graph ({type(e).__name__}: {e}); running eagerly")
+            self._in_step = False
+            self._steps_before_capture = -1
+            return
+        self._step_graph = graph
+
+    def _drop_step_graph(self) -> None:
+        """State was changed outside the captured step: record it again after a few steps."""
+        if self._step_graph is not None:
+            self._step_graph = None
+            self._eager_steps = 0
 
     def _post_physics_step(self) -> None:
         self.episode_length_buf += 1
-        self.common_step_counter += 1
         self._update_state()
         bad = self.sim.bad_worlds()
         self._post_physics_step_callback()
@@ -212,6 +264,8 @@ class LeggedRobot(VecEnv):
     # ================================================================================== resets
     def reset_idx(self, mask: torch.Tensor) -> None:
         """Reset the envs where `mask` is True; vectorised, the others are untouched."""
+        if not self._in_step:
+            self._drop_step_graph()
         s, dev, n = self.sim, self.device, self.num_envs
         s.reset_worlds(mask)
         qpos = s.qpos.clone()
@@ -313,7 +367,9 @@ class LeggedRobot(VecEnv):
 
     def get_observations(self) -> TensorDict:
         return TensorDict(
-            {"policy": self.policy_obs, "critic": self.critic_obs}, batch_size=[self.num_envs], device=self.device
+            {"policy": self.policy_obs.clone(), "critic": self.critic_obs.clone()},
+            batch_size=[self.num_envs],
+            device=self.device,
         )
 
     @property

@@ -85,6 +85,10 @@ class LeggedRobotCfg(BaseConfig):
             ang_vel = 0.1
             gravity = 0.03
 
+    class evaluation:
+        success_threshold = None  # a rollout succeeds when its Error is below this (the env's units)
+        overrides = {}  # nested config values evaluate.py sets on top of the run's (e.g. a fixed command)
+
     class sim:
         dt = 0.005
         integrator = "implicitfast"
@@ -94,6 +98,7 @@ class LeggedRobotCfg(BaseConfig):
         nconmax = 32  # expected contacts per world (pooled over worlds)
         njmax = 192  # hard per-world constraint rows: 4 per pyramidal contact + joint limits
         use_graphs = True
+        capture_env_step = True  # on CUDA, the whole policy step (torch + physics) as one CUDA graph
 
 
 class LeggedRobotCfgPPO(BaseConfig):
