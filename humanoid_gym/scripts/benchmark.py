@@ -24,6 +24,7 @@ EXTRA = [
     {"name": "--num_envs_list", "type": str, "default": None, "help": "comma-separated env counts"},
     {"name": "--steps", "type": int, "default": 200, "help": "timed env steps per measurement"},
     {"name": "--ppo_iterations", "type": int, "default": 3, "help": "timed PPO iterations"},
+    {"name": "--eager", "action": "store_true", "help": "do not record the env step as a CUDA graph"},
     {"name": "--single", "action": "store_true", "help": "(internal) measure one env count, print JSON"},
 ]
 
@@ -55,7 +56,9 @@ def measure(args) -> dict:
     from humanoid_gym.utils.task_registry import task_registry
 
     t0 = time.perf_counter()
-    env, env_cfg = task_registry.make_env(args.task, args)
+    env_cfg, _ = task_registry.get_cfgs(args.task)
+    env_cfg.sim.capture_env_step = not args.eager
+    env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
     runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, log_dir=None)
     setup_s = time.perf_counter() - t0
     n, dev = env.num_envs, env.device
@@ -72,6 +75,7 @@ def measure(args) -> dict:
 
     result = {
         "num_envs": n,
+        "graph": not args.eager,
         "device": str(dev),
         "setup_s": setup_s,
         "physics": _rate(env.sim.step, args.steps, n, dev),
@@ -98,7 +102,8 @@ def measure(args) -> dict:
 
 
 def table(results: list[dict], task: str) -> str:
-    head = f"{task} on {results[0]['card']} ({results[0]['device']}); env-steps/s"
+    mode = "env step as one CUDA graph" if results[0]["graph"] and results[0]["card"] != "cpu" else "eager env step"
+    head = f"{task} on {results[0]['card']} ({results[0]['device']}, {mode}); env-steps/s"
     lines = [
         head,
         "| envs | physics | env step | env + policy | PPO iteration | s / iteration | memory GB |",
@@ -122,6 +127,7 @@ def main() -> None:
     for count in counts:
         cmd = [sys.executable, os.path.abspath(__file__), "--single", f"--task={args.task}", f"--num_envs={count}",
                f"--device={args.device}", f"--steps={args.steps}", f"--ppo_iterations={args.ppo_iterations}"]
+        cmd += ["--eager"] if args.eager else []
         proc = subprocess.run(cmd, capture_output=True, text=True)
         line = [ln for ln in proc.stdout.splitlines() if ln.startswith("BENCHMARK_JSON ")]
         if proc.returncode != 0 or not line:
