@@ -12,8 +12,13 @@ from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.utils.errors import UserError
 
 
-def rsl_rl_config(train_cfg) -> dict:
-    """LeggedRobotCfgPPO -> the dict OnPolicyRunner takes."""
+def rsl_rl_config(train_cfg, env=None) -> dict:
+    """LeggedRobotCfgPPO -> the dict OnPolicyRunner takes.
+
+    A blended task (`policy.skills`) gets its skills resolved against `env` here: every source is
+    checked, and each skill's architecture is written back into `policy.skills` so the run's saved
+    config rebuilds the actor without the skill files (their weights live in the task checkpoint).
+    """
     r, p = train_cfg.runner, train_cfg.policy
     actor = {
         "class_name": p.actor_class_name,
@@ -23,6 +28,13 @@ def rsl_rl_config(train_cfg) -> dict:
         "distribution_cfg": {"class_name": "GaussianDistribution", "init_std": p.init_noise_std, "std_type": "scalar"},
     }
     actor.update(copy.deepcopy(getattr(p, "actor_kwargs", {}) or {}))
+    if getattr(p, "skills", None):
+        from humanoid_gym.rl.skills import resolve_skills
+
+        if env is None:
+            raise UserError("a blended task's PPO config needs its env to resolve policy.skills")
+        actor["skills"] = resolve_skills(p.skills, env.cfg.asset.name, env.num_actions)
+        actor["robot"] = env.cfg.asset.name
     return {
         "num_steps_per_env": r.num_steps_per_env,
         "save_interval": r.save_interval,

@@ -41,12 +41,21 @@ def play(args) -> dict:
         video = WorldVideo(env.sim)
     obs = env.get_observations()
     total_reward = torch.zeros(env.num_envs, device=env.device)
+    blend_weights = []  # a blended task's per-joint skill weights of env 0, step by step
     with torch.inference_mode():
         for _ in range(args.steps):
             obs, rew, dones, _ = env.step(policy(obs))
             total_reward += rew
+            if getattr(policy, "blend_weights", None) is not None:
+                blend_weights.append(policy.blend_weights[0].cpu())
             if video is not None:
                 video.capture()
+    if blend_weights:
+        from humanoid_gym.utils.plots import plot_blend_weights
+
+        written["blend_weights"] = plot_blend_weights(
+            torch.stack(blend_weights), policy.skill_names, env.dof_names, env.dt,
+            os.path.join(out_dir, f"{tag}_blend_weights.png"))
     if video is not None:
         written["video"] = os.path.join(out_dir, f"{tag}.mp4")
         os.makedirs(out_dir, exist_ok=True)

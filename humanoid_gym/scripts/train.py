@@ -19,6 +19,10 @@ def train(args) -> str:
 
     env_cfg, train_cfg = task_registry.get_cfgs(args.task)  # fails fast on an unknown task
     apply_train_args(train_cfg, args)
+    if getattr(train_cfg.policy, "skills", None):  # a blended task: its skills must exist first
+        from humanoid_gym.rl.skills import check_skill_sources
+
+        check_skill_sources(train_cfg.policy.skills, env_cfg.asset.name)
     args.device, args.seed, is_main_rank = local_device_and_seed(args.device, train_cfg.seed)
     resume_path = None
     if train_cfg.runner.resume:

@@ -76,7 +76,7 @@ class TaskRegistry:
                 raise UserError("make_alg_runner needs a task name or a train_cfg")
             _, train_cfg = self.get_cfgs(name)
         apply_train_args(train_cfg, args)
-        runner = Runner(env, rsl_rl_config(train_cfg), log_dir=log_dir, device=str(env.device))
+        runner = Runner(env, rsl_rl_config(train_cfg, env), log_dir=log_dir, device=str(env.device))
         return runner, train_cfg
 
 

@@ -4,6 +4,9 @@ import os
 
 from humanoid_gym import RESOURCES_DIR
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
+from humanoid_gym.envs.skills.reaching import ReachingCfg, ReachingCfgPPO
+from humanoid_gym.envs.skills.squatting import SquattingCfg, SquattingCfgPPO
+from humanoid_gym.envs.skills.stepping import SteppingCfg, SteppingCfgPPO
 from humanoid_gym.envs.skills.walking import WalkingCfg, WalkingCfgPPO
 
 
@@ -37,3 +40,41 @@ class H1WalkingCfg(WalkingCfg):
 class H1WalkingCfgPPO(WalkingCfgPPO):
     class runner(WalkingCfgPPO.runner):
         experiment_name = "h1_walking"
+
+
+class H1ReachingCfg(ReachingCfg):
+    asset = H1.asset
+    init_state = H1.init_state
+
+
+class H1ReachingCfgPPO(ReachingCfgPPO):
+    class runner(ReachingCfgPPO.runner):
+        experiment_name = "h1_reaching"
+
+
+class H1SquattingCfg(SquattingCfg):
+    init_state = H1.init_state
+
+    class asset(H1.asset):
+        terminate_after_contacts_on = H1.asset.terminate_after_contacts_on + ["hip", "knee"]
+
+    class goals(SquattingCfg.goals):
+        height_mean = 0.89
+        height_range = [0.2, 0.971]  # standing pelvis height 0.981 m - 1 cm
+
+
+class H1SquattingCfgPPO(SquattingCfgPPO):
+    class runner(SquattingCfgPPO.runner):
+        experiment_name = "h1_squatting"
+
+
+class H1SteppingCfg(SteppingCfg):
+    init_state = H1.init_state
+
+    class asset(H1.asset):
+        terminate_after_contacts_on = H1.asset.terminate_after_contacts_on + ["hip", "knee"]
+
+
+class H1SteppingCfgPPO(SteppingCfgPPO):
+    class runner(SteppingCfgPPO.runner):
+        experiment_name = "h1_stepping"

@@ -5,6 +5,9 @@ import os
 
 from humanoid_gym import RESOURCES_DIR
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
+from humanoid_gym.envs.skills.reaching import ReachingCfg, ReachingCfgPPO
+from humanoid_gym.envs.skills.squatting import SquattingCfg, SquattingCfgPPO
+from humanoid_gym.envs.skills.stepping import SteppingCfg, SteppingCfgPPO
 from humanoid_gym.envs.skills.walking import WalkingCfg, WalkingCfgPPO
 
 
@@ -36,3 +39,37 @@ class H1_2WalkingCfg(WalkingCfg):
 class H1_2WalkingCfgPPO(WalkingCfgPPO):
     class runner(WalkingCfgPPO.runner):
         experiment_name = "h1_2_walking"
+
+
+class H1_2ReachingCfg(ReachingCfg):
+    asset = H1_2.asset
+    init_state = H1_2.init_state
+
+
+class H1_2ReachingCfgPPO(ReachingCfgPPO):
+    class runner(ReachingCfgPPO.runner):
+        experiment_name = "h1_2_reaching"
+
+
+class H1_2SquattingCfg(SquattingCfg):
+    asset = H1_2.asset  # terminations as reaching (reference)
+    init_state = H1_2.init_state
+
+    class goals(SquattingCfg.goals):
+        height_mean = 1.0
+        height_range = [0.2, 0.955]  # standing pelvis height 0.965 m - 1 cm (the reference clipped at 1.1)
+
+
+class H1_2SquattingCfgPPO(SquattingCfgPPO):
+    class runner(SquattingCfgPPO.runner):
+        experiment_name = "h1_2_squatting"
+
+
+class H1_2SteppingCfg(SteppingCfg):
+    asset = H1_2.asset
+    init_state = H1_2.init_state
+
+
+class H1_2SteppingCfgPPO(SteppingCfgPPO):
+    class runner(SteppingCfgPPO.runner):
+        experiment_name = "h1_2_stepping"

@@ -1,0 +1,83 @@
+"""ButtonPress (easy): touch a point on a wall with the left wrist, keeping the right arm at its
+default pose. Skills: walking + reaching.
+
+The wall is a fixed box whose face is 1.475 m ahead; the button is a point drawn on that face (the
+reference put it at the wall's centre plane, 2.5 cm inside the wall, unreachable).
+Goal (3, heading frame): left wrist − button.
+"""
+
+from __future__ import annotations
+
+import torch
+
+from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, skill_set, uniform
+
+
+class ButtonPressCfg(TaskCfg):
+    class wall:
+        size = [0.05, 2.0, 3.0]  # full lengths x, y, z [m]
+        centre = [1.5, 0.0, 1.5]
+
+    class goal:
+        y = [-0.5, 0.5]
+        z = [0.5, 1.5]  # button_ori_z 1.0 + U(−0.5, 0.5)
+
+    class rewards(TaskCfg.rewards):
+        class scales:
+            wrist_button_distance = 5.0
+            right_arm_default = 0.5
+
+    class evaluation(TaskCfg.evaluation):
+        success_threshold = 0.05
+
+
+class ButtonPressCfgPPO(TaskCfgPPO):
+    class runner(TaskCfgPPO.runner):
+        experiment_name = "buttonpress"
+
+    class policy(TaskCfgPPO.policy):
+        skills = skill_set("walking", "reaching")
+
+
+class ButtonPressEnv(TaskEnv):
+    cfg: ButtonPressCfg
+
+    def _add_scene_objects(self, spec) -> None:
+        w = self.cfg.wall
+        self.add_fixed_box(spec, "wall", w.size, w.centre, rgba=(0.8, 0.8, 0.75, 1.0))
+
+    def _find_indices(self) -> None:
+        super()._find_indices()
+        idx = [i for i, n in enumerate(self.dof_names) if n.startswith("right_") and ("shoulder" in n or "elbow" in n)]
+        self.right_arm_idx = torch.as_tensor(idx, device=self.device)
+
+    def _init_buffers(self) -> None:
+        super()._init_buffers()
+        self.button = torch.zeros(self.num_envs, 3, device=self.device)
+        w = self.cfg.wall
+        self.wall_face_x = w.centre[0] - 0.5 * w.size[0]
+
+    def _reset_goals(self, mask: torch.Tensor) -> None:
+        g, n, dev = self.cfg.goal, self.num_envs, self.device
+        button = torch.stack((torch.full((n,), self.wall_face_x, device=dev), uniform(g.y, n, dev), uniform(g.z, n, dev)), 1)
+        self.button[:] = torch.where(mask[:, None], button, self.button)
+
+    def left_wrist_error(self) -> torch.Tensor:
+        return self.wrist_pos[:, 0] - self.button  # world
+
+    def _goal_obs(self) -> torch.Tensor:
+        return self.to_heading(self.left_wrist_error())
+
+    def _critic_extras(self) -> torch.Tensor:
+        return self.to_heading(self.button - self.root_pos)
+
+    def _reward_wrist_button_distance(self):
+        return self.kernel(self.left_wrist_error())
+
+    def _reward_right_arm_default(self):
+        dq = self.dof_pos[:, self.right_arm_idx] - self.default_dof_pos[self.right_arm_idx]
+        return self.kernel(dq)
+
+    def evaluation_error(self) -> torch.Tensor:
+        """Mean |(y, z) of left wrist − button| [m] (x, the depth into the wall, is excluded as in §11.2)."""
+        return self.left_wrist_error()[:, 1:].abs().mean(dim=1)

@@ -1,0 +1,136 @@
+"""CabinetClose (easy): close both doors of a wall cabinet in front. Skills: walking + reaching.
+
+The cabinet is written here (the reference loaded a GAPartNet mesh): a fixed carcass of five boxes
+open at the front (−x, towards the robot) and two doors hinged at its outer front edges, passive
+(damping 5, no actuation), range [0, π/2], 0 = closed, opening outwards; every reset opens both to
+1.0 rad. Doors collide with the robot but not with the carcass or each other.
+
+Goal (8, heading frame): door angles − 0 (2, rad); wrists − wrist targets (6). The reference aimed
+both wrists at the cabinet's root origin (inside the carcass); here each wrist aims at a point
+`hand_clearance` in front of its closed door's centre, which a hand can only reach by shutting it.
+"""
+
+from __future__ import annotations
+
+import math
+
+import mujoco  # MjSpec building only
+import torch
+
+from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, skill_set
+
+CARCASS = dict(contype=4, conaffinity=1)  # touches the robot (contype 1) but not the doors
+DOOR = dict(contype=2, conaffinity=1)  # touches the robot but not the carcass or the other door
+
+
+class CabinetCloseCfg(TaskCfg):
+    class cabinet:
+        centre = [1.5, 0.0, 1.0]  # carcass centre (the reference's root at scale 0.5)
+        size = [0.4, 0.7, 0.6]  # carcass outer full lengths x (depth), y (width), z [m]
+        wall = 0.02  # panel thickness [m]
+        door_mass = 1.0  # [kg] each
+        door_damping = 5.0  # [N m s / rad]
+        door_range = [0.0, 0.5 * math.pi]
+        door_open_angle = 1.0  # [rad] at reset
+        hand_clearance = 0.05  # wrist target in front of the closed door [m]
+
+    class rewards(TaskCfg.rewards):
+        class scales:
+            wrist_arti_obj_distance = 5.0
+            arti_obj_dof = 5.0
+
+    class evaluation(TaskCfg.evaluation):
+        success_threshold = 0.01  # [rad], mean |door angle|
+
+
+class CabinetCloseCfgPPO(TaskCfgPPO):
+    class runner(TaskCfgPPO.runner):
+        experiment_name = "cabinetclose"
+
+    class policy(TaskCfgPPO.policy):
+        skills = skill_set("walking", "reaching")
+
+
+class CabinetCloseEnv(TaskEnv):
+    cfg: CabinetCloseCfg
+
+    def _add_scene_objects(self, spec) -> None:
+        c = self.cfg.cabinet
+        dx, dy, dz = (0.5 * s for s in c.size)
+        t = c.wall
+        box = mujoco.mjtGeom.mjGEOM_BOX
+        colour = [0.6, 0.45, 0.3, 1.0]
+        carcass = spec.worldbody.add_body(name="cabinet", pos=list(c.centre))
+        panels = {  # name: (half sizes, centre relative to the carcass centre)
+            "back": ([0.5 * t, dy, dz], [dx - 0.5 * t, 0, 0]),
+            "left": ([dx, 0.5 * t, dz], [0, dy - 0.5 * t, 0]),
+            "right": ([dx, 0.5 * t, dz], [0, -dy + 0.5 * t, 0]),
+            "top": ([dx, dy, 0.5 * t], [0, 0, dz - 0.5 * t]),
+            "bottom": ([dx, dy, 0.5 * t], [0, 0, -dz + 0.5 * t]),
+        }
+        for name, (half, pos) in panels.items():
+            carcass.add_geom(name=f"cabinet_{name}", type=box, size=half, pos=pos, rgba=colour, **CARCASS)
+        # doors: in front of the face, hinged at the outer edges; each axis is chosen so that a
+        # positive angle swings the free edge towards the robot (−x)
+        door_width = dy - 0.002  # a 4 mm gap between the closed doors
+        for side, sign in (("left", 1.0), ("right", -1.0)):
+            door = carcass.add_body(name=f"cabinet_{side}_door", pos=[-dx - 0.001, sign * dy, 0])
+            door.add_joint(
+                name=f"cabinet_{side}_door_hinge",
+                type=mujoco.mjtJoint.mjJNT_HINGE,
+                axis=[0, 0, -sign],
+                range=list(c.door_range),
+                limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+                damping=c.door_damping,
+            )
+            door.add_geom(
+                name=f"cabinet_{side}_door_panel",
+                type=box,
+                size=[0.5 * t, 0.5 * door_width, dz - 0.005],
+                pos=[-0.5 * t, -sign * 0.5 * door_width, 0],
+                mass=c.door_mass,
+                rgba=[0.7, 0.55, 0.35, 1.0],
+                **DOOR,
+            )
+
+    def _find_indices(self) -> None:
+        super()._find_indices()
+        hinges = [self._hinge(f"cabinet_{side}_door_hinge") for side in ("left", "right")]
+        self.door_qadr = torch.as_tensor([q for q, _ in hinges], device=self.device)
+        self.door_dadr = torch.as_tensor([d for _, d in hinges], device=self.device)
+        c = self.cfg.cabinet
+        face_x = c.centre[0] - 0.5 * c.size[0] - c.wall - c.hand_clearance
+        quarter = 0.25 * c.size[1]
+        self.wrist_targets = torch.tensor(
+            [[face_x, c.centre[1] + quarter, c.centre[2]], [face_x, c.centre[1] - quarter, c.centre[2]]], device=self.device
+        )  # (2, 3): left wrist -> left door, right wrist -> right door
+
+    @property
+    def door_angles(self) -> torch.Tensor:
+        return self.sim.qpos[:, self.door_qadr]
+
+    def _reset_objects(self, mask: torch.Tensor) -> None:
+        s, m = self.sim, mask[:, None]
+        opened = torch.full((self.num_envs, 2), self.cfg.cabinet.door_open_angle, device=self.device)
+        s.qpos[:, self.door_qadr] = torch.where(m, opened, s.qpos[:, self.door_qadr])
+        s.qvel[:, self.door_dadr] = torch.where(m, 0.0, s.qvel[:, self.door_dadr])
+
+    def wrist_error(self) -> torch.Tensor:
+        return self.wrist_pos - self.wrist_targets  # (n, 2, 3), world
+
+    def _goal_obs(self) -> torch.Tensor:
+        wrists = self.to_heading(self.wrist_error()).reshape(self.num_envs, 6)
+        return torch.cat((self.door_angles, wrists), dim=1)
+
+    def _critic_extras(self) -> torch.Tensor:
+        return torch.cat((self.sim.qvel[:, self.door_dadr] * 0.05, self.to_heading(self.wrist_targets - self.root_pos[:, None]).reshape(self.num_envs, 6)), dim=1)
+
+    def _reward_wrist_arti_obj_distance(self):
+        return self.kernel(self.wrist_error())
+
+    def _reward_arti_obj_dof(self):
+        return self.kernel(self.door_angles)
+
+    def evaluation_error(self) -> torch.Tensor:
+        """Mean |door angle| over both doors [rad]."""
+        return self.door_angles.abs().mean(dim=1)

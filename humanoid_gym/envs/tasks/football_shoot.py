@@ -1,0 +1,118 @@
+"""FootballShoot (medium): walk to a ball and kick it towards a goal point. Skills: walking + stepping.
+
+Ball: sphere of radius 0.2 m (as the reference's), mass U(0.3, 0.5) kg per world, spawned resting
+on the ground (the reference spawned it half-buried at z = 0.1). Goal frame: back wall 5 m ahead and
+two side posts, fixed boxes. The goal point lies where the ball's centre can be in the goal: in
+front of the back wall by the ball's radius, between the posts, z in [radius, 0.5].
+Reaching the goal does not end the episode (the reference reset the env there, which cut off all
+further reward: success was punished); the ball simply keeps earning ball_pos while it stays.
+Goal (6, heading frame): ball − goal (3); torso − ball (3).
+"""
+
+from __future__ import annotations
+
+import torch
+
+from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, skill_set, uniform
+
+
+class FootballShootCfg(TaskCfg):
+    class ball:
+        radius = 0.2
+        mass_range = [0.3, 0.5]  # [kg] per world, drawn at creation
+        spawn_x = [0.5, 1.0]
+        spawn_y = [-0.3, 0.3]
+        friction = 1.0
+
+    class goal_frame:
+        # part: (full size x, y, z; centre)
+        back = ([0.05, 4.0, 2.0], [5.0, 0.0, 1.0])
+        left = ([1.0, 0.05, 2.0], [4.5, 2.0, 1.0])
+        right = ([1.0, 0.05, 2.0], [4.5, -2.0, 1.0])
+
+    class goal:
+        z = [0.2, 0.5]  # ball centre height of the goal point (>= the radius)
+
+    class rewards(TaskCfg.rewards):
+        class scales:
+            torso_pos = 1.0
+            ball_pos = 5.0
+
+    class evaluation(TaskCfg.evaluation):
+        success_threshold = 1.5  # [m], mean |ball − goal| over xyz
+
+
+class FootballShootCfgPPO(TaskCfgPPO):
+    class runner(TaskCfgPPO.runner):
+        experiment_name = "footballshoot"
+
+    class policy(TaskCfgPPO.policy):
+        skills = skill_set("walking", "stepping")
+
+
+class FootballShootEnv(TaskEnv):
+    cfg: FootballShootCfg
+
+    def _add_scene_objects(self, spec) -> None:
+        f, b = self.cfg.goal_frame, self.cfg.ball
+        for part in ("back", "left", "right"):
+            size, centre = getattr(f, part)
+            self.add_fixed_box(spec, f"goal_{part}", size, centre, rgba=(0.9, 0.9, 0.9, 1.0))
+        start = [0.5 * (b.spawn_x[0] + b.spawn_x[1]), 0.0, b.radius]
+        mass = 0.5 * (b.mass_range[0] + b.mass_range[1])
+        self.add_free_body(spec, "ball", "sphere", b.radius, start, mass, (0.95, 0.95, 0.95, 1.0), b.friction)
+
+    def _find_indices(self) -> None:
+        super()._find_indices()
+        self.ball_qadr, self.ball_dadr = self._free_joint("ball")
+        self.ball_body = self.sim.body_id("ball")
+        f, r = self.cfg.goal_frame, self.cfg.ball.radius
+        (back_size, back_centre), (post_size, post_centre) = f.back, f.left
+        self.goal_x = back_centre[0] - 0.5 * back_size[0] - r
+        self.goal_half_width = post_centre[1] - 0.5 * post_size[1] - r
+
+    def _init_buffers(self) -> None:
+        super()._init_buffers()
+        n, dev = self.num_envs, self.device
+        self.ball_goal = torch.zeros(n, 3, device=dev)
+        self.ball_spawn = torch.zeros(n, 3, device=dev)
+        self.ball_mass = torch.full((n, 1), 0.5 * sum(self.cfg.ball.mass_range), device=dev)
+
+    def _randomize_objects(self) -> bool:
+        self.ball_mass = uniform(self.cfg.ball.mass_range, self.num_envs, self.device)[:, None]
+        self.sim.body_mass[:, self.ball_body] = self.ball_mass[:, 0]
+        return True
+
+    @property
+    def ball_pos(self) -> torch.Tensor:
+        return self.sim.qpos[:, self.ball_qadr : self.ball_qadr + 3]
+
+    def _reset_objects(self, mask: torch.Tensor) -> None:
+        b, n, dev = self.cfg.ball, self.num_envs, self.device
+        spawn = torch.stack((uniform(b.spawn_x, n, dev), uniform(b.spawn_y, n, dev), torch.full((n,), b.radius, device=dev)), 1)
+        self.ball_spawn[:] = torch.where(mask[:, None], spawn, self.ball_spawn)
+        identity = torch.tensor([1.0, 0.0, 0.0, 0.0], device=dev).expand(n, 4)
+        self._write_free_object(mask, self.ball_qadr, self.ball_dadr, spawn, identity)
+
+    def _reset_goals(self, mask: torch.Tensor) -> None:
+        n, dev, w = self.num_envs, self.device, self.goal_half_width
+        goal = torch.stack((torch.full((n,), self.goal_x, device=dev), uniform((-w, w), n, dev), uniform(self.cfg.goal.z, n, dev)), 1)
+        self.ball_goal[:] = torch.where(mask[:, None], goal, self.ball_goal)
+
+    def _goal_obs(self) -> torch.Tensor:
+        return torch.cat((self.to_heading(self.ball_pos - self.ball_goal), self.to_heading(self.torso_pos - self.ball_pos)), dim=1)
+
+    def _critic_extras(self) -> torch.Tensor:
+        ball_vel = self.sim.qvel[:, self.ball_dadr : self.ball_dadr + 3]
+        return torch.cat((self.to_heading(self.ball_goal - self.root_pos), self.to_heading(ball_vel), self.ball_mass), dim=1)
+
+    def _reward_torso_pos(self):
+        """Bring the torso over where the ball was put down (xy)."""
+        return self.kernel((self.ball_spawn - self.torso_pos)[:, :2])
+
+    def _reward_ball_pos(self):
+        return self.kernel(self.ball_pos - self.ball_goal, k=1.0)
+
+    def evaluation_error(self) -> torch.Tensor:
+        """Mean |ball − goal| over xyz [m]."""
+        return (self.ball_pos - self.ball_goal).abs().mean(dim=1)

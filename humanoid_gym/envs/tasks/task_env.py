@@ -1,0 +1,283 @@
+"""TaskEnv: the robot-agnostic base of the eight SkillBench tasks, and BoxTaskEnv for the four box tasks.
+
+A task adds its objects to the MjSpec (`_add_scene_objects`), resets them per world
+(`_reset_objects`, masked and vectorised), draws its goal (`_reset_goals`), and exposes
+- `_goal_obs()`: relative vectors (current − target) in the robot's heading frame, first in the
+  policy observation, so a blended skill's observation is [subgoal | proprio];
+- the paper's one or two reward terms, exp(−k·mean|Δ|) kernels as the reference code;
+- `evaluation_error()` (the paper's Error, §11.2) and `rollout_boundary()` for scripts/evaluate.py.
+
+Objects live in the same worlds as the robot: their free joints come after the robot's in qpos/qvel
+and are found by joint name once. Every env has its own world, so object positions are plain world
+coordinates with the robot starting at the origin, facing +x.
+"""
+
+from __future__ import annotations
+
+import mujoco  # MjSpec building only
+import torch
+
+from humanoid_gym.envs.base.legged_robot import LeggedRobot
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
+from humanoid_gym.utils.math import world_to_heading, yaw_quat
+
+# Subgoal ranges the blender clamps to (§9.3). Walking's subgoal is in scaled command units
+# (lin × 2, yaw × 1): ±2 = ±1 m/s (H1, H1-2; G1 ±1). Reaching's is wrist − target in metres: the
+# reference's ±1 m is four times the 0.25 m sphere reaching is trained on; ±0.5 m leaves the blender
+# twice the trained reach without asking the skill for goals it has never seen.
+DEFAULT_SUBGOAL_CLAMPS = {
+    "walking": [-2.0, 2.0],
+    "reaching": [-0.5, 0.5],
+    "squatting": [-1.0, 1.0],
+    "stepping": [-1.0, 1.0],
+}
+
+
+def skill_set(*names: str, **clamps) -> dict:
+    """`policy.skills` for these skills, from the default sources, with optional clamp overrides:
+    skill_set("walking", "reaching", walking=[-1.0, 1.0])."""
+    return {name: {"clamp": list(clamps.get(name, DEFAULT_SUBGOAL_CLAMPS[name]))} for name in names}
+
+
+def uniform(lo_hi, n: int, device) -> torch.Tensor:
+    lo, hi = lo_hi
+    return lo + (hi - lo) * torch.rand(n, device=device)
+
+
+class TaskCfg(LeggedRobotCfg):
+    class env(LeggedRobotCfg.env):
+        episode_length_s = 8.0
+
+    class rewards(LeggedRobotCfg.rewards):
+        only_positive_rewards = True
+
+        class scales:
+            pass
+
+    class evaluation(LeggedRobotCfg.evaluation):
+        success_threshold = 0.05  # a rollout succeeds when evaluation_error() is below this
+
+    class sim(LeggedRobotCfg.sim):
+        # objects add contacts: a box resting on a table alone is up to 8 box-box contacts (32 rows)
+        nconmax = 64
+        njmax = 320
+
+
+class TaskCfgPPO(LeggedRobotCfgPPO):
+    class runner(LeggedRobotCfgPPO.runner):
+        max_iterations = 15001
+        save_interval = 500
+
+    class policy(LeggedRobotCfgPPO.policy):
+        actor_class_name = "humanoid_gym.rl.blend:BlendActorCritic"
+        skills = {}  # name -> {clamp, file | run (+ checkpoint)}: see skill_set and rl/skills.py
+
+
+class TaskEnv(LeggedRobot):
+    cfg: TaskCfg
+
+    # =============================================================================== scene
+    @staticmethod
+    def add_fixed_box(spec, name: str, size, pos, rgba=(0.55, 0.45, 0.35, 1.0), friction=1.0) -> None:
+        """A static box collider (size = full lengths x, y, z) welded to the world."""
+        spec.worldbody.add_geom(
+            name=name,
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=[0.5 * s for s in size],
+            pos=list(pos),
+            rgba=list(rgba),
+            friction=[friction, 0.005, 0.0001],
+            condim=3,
+        )
+
+    @staticmethod
+    def add_free_body(spec, name: str, geom_type: str, size, pos, mass: float, rgba, friction=1.0) -> None:
+        """A free-floating box or sphere; its free joint is named `<name>_free`."""
+        body = spec.worldbody.add_body(name=name, pos=list(pos))
+        body.add_freejoint(name=f"{name}_free")
+        if geom_type == "box":
+            kind, half = mujoco.mjtGeom.mjGEOM_BOX, [0.5 * s for s in size]
+        elif geom_type == "sphere":
+            kind, half = mujoco.mjtGeom.mjGEOM_SPHERE, [float(size), 0.0, 0.0]
+        else:
+            raise ValueError(f"free bodies are boxes or spheres, not {geom_type}")
+        body.add_geom(
+            name=f"{name}_geom",
+            type=kind,
+            size=half,
+            mass=mass,
+            rgba=list(rgba),
+            friction=[friction, 0.005, 0.0001],
+            condim=3,
+        )
+
+    def _free_joint(self, name: str) -> tuple[int, int]:
+        """(qpos address, dof address) of the free joint of object `name`."""
+        joint = self.sim.mj_model.joint(f"{name}_free")
+        return int(joint.qposadr[0]), int(joint.dofadr[0])
+
+    def _hinge(self, name: str) -> tuple[int, int]:
+        joint = self.sim.mj_model.joint(name)
+        return int(joint.qposadr[0]), int(joint.dofadr[0])
+
+    def _write_free_object(self, mask: torch.Tensor, qadr: int, dadr: int, pos: torch.Tensor, quat: torch.Tensor) -> None:
+        """Place an object in the masked worlds, at rest."""
+        s, m = self.sim, mask[:, None]
+        s.qpos[:, qadr : qadr + 3] = torch.where(m, pos, s.qpos[:, qadr : qadr + 3])
+        s.qpos[:, qadr + 3 : qadr + 7] = torch.where(m, quat, s.qpos[:, qadr + 3 : qadr + 7])
+        s.qvel[:, dadr : dadr + 6] = torch.where(m, 0.0, s.qvel[:, dadr : dadr + 6])
+
+    # ===================================================================== randomisation
+    def _randomize_model(self) -> None:
+        changed = self._randomize_objects()
+        super()._randomize_model()
+        if changed and not self.cfg.domain_rand.randomize_base_mass:
+            self.sim.set_const()  # the parent recomputes constants only when it changed a mass
+
+    def _randomize_objects(self) -> bool:
+        """Per-world object masses etc., drawn once at creation; True if a mass changed."""
+        return False
+
+    # ========================================================================== frames
+    def to_heading(self, v: torch.Tensor) -> torch.Tensor:
+        """World vectors (n, 3) or (n, k, 3) in each robot's heading frame."""
+        yaw = self.heading if v.dim() == 2 else self.heading[:, None]
+        return world_to_heading(yaw, v)
+
+    def heading_to_world(self, v: torch.Tensor) -> torch.Tensor:
+        yaw = self.heading if v.dim() == 2 else self.heading[:, None]
+        return world_to_heading(-yaw, v)
+
+    @staticmethod
+    def kernel(delta: torch.Tensor, k: float = 4.0) -> torch.Tensor:
+        """exp(−k · mean |Δ|) over every dimension but the first: the reference's goal kernel."""
+        return torch.exp(-k * delta.abs().flatten(1).mean(dim=1))
+
+    # ====================================================================== evaluation
+    def evaluation_error(self) -> torch.Tensor:
+        """(num_envs,) the task's Error (§11.2) in the current state."""
+        raise NotImplementedError
+
+    # rollout_boundary(): LeggedRobot's, the last step of an episode (the next one times out)
+
+    def success(self) -> torch.Tensor:
+        return self.evaluation_error() < self.cfg.evaluation.success_threshold
+
+
+# ============================================================================ box-like tasks
+class BoxTaskCfg(TaskCfg):
+    class box:
+        size = [0.1, 0.1, 0.1]  # full lengths x, y, z [m]
+        mass = 1.0  # the reference's default density 1000 kg/m^3 for a 0.1 m cube
+        mass_range = None  # [lo, hi]: drawn per world at creation instead of `mass`
+        friction = 1.0
+        spawn_x = [0.55, 0.65]  # world position of the centre at reset
+        spawn_y = [-0.3, 0.3]
+        spawn_z = 1.05
+        spawn_yaw = [0.0, 0.0]
+        rgba = [0.85, 0.55, 0.2, 1.0]
+
+    class tables:
+        size = [0.9, 1.5, 0.05]
+        centres = []  # [[x, y, z], ...]
+
+    class goal:
+        pass  # each task's sampling numbers
+
+    class rewards(TaskCfg.rewards):
+        box_axes = [0, 1, 2]  # which of x, y, z box_pos rewards (PackageLift: z)
+
+        class scales:
+            box_pos = 5.0
+            wrist_box_distance = 5.0
+
+
+class BoxTaskEnv(TaskEnv):
+    """A free box (or package) to move to a goal point. Goal: [box − goal (3), wrists − box (6)]."""
+
+    cfg: BoxTaskCfg
+
+    def _add_scene_objects(self, spec) -> None:
+        t, b = self.cfg.tables, self.cfg.box
+        for i, centre in enumerate(t.centres):
+            self.add_fixed_box(spec, f"table_{i}", t.size, centre)
+        mass = b.mass if b.mass_range is None else 0.5 * (b.mass_range[0] + b.mass_range[1])
+        start = [0.5 * (b.spawn_x[0] + b.spawn_x[1]), 0.5 * (b.spawn_y[0] + b.spawn_y[1]), b.spawn_z]
+        self.add_free_body(spec, "box", "box", b.size, start, mass, b.rgba, b.friction)
+
+    def _find_indices(self) -> None:
+        super()._find_indices()
+        self.box_qadr, self.box_dadr = self._free_joint("box")
+        self.box_body = self.sim.body_id("box")
+        self.box_axes = torch.as_tensor(self.cfg.rewards.box_axes, device=self.device)
+
+    def _init_buffers(self) -> None:
+        super()._init_buffers()
+        n, dev = self.num_envs, self.device
+        self.box_goal = torch.zeros(n, 3, device=dev)
+        self.box_spawn = torch.zeros(n, 3, device=dev)
+        self.box_mass = torch.full((n, 1), float(self.cfg.box.mass), device=dev)
+
+    def _randomize_objects(self) -> bool:
+        lo_hi = self.cfg.box.mass_range
+        if lo_hi is None:
+            return False
+        self.box_mass = uniform(lo_hi, self.num_envs, self.device)[:, None]
+        self.sim.body_mass[:, self.box_body] = self.box_mass[:, 0]
+        return True
+
+    # --------------------------------------------------------------------------- state
+    @property
+    def box_pos(self) -> torch.Tensor:
+        return self.sim.qpos[:, self.box_qadr : self.box_qadr + 3]
+
+    @property
+    def box_lin_vel(self) -> torch.Tensor:
+        return self.sim.qvel[:, self.box_dadr : self.box_dadr + 3]
+
+    # --------------------------------------------------------------------------- resets
+    def _reset_objects(self, mask: torch.Tensor) -> None:
+        b, n, dev = self.cfg.box, self.num_envs, self.device
+        spawn = torch.stack((uniform(b.spawn_x, n, dev), uniform(b.spawn_y, n, dev), torch.full((n,), b.spawn_z, device=dev)), 1)
+        quat = yaw_quat(uniform(b.spawn_yaw, n, dev))
+        self.box_spawn[:] = torch.where(mask[:, None], spawn, self.box_spawn)
+        # orientation and velocity are restored too (the reference's BoxPush restored position only)
+        self._write_free_object(mask, self.box_qadr, self.box_dadr, spawn, quat)
+
+    def _reset_goals(self, mask: torch.Tensor) -> None:
+        self.box_goal[:] = torch.where(mask[:, None], self._sample_goal(self.box_spawn), self.box_goal)
+
+    def _sample_goal(self, spawn: torch.Tensor) -> torch.Tensor:
+        """(n, 3) world goal of the box centre for every env (the caller keeps the masked ones)."""
+        raise NotImplementedError
+
+    # --------------------------------------------------------------------- observations
+    def wrist_box_error(self) -> torch.Tensor:
+        return self.wrist_pos - self.box_pos[:, None]  # (n, 2, 3), world
+
+    def _goal_obs(self) -> torch.Tensor:
+        box_goal = self.to_heading(self.box_pos - self.box_goal)
+        wrists_box = self.to_heading(self.wrist_box_error()).reshape(self.num_envs, 6)
+        return torch.cat((box_goal, wrists_box), dim=1)
+
+    def _critic_extras(self) -> torch.Tensor:
+        return torch.cat(
+            (
+                self.to_heading(self.box_pos - self.root_pos),
+                self.to_heading(self.box_goal - self.root_pos),
+                self.to_heading(self.box_lin_vel),
+                self.box_mass,
+            ),
+            dim=1,
+        )
+
+    # -------------------------------------------------------------------------- rewards
+    def _reward_box_pos(self):
+        return self.kernel((self.box_pos - self.box_goal)[:, self.box_axes])
+
+    def _reward_wrist_box_distance(self):
+        return self.kernel(self.wrist_box_error())
+
+    def evaluation_error(self) -> torch.Tensor:
+        """Mean |box − goal| over the rewarded axes [m] (PackageLift: |Δz|)."""
+        return (self.box_pos - self.box_goal)[:, self.box_axes].abs().mean(dim=1)

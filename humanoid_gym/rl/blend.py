@@ -1,0 +1,189 @@
+"""SkillBlender's high-level actor for rsl_rl 5: blend K frozen skills per joint.
+
+    out          = MLP_H(normalise(task_obs))
+    subgoals_i   = clamp(out[goal slice of skill i], range_i)
+    W            = softmax over skills of out[weight logits].reshape(K, d)     (per joint)
+    action_mean  = sum_i W_i * pi_i([subgoals_i | proprio])                    proprio = task_obs[-(3d+6):]
+
+PPO's Gaussian (learned std) is over the blended joint action. Skills are frozen child modules, so
+they are saved inside the task checkpoint and exported with it; only MLP_H (and the std) learn.
+Only MLP_H's input is normalised: each skill sees the raw proprioception it was trained on (its own
+normaliser is part of the frozen skill).
+"""
+
+from __future__ import annotations
+
+import copy
+from typing import Tuple
+
+import torch
+from rsl_rl.models import MLPModel
+from rsl_rl.modules import MLP, EmpiricalNormalization
+from tensordict import TensorDict
+from torch import nn
+
+from humanoid_gym.rl.skills import FrozenSkill, load_skill, proprio_dim, resolve_skills
+from humanoid_gym.utils.errors import UserError
+
+
+class SkillBlend(nn.Module):
+    """task observation -> blended action mean (the whole deterministic pipeline; scriptable)."""
+
+    def __init__(
+        self,
+        obs_dim: int,
+        num_actions: int,
+        skills: dict[str, FrozenSkill],
+        clamps: dict[str, tuple],
+        hidden_dims,
+        activation: str,
+        obs_normalization: bool,
+    ) -> None:
+        super().__init__()
+        self.skill_names = list(skills)
+        self.skills = nn.ModuleList(skills.values())
+        self.goal_dims = [int(s.arch["goal_dim"]) for s in skills.values()]
+        self.num_skills = len(skills)
+        self.num_actions = num_actions
+        self.num_subgoals = sum(self.goal_dims)
+        self.proprio_dim = proprio_dim(num_actions)
+        if obs_dim <= self.proprio_dim:
+            raise UserError(f"task observation ({obs_dim}) must be [goal | proprio ({self.proprio_dim})]")
+        self.normalizer = EmpiricalNormalization(obs_dim) if obs_normalization else nn.Identity()
+        self.high_level = MLP(obs_dim, self.num_subgoals + self.num_skills * num_actions, list(hidden_dims), activation)
+        low, high = [], []
+        for name, dim in zip(self.skill_names, self.goal_dims):
+            lo, hi = _clamp_vectors(clamps[name], dim, name)
+            low.append(lo)
+            high.append(hi)
+        self.register_buffer("subgoal_low", torch.cat(low))
+        self.register_buffer("subgoal_high", torch.cat(high))
+
+    def blend(self, obs: torch.Tensor) -> Tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """(action_mean (n, d), blend_weights (n, K, d), subgoals (n, sum goal_i))."""
+        out = self.high_level(self.normalizer(obs))
+        subgoals = torch.minimum(torch.maximum(out[:, : self.num_subgoals], self.subgoal_low), self.subgoal_high)
+        weight_logits = out[:, self.num_subgoals :].reshape(-1, self.num_skills, self.num_actions)
+        blend_weights = torch.softmax(weight_logits, dim=1)
+        proprio = obs[:, obs.shape[1] - self.proprio_dim :]
+        action = torch.zeros_like(proprio[:, : self.num_actions])
+        start = 0
+        for i, skill in enumerate(self.skills):
+            goal_dim = self.goal_dims[i]
+            skill_obs = torch.cat((subgoals[:, start : start + goal_dim], proprio), dim=1)
+            action = action + blend_weights[:, i] * skill(skill_obs)
+            start += goal_dim
+        return action, blend_weights, subgoals
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        return self.blend(obs)[0]
+
+
+def _clamp_vectors(clamp, dim: int, name: str) -> tuple[torch.Tensor, torch.Tensor]:
+    """(lo, hi) scalars or (lo[dim], hi[dim]) lists -> two vectors of the subgoal size."""
+    lo, hi = clamp
+    lo = torch.as_tensor(lo, dtype=torch.float32).expand(dim).clone()
+    hi = torch.as_tensor(hi, dtype=torch.float32).expand(dim).clone()
+    if lo.numel() != dim or bool((lo > hi).any()):
+        raise UserError(f"skill '{name}': bad subgoal clamp {clamp} for a {dim}-D subgoal")
+    return lo, hi
+
+
+class BlendActorCritic(MLPModel):
+    """rsl_rl 5 actor: `actor.class_name = "humanoid_gym.rl.blend:BlendActorCritic"`.
+
+    `skills` maps a skill name to a spec (see rl/skills.py: clamp + file/run, or the `arch` and
+    `weights` that rl/runner.py resolved). `self.mlp` is the SkillBlend, so the checkpoint holds
+    `mlp.high_level.*`, `mlp.normalizer.*` and every frozen skill as `mlp.skills.<i>.*`.
+    After each forward, `blend_weights` (n, K, d) and `subgoals` hold the last values (for plots).
+    """
+
+    def __init__(
+        self,
+        obs: TensorDict,
+        obs_groups: dict[str, list[str]],
+        obs_set: str,
+        output_dim: int,
+        skills: dict | None = None,
+        robot: str = "",
+        hidden_dims=(512, 256, 128),
+        activation: str = "elu",
+        obs_normalization: bool = False,
+        distribution_cfg: dict | None = None,
+    ) -> None:
+        if distribution_cfg is None:
+            raise UserError("BlendActorCritic is an actor: it needs a distribution_cfg")
+        # the parent's normaliser stays an identity: only the high-level branch is normalised
+        super().__init__(obs, obs_groups, obs_set, output_dim, hidden_dims, activation, False, distribution_cfg)
+        entries = copy.deepcopy(skills or {})
+        if not entries or any("arch" not in e for e in entries.values()):
+            entries = resolve_skills(entries, robot, output_dim)
+        frozen = {name: load_skill(name, e, robot, output_dim) for name, e in entries.items()}
+        self.blend_obs_normalization = obs_normalization
+        self.mlp = SkillBlend(
+            self.obs_dim,
+            output_dim,
+            frozen,
+            {name: e["clamp"] for name, e in entries.items()},
+            hidden_dims,
+            activation,
+            obs_normalization,
+        )
+        self.skill_names = self.mlp.skill_names
+        self.blend_weights: torch.Tensor | None = None
+        self.subgoals: torch.Tensor | None = None
+
+    def forward(self, obs: TensorDict, masks=None, hidden_state=None, stochastic_output: bool = False) -> torch.Tensor:
+        latent = self.get_latent(obs, masks, hidden_state)  # raw: the parent's normaliser is an identity
+        action_mean, weights, subgoals = self.mlp.blend(latent)
+        self.blend_weights, self.subgoals = weights.detach(), subgoals.detach()
+        if stochastic_output:
+            self.distribution.update(action_mean)
+            return self.distribution.sample()
+        return self.distribution.deterministic_output(action_mean)
+
+    def update_normalization(self, obs: TensorDict) -> None:
+        if self.blend_obs_normalization:
+            self.mlp.normalizer.update(torch.cat([obs[g] for g in self.obs_groups], dim=-1))
+
+    def as_jit(self) -> nn.Module:
+        return _ExportedBlend(self)
+
+    def as_onnx(self, verbose: bool = False) -> nn.Module:
+        return _OnnxExportedBlend(self)
+
+
+class _ExportedBlend(nn.Module):
+    """The whole blended policy (normaliser, high-level net, frozen skills): obs -> actions."""
+
+    def __init__(self, model: BlendActorCritic) -> None:
+        super().__init__()
+        self.blend = copy.deepcopy(model.mlp)
+        self.deterministic_output = model.distribution.as_deterministic_output_module()
+        self.input_size = model.obs_dim
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return self.deterministic_output(self.blend.blend(x)[0])
+
+    @torch.jit.export
+    def blend_weights(self, x: torch.Tensor) -> torch.Tensor:
+        return self.blend.blend(x)[1]
+
+    @torch.jit.export
+    def reset(self) -> None:
+        pass
+
+
+class _OnnxExportedBlend(_ExportedBlend):
+    is_recurrent: bool = False
+
+    def get_dummy_inputs(self) -> tuple[torch.Tensor]:
+        return (torch.zeros(1, self.input_size),)
+
+    @property
+    def input_names(self) -> list[str]:
+        return ["obs"]
+
+    @property
+    def output_names(self) -> list[str]:
+        return ["actions"]

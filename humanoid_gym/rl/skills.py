@@ -1,0 +1,234 @@
+"""Frozen low-level skills: observation normaliser + deterministic actor mean, loaded with checks.
+
+A skill comes from one of two places:
+- a training run, `logs/<experiment>/<run>/model_<it>.pt` next to its `config.yaml` (rsl_rl 5 checkpoint:
+  `actor_state_dict` holds `obs_normalizer.*`, `mlp.*` and `distribution.*`);
+- a shipped skill file, `resources/checkpoints/<robot>/<skill>.pt` (the default; `HUMANOID_GYM_SKILLS`
+  moves the folder), written from a run by `write_skill_file` (or `scripts/export_skill.py`): a dict
+  that describes itself, see SKILL_FORMAT.
+
+A skill spec (one entry of a task's `policy.skills`) is a dict:
+    clamp: (lo, hi) or per-dimension lists, the hard range of the subgoal the blender feeds it
+    file:  path of a skill file                      } at most one of the two;
+    run:   run folder (absolute or <exp>/<run>),     } neither = the shipped file
+    checkpoint: iteration of the run (-1 = latest)
+    arch:  written at resolution time (robot, sizes, hidden dims...), so a saved task run can rebuild
+           its skills without these files: their weights are inside the task checkpoint.
+"""
+
+from __future__ import annotations
+
+import copy
+import os
+
+import torch
+from rsl_rl.modules import MLP, EmpiricalNormalization
+from torch import nn
+
+from humanoid_gym import RESOURCES_DIR, logs_dir
+from humanoid_gym.utils.errors import UserError
+
+SKILL_FORMAT = "humanoid_gym.skill/1"
+
+# The skill goal contract: the first entries of every skill's observation (DESIGN.md, README).
+SKILL_GOAL_DIMS = {
+    "walking": 3,  # scaled command (v_x * 2, v_y * 2, yaw rate * 1)
+    "reaching": 6,  # [left wrist - left target, right wrist - right target], heading frame [m]
+    "squatting": 1,  # root z - target z [m]
+    "stepping": 4,  # [left foot xy - target, right foot xy - target], heading frame [m]
+}
+ARCH_KEYS = ("skill", "robot", "num_actions", "goal_dim", "obs_dim", "hidden_dims", "activation", "obs_normalization")
+
+
+def proprio_dim(num_actions: int) -> int:
+    """LeggedRobot.proprioception(): q, dq, last action (d each), angular velocity, gravity (3 each)."""
+    return 3 * num_actions + 6
+
+
+class FrozenSkill(nn.Module):
+    """obs -> deterministic action of a trained skill actor. Never trains, never leaves eval mode."""
+
+    def __init__(self, arch: dict) -> None:
+        super().__init__()
+        self.arch = {k: copy.deepcopy(arch[k]) for k in ARCH_KEYS}
+        obs_dim, num_actions = int(arch["obs_dim"]), int(arch["num_actions"])
+        self.normalizer = EmpiricalNormalization(obs_dim) if arch["obs_normalization"] else nn.Identity()
+        self.mlp = MLP(obs_dim, num_actions, list(arch["hidden_dims"]), arch["activation"])
+        for p in self.parameters():
+            p.requires_grad_(False)
+        super().train(False)
+
+    def train(self, mode: bool = True) -> "FrozenSkill":
+        # PPO switches the whole actor to train mode every iteration; a frozen skill stays in eval
+        return super().train(False)
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        return self.mlp(self.normalizer(obs))
+
+
+# ======================================================================================= sources
+def skills_dir() -> str:
+    """Where shipped skill files live; HUMANOID_GYM_SKILLS moves it (read at call time)."""
+    return os.environ.get("HUMANOID_GYM_SKILLS", os.path.join(RESOURCES_DIR, "checkpoints"))
+
+
+def default_skill_file(robot: str, skill: str) -> str:
+    return os.path.join(skills_dir(), robot, f"{skill}.pt")
+
+
+def how_to_make(robot: str, skill: str) -> str:
+    return (
+        f"train it (python humanoid_gym/scripts/train.py --task={robot}_{skill}), then write the file "
+        f"(python humanoid_gym/scripts/export_skill.py --task={robot}_{skill} --load_run=-1), "
+        f"or point policy.skills['{skill}'] at a run"
+    )
+
+
+def skill_source(spec: dict, robot: str, skill: str) -> str:
+    """The file a spec points at (a skill file or a run's model_<it>.pt); UserError if it is missing."""
+    from humanoid_gym.utils import runs
+
+    if spec.get("file") and spec.get("run"):
+        raise UserError(f"skill '{skill}': give either 'file' or 'run', not both")
+    if spec.get("run"):
+        run = str(spec["run"])
+        run_dir = run if os.path.isabs(run) else os.path.join(logs_dir(), run)
+        if not os.path.isdir(run_dir):
+            raise UserError(f"skill '{skill}': run not found: {run_dir}")
+        return runs.find_checkpoint(run_dir, spec.get("checkpoint", -1) if spec.get("checkpoint") is not None else -1)
+    path = spec.get("file") or default_skill_file(robot, skill)
+    if not os.path.isfile(path):
+        raise UserError(f"skill file missing: {path}; {how_to_make(robot, skill)}")
+    return path
+
+
+def read_skill(path: str, skill: str) -> tuple[dict, dict]:
+    """(arch, state_dict of a FrozenSkill) from a skill file or from a run's model_<it>.pt."""
+    loaded = torch.load(path, map_location="cpu", weights_only=False)
+    if isinstance(loaded, dict) and loaded.get("format") == SKILL_FORMAT:
+        return {k: loaded[k] for k in ARCH_KEYS}, loaded["state_dict"]
+    if isinstance(loaded, dict) and "actor_state_dict" in loaded:
+        return _read_run_checkpoint(path, loaded, skill)
+    raise UserError(f"skill '{skill}': {path} is neither a skill file ({SKILL_FORMAT}) nor an rsl_rl checkpoint")
+
+
+def _read_run_checkpoint(path: str, loaded: dict, skill: str) -> tuple[dict, dict]:
+    from humanoid_gym.utils import runs
+
+    run_dir = os.path.dirname(path)
+    saved = runs.load_config(run_dir)
+    policy = saved["train"]["policy"]
+    if policy.get("actor_class_name", "MLPModel") != "MLPModel":
+        raise UserError(f"skill '{skill}': {path} has actor {policy.get('actor_class_name')}, not a plain MLPModel")
+    robot = saved["env"]["asset"]["name"]
+    task = saved.get("task", "")
+    if task != f"{robot}_{skill}":
+        raise UserError(f"skill '{skill}': run {run_dir} trained task '{task}', not '{robot}_{skill}'")
+    actor = loaded["actor_state_dict"]
+    state = {}
+    for key, value in actor.items():
+        if key.startswith("obs_normalizer."):
+            state["normalizer." + key[len("obs_normalizer.") :]] = value
+        elif key.startswith("mlp."):
+            state[key] = value
+    linear = sorted({int(k.split(".")[1]) for k in state if k.startswith("mlp.") and k.endswith(".weight")})
+    obs_dim = int(state[f"mlp.{linear[0]}.weight"].shape[1])
+    num_actions = int(state[f"mlp.{linear[-1]}.weight"].shape[0])
+    arch = {
+        "skill": skill,
+        "robot": robot,
+        "num_actions": num_actions,
+        "goal_dim": obs_dim - proprio_dim(num_actions),
+        "obs_dim": obs_dim,
+        "hidden_dims": [int(state[f"mlp.{i}.weight"].shape[0]) for i in linear[:-1]],
+        "activation": policy["activation"],
+        "obs_normalization": bool(policy.get("actor_obs_normalization", False)),
+    }
+    return arch, state
+
+
+def check_arch(arch: dict, skill: str, robot: str, num_actions: int, where: str) -> None:
+    """UserError naming every number of the skill that does not fit this env."""
+    expected = {
+        "skill": skill,
+        "robot": robot,
+        "num_actions": num_actions,
+        "goal_dim": SKILL_GOAL_DIMS.get(skill, arch.get("goal_dim")),
+        "obs_dim": SKILL_GOAL_DIMS.get(skill, arch.get("goal_dim")) + proprio_dim(num_actions),
+    }
+    diffs = [f"{k} {arch.get(k)!r} (expected {v!r})" for k, v in expected.items() if arch.get(k) != v]
+    if diffs:
+        raise UserError(f"skill '{skill}' from {where} does not fit this env: " + ", ".join(diffs))
+
+
+# ==================================================================================== resolution
+def resolve_skills(skills: dict, robot: str, num_actions: int) -> dict:
+    """Task skill specs -> the BlendActorCritic's `skills` argument, checking every source.
+
+    A spec without `arch` is resolved from its file (which must exist and fit); its `arch` is written
+    back into the spec so that the run's saved config can rebuild the skill without the file. A spec
+    with `arch` comes from a saved run: its weights are in the task checkpoint, no file is read.
+    """
+    if not skills:
+        raise UserError("a blended task needs policy.skills")
+    out = {}
+    for name, spec in skills.items():
+        if name not in SKILL_GOAL_DIMS:
+            raise UserError(f"unknown skill '{name}'; known skills: {', '.join(SKILL_GOAL_DIMS)}")
+        if "clamp" not in spec:
+            raise UserError(f"skill '{name}' has no subgoal clamp")
+        if spec.get("arch"):
+            arch, weights = dict(spec["arch"]), None
+            check_arch(arch, name, robot, num_actions, "the run's config")
+        else:
+            weights = skill_source(spec, robot, name)
+            arch, _ = read_skill(weights, name)
+            check_arch(arch, name, robot, num_actions, weights)
+            spec["arch"] = dict(arch)
+        out[name] = {"clamp": copy.deepcopy(spec["clamp"]), "arch": arch, "weights": weights}
+    return out
+
+
+def load_skill(name: str, entry: dict, robot: str, num_actions: int) -> FrozenSkill:
+    """A FrozenSkill from a resolved entry; its weights are read when the entry names a file."""
+    skill = FrozenSkill(entry["arch"])
+    if entry.get("weights"):
+        arch, state = read_skill(entry["weights"], name)
+        check_arch(arch, name, robot, num_actions, entry["weights"])
+        missing, unexpected = skill.load_state_dict(state, strict=False)
+        if missing or unexpected:
+            raise UserError(f"skill '{name}' from {entry['weights']}: missing {missing[:4]}, unexpected {unexpected[:4]}")
+    return skill
+
+
+def write_skill_file(run_dir: str, checkpoint: int = -1, out: str | None = None, skill: str | None = None) -> str:
+    """Write a run's actor as a self-contained skill file (default resources/checkpoints/<robot>/<skill>.pt)."""
+    from humanoid_gym.utils import runs
+
+    saved = runs.load_config(run_dir)
+    robot = saved["env"]["asset"]["name"]
+    task = saved.get("task", "")
+    skill = skill or (task[len(robot) + 1 :] if task.startswith(robot + "_") else task)
+    if skill not in SKILL_GOAL_DIMS:
+        raise UserError(f"run {run_dir} trained '{task}', which is not a skill ({', '.join(SKILL_GOAL_DIMS)})")
+    path = runs.find_checkpoint(run_dir, checkpoint)
+    arch, state = read_skill(path, skill)
+    check_arch(arch, skill, robot, arch["num_actions"], path)
+    out = out or default_skill_file(robot, skill)
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    torch.save({"format": SKILL_FORMAT, **arch, "state_dict": state, "source": path}, out)
+    return out
+
+
+def save_skill(skill: FrozenSkill, out: str, source: str = "") -> str:
+    """Write an in-memory FrozenSkill in the skill-file format (tests, conversions)."""
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    torch.save({"format": SKILL_FORMAT, **skill.arch, "state_dict": skill.state_dict(), "source": source}, out)
+    return out
+
+
+def check_skill_sources(skills: dict, robot: str) -> None:
+    """Fail fast (before an env is built) when a skill a task names cannot be found."""
+    for name, spec in (skills or {}).items():
+        if not spec.get("arch"):
+            skill_source(spec, robot, name)

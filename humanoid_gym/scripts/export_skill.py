@@ -1,0 +1,40 @@
+"""Write a trained skill run as the skill file tasks load by default:
+
+    python humanoid_gym/scripts/export_skill.py --task=h1_walking --load_run=-1 [--checkpoint=-1] [--out=PATH]
+
+writes resources/checkpoints/<robot>/<skill>.pt (normaliser + actor + the numbers needed to rebuild
+and check it), which every task that names the skill picks up.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+
+from humanoid_gym.utils.cli import get_args, run_main  # noqa: E402
+
+EXTRA = [{"name": "--out", "type": str, "default": None, "help": "file to write (default: the shipped location)"}]
+
+
+def export_skill(args) -> str:
+    import humanoid_gym.envs  # noqa: F401
+    from humanoid_gym.rl.skills import write_skill_file
+    from humanoid_gym.utils import runs
+    from humanoid_gym.utils.task_registry import task_registry
+
+    _, train_cfg = task_registry.get_cfgs(args.task)
+    run_dir = runs.find_run(args.experiment_name or train_cfg.runner.experiment_name,
+                            args.load_run if args.load_run is not None else -1)
+    path = write_skill_file(run_dir, args.checkpoint if args.checkpoint is not None else -1, args.out)
+    print(f"wrote {path} from {run_dir}")
+    return path
+
+
+def main() -> None:
+    export_skill(get_args("Write a trained skill as a skill file for the blended tasks.", EXTRA))
+
+
+if __name__ == "__main__":
+    run_main(main)

@@ -1,0 +1,57 @@
+"""Figures: the per-joint blend weights of a SkillBlender rollout (the paper's weight decomposition)."""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+from humanoid_gym.utils.errors import UserError
+
+
+def plot_blend_weights(weights, skill_names: list[str], joint_names: list[str], dt: float, path: str) -> str:
+    """weights (T, K, d) of one env -> PNG: one heat map per skill, joints × time, colour = weight."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as e:
+        raise UserError("the blend-weight plot needs matplotlib (pip install -e '.[dev]')") from e
+    w = np.asarray(weights, dtype=np.float32)
+    steps, k, d = w.shape
+    labels = [n.replace("_joint", "") for n in joint_names]
+    fig, axes = plt.subplots(k, 1, figsize=(10, 0.22 * d * k + 1.2), sharex=True, squeeze=False)
+    for i, ax in enumerate(axes[:, 0]):
+        image = ax.imshow(w[:, i].T, aspect="auto", origin="upper", vmin=0.0, vmax=1.0, cmap="viridis",
+                          extent=(0.0, steps * dt, d - 0.5, -0.5), interpolation="nearest")
+        ax.set_yticks(range(d))
+        ax.set_yticklabels(labels, fontsize=6)
+        ax.set_title(f"weight of {skill_names[i]}", fontsize=9)
+    axes[-1, 0].set_xlabel("time [s]")
+    fig.colorbar(image, ax=axes[:, 0].tolist(), fraction=0.03, pad=0.01)
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+class BlendWeightRecorder:
+    """Wraps a blended policy (BlendActorCritic) and keeps one env's weights of every call."""
+
+    def __init__(self, policy, env: int = 0) -> None:
+        self.policy, self.env, self.weights = policy, env, []
+
+    @staticmethod
+    def applies(policy) -> bool:
+        return hasattr(policy, "skill_names") and hasattr(policy, "blend_weights")
+
+    def __call__(self, obs):
+        actions = self.policy(obs)
+        self.weights.append(self.policy.blend_weights[self.env].detach().cpu())
+        return actions
+
+    def save(self, joint_names: list[str], dt: float, path: str, steps: int | None = None) -> str:
+        import torch
+
+        return plot_blend_weights(torch.stack(self.weights[:steps]), self.policy.skill_names, joint_names, dt, path)

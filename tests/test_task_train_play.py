@@ -1,0 +1,106 @@
+"""A blended task end to end on the CPU: train h1_farreach on stand-in skills, then play, export and
+evaluate it with the skill files gone (the task run is self-contained); a missing skill is one
+clear line."""
+
+import os
+import subprocess
+import sys
+
+import pytest
+import torch
+import yaml
+
+from humanoid_gym.rl.skills import FrozenSkill, proprio_dim, save_skill
+from humanoid_gym.utils.cli import get_args
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FAST = ["--task=h1_farreach", "--num_envs=4", "--device=cpu"]
+
+
+def stand_in_skill(skill, goal_dim, path):
+    arch = {"skill": skill, "robot": "h1", "num_actions": 19, "goal_dim": goal_dim,
+            "obs_dim": goal_dim + proprio_dim(19), "hidden_dims": [32, 32], "activation": "elu",
+            "obs_normalization": True}
+    net = FrozenSkill(arch)
+    for p in net.mlp.parameters():
+        p.data.mul_(0.3)  # small actions: the robot stands for the few steps the test runs
+    return save_skill(net, str(path)), net
+
+
+@pytest.fixture(scope="module")
+def farreach_run(tmp_path_factory):
+    """(run folder, the walking stand-in) of a 2-iteration h1_farreach run whose skill files are gone."""
+    import humanoid_gym.envs  # noqa: F401
+    from humanoid_gym.scripts.train import train
+    from humanoid_gym.utils.task_registry import task_registry
+
+    tmp = tmp_path_factory.mktemp("farreach")
+    patch = pytest.MonkeyPatch()
+    patch.setenv("HUMANOID_GYM_LOGS", str(tmp / "logs"))
+    walking_file, walking = stand_in_skill("walking", 3, tmp / "walking.pt")
+    reaching_file, _ = stand_in_skill("reaching", 6, tmp / "reaching.pt")
+    with pytest.MonkeyPatch.context() as config:
+        config.setattr(task_registry.train_cfgs["h1_farreach"].policy, "skills",
+                       {"walking": {"file": walking_file, "clamp": [-2.0, 2.0]},
+                        "reaching": {"file": reaching_file, "clamp": [-0.5, 0.5]}})
+        run = train(get_args(argv=FAST + ["--max_iterations=2"]))
+    os.remove(walking_file)
+    os.remove(reaching_file)
+    yield run, walking
+    patch.undo()
+
+
+def test_training_learns_the_high_level_net_and_stores_the_frozen_skills(farreach_run):
+    run, walking = farreach_run
+    assert {"config.yaml", "model_0.pt", "model_1.pt"} <= set(os.listdir(run))
+    saved = yaml.safe_load(open(os.path.join(run, "config.yaml")))
+    assert saved["train"]["policy"]["skills"]["reaching"]["arch"]["goal_dim"] == 6
+    first = torch.load(os.path.join(run, "model_0.pt"), weights_only=False)["actor_state_dict"]
+    last = torch.load(os.path.join(run, "model_1.pt"), weights_only=False)["actor_state_dict"]
+    assert not torch.equal(first["mlp.high_level.0.weight"], last["mlp.high_level.0.weight"])
+    for key, value in walking.state_dict().items():  # frozen: the file's weights, unchanged
+        torch.testing.assert_close(last[f"mlp.skills.0.{key}"], value)
+
+
+def test_a_task_run_plays_and_exports_without_its_skill_files(farreach_run):
+    from humanoid_gym.scripts.play import EXTRA, play
+    from humanoid_gym.utils.loading import load_run
+
+    written = play(get_args(argv=FAST + ["--load_run=-1", "--steps=20", "--no_video", "--num_envs=1"], extra=EXTRA))
+    assert os.path.getsize(written["blend_weights"]) > 10_000  # the PNG of the per-joint weights
+    jit = torch.jit.load(written["jit"])
+    env, _, runner, _, _, _ = load_run(get_args(argv=FAST + ["--load_run=-1"]), default_num_envs=2)
+    actor = runner.alg.get_policy()
+    obs = env.get_observations()
+    with torch.no_grad():
+        torch.testing.assert_close(jit(obs["policy"]), actor(obs), rtol=1e-5, atol=1e-5)
+
+
+def test_a_task_run_evaluates_with_farreach_rollouts_per_target(farreach_run):
+    evaluate_script = pytest.importorskip("humanoid_gym.scripts.evaluate")
+    run, _ = farreach_run
+    # targets change every 5 s in evaluation; 1 s here, written into the run's config, to keep it short
+    saved = yaml.safe_load(open(os.path.join(run, "config.yaml")))
+    assert saved["env"]["evaluation"]["overrides"] == {"goals": {"resampling_time": 5.0}}
+    saved["env"]["evaluation"]["overrides"]["goals"]["resampling_time"] = 1.0
+    with open(os.path.join(run, "config.yaml"), "w") as f:
+        yaml.safe_dump(saved, f, sort_keys=False)
+    [(_, summary)] = evaluate_script.evaluate(get_args(argv=FAST + ["--load_run=-1", "--rollouts=4"],
+                                                       extra=evaluate_script.EXTRA))
+    assert summary["rollouts"] == 4 and summary["success_threshold"] == 0.05
+    out = os.path.join(run, "evaluation")
+    assert {"model_1.md", "model_1_rollouts.csv", "model_1_blend_weights.png"} <= set(os.listdir(out))
+    ends = [int(line.split(",")[1]) for line in open(os.path.join(out, "model_1_rollouts.csv")).read().splitlines()[1:]]
+    assert all(end <= 99 for end in ends)  # each env's first target (or an earlier fall)
+
+
+def test_a_missing_skill_file_is_one_line_that_says_how_to_make_it(logs_root, tmp_path):
+    env = dict(os.environ, HUMANOID_GYM_SKILLS=str(tmp_path / "no_skills"))
+    result = subprocess.run([sys.executable, os.path.join(ROOT, "humanoid_gym", "scripts", "train.py"),
+                             "--task=h1_farreach", "--device=cpu"], capture_output=True, text=True, env=env, cwd="/")
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1, result.stderr
+    assert "skill file missing: " + os.path.join(str(tmp_path), "no_skills", "h1", "walking.pt") in lines[0]
+    assert "--task=h1_walking" in lines[0] and "export_skill.py" in lines[0]
+    assert not os.path.exists(logs_root)
