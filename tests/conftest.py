@@ -23,3 +23,22 @@ def logs_root(tmp_path, monkeypatch):
     root = tmp_path / "logs"
     monkeypatch.setenv("HUMANOID_GYM_LOGS", str(root))
     return root
+
+
+@pytest.fixture(scope="session")
+def skill_env():
+    """`skill_env(task)`: a 4-world CPU env of any task, built once per session and shared; tests
+    that change its state reset it."""
+    import humanoid_gym.envs  # noqa: F401
+    from types import SimpleNamespace
+
+    from humanoid_gym.utils.task_registry import task_registry
+
+    cache = {}
+
+    def get(task):
+        if task not in cache:
+            cache[task], _ = task_registry.make_env(task, SimpleNamespace(num_envs=4, device="cpu", seed=0))
+        return cache[task]
+
+    return get

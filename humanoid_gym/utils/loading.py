@@ -13,8 +13,10 @@ def disable_training_randomisation(env_cfg) -> None:
     env_cfg.domain_rand.randomize_friction = False
 
 
-def load_run(args, default_num_envs: int = 1):
-    """(env, env_cfg, runner, train_cfg, run_dir, checkpoint_path) for --task/--load_run/--checkpoint."""
+def load_run(args, default_num_envs: int = 1, edit_env_cfg=None):
+    """(env, env_cfg, runner, train_cfg, run_dir, checkpoint_path) for --task/--load_run/--checkpoint.
+
+    `edit_env_cfg(env_cfg)`, if given, changes the rebuilt config before the env is made."""
     import humanoid_gym.envs  # noqa: F401
     from humanoid_gym.utils.task_registry import task_registry
 
@@ -28,6 +30,8 @@ def load_run(args, default_num_envs: int = 1):
     env_cfg, train_cfg = task_registry.get_cfgs(args.task, saved=saved)
     env_cfg.env.num_envs = args.num_envs or default_num_envs
     disable_training_randomisation(env_cfg)
+    if edit_env_cfg is not None:
+        edit_env_cfg(env_cfg)
     args.num_envs = env_cfg.env.num_envs
     env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
     runner, train_cfg = task_registry.make_alg_runner(env, train_cfg=train_cfg, log_dir=None)

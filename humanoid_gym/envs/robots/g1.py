@@ -9,6 +9,10 @@ from humanoid_gym.envs.skills.reaching import ReachingCfg, ReachingCfgPPO
 from humanoid_gym.envs.skills.squatting import SquattingCfg, SquattingCfgPPO
 from humanoid_gym.envs.skills.stepping import SteppingCfg, SteppingCfgPPO
 from humanoid_gym.envs.skills.walking import WalkingCfg, WalkingCfgPPO
+from humanoid_gym.envs.tasks import (
+    box_push, box_transfer, button_press, cabinet_close, far_reach, football_shoot, package_carry, package_lift,
+)
+from humanoid_gym.envs.tasks.task_env import skill_set
 
 
 class G1:
@@ -112,3 +116,183 @@ class G1SteppingCfg(SteppingCfg):
 class G1SteppingCfgPPO(SteppingCfgPPO):
     class runner(SteppingCfgPPO.runner):
         experiment_name = "g1_stepping"
+
+
+# ========================================================================================= tasks
+# SkillBench scaled to G1 as the reference: lower tables, button, cabinet and package, shorter
+# reaches; walking's subgoal clamp ±1 (±0.5 m/s), reaching's ±0.3 m (twice its 0.15 m sphere).
+G1_TASK_CLAMPS = dict(walking=[-1.0, 1.0], reaching=[-0.3, 0.3])
+
+
+class G1FarReachCfg(far_reach.FarReachCfg):
+    init_state = G1.init_state
+
+    class asset(G1.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "waist", "shoulder", "elbow", "hip", "knee"]
+
+    class goals(far_reach.FarReachCfg.goals):
+        max_center_distance = 1.25
+        center_height = [0.0, 0.25]
+        wrist_max_radius = 0.15
+        left_wrist_box = [[-0.05, 0.15], [-0.05, 0.15], [-0.15, 0.15]]
+        right_wrist_box = [[-0.05, 0.15], [-0.15, 0.05], [-0.15, 0.15]]
+
+
+class G1FarReachCfgPPO(far_reach.FarReachCfgPPO):
+    class runner(far_reach.FarReachCfgPPO.runner):
+        experiment_name = "g1_farreach"
+
+    class policy(far_reach.FarReachCfgPPO.policy):
+        skills = skill_set("walking", "reaching", **G1_TASK_CLAMPS)
+
+
+class G1ButtonPressCfg(button_press.ButtonPressCfg):
+    init_state = G1.init_state
+
+    class asset(G1.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "waist", "shoulder", "hip", "knee"]
+
+    class goal(button_press.ButtonPressCfg.goal):
+        z = [0.4, 1.0]  # 0.7 + U(−0.3, 0.3)
+
+
+class G1ButtonPressCfgPPO(button_press.ButtonPressCfgPPO):
+    class runner(button_press.ButtonPressCfgPPO.runner):
+        experiment_name = "g1_buttonpress"
+
+    class policy(button_press.ButtonPressCfgPPO.policy):
+        skills = skill_set("walking", "reaching", **G1_TASK_CLAMPS)
+
+
+class G1CabinetCloseCfg(cabinet_close.CabinetCloseCfg):
+    init_state = G1.init_state
+
+    class asset(G1.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "waist", "shoulder", "hip", "knee"]
+
+    class cabinet(cabinet_close.CabinetCloseCfg.cabinet):
+        centre = [1.5, 0.0, 0.7]
+
+
+class G1CabinetCloseCfgPPO(cabinet_close.CabinetCloseCfgPPO):
+    class runner(cabinet_close.CabinetCloseCfgPPO.runner):
+        experiment_name = "g1_cabinetclose"
+        max_iterations = 60001
+
+    class policy(cabinet_close.CabinetCloseCfgPPO.policy):
+        skills = skill_set("walking", "reaching", **G1_TASK_CLAMPS)
+
+
+class G1FootballShootCfg(football_shoot.FootballShootCfg):
+    init_state = G1.init_state
+
+    class asset(G1.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "waist", "shoulder", "elbow", "hip"]
+
+
+class G1FootballShootCfgPPO(football_shoot.FootballShootCfgPPO):
+    class runner(football_shoot.FootballShootCfgPPO.runner):
+        experiment_name = "g1_footballshoot"
+
+    class policy(football_shoot.FootballShootCfgPPO.policy):
+        skills = skill_set("walking", "stepping", **G1_TASK_CLAMPS)
+
+
+class G1BoxPushCfg(box_push.BoxPushCfg):
+    init_state = G1.init_state
+
+    class asset(G1.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "waist", "shoulder", "hip", "knee"]
+
+    class tables(box_push.BoxPushCfg.tables):
+        centres = [[1.0, 0.0, 0.7]]
+
+    class box(box_push.BoxPushCfg.box):
+        spawn_z = 0.775
+
+
+class G1BoxPushCfgPPO(box_push.BoxPushCfgPPO):
+    class runner(box_push.BoxPushCfgPPO.runner):
+        experiment_name = "g1_boxpush"
+        max_iterations = 90001
+
+    class policy(box_push.BoxPushCfgPPO.policy):
+        skills = skill_set("walking", "reaching", **G1_TASK_CLAMPS)
+
+
+class G1PackageLiftCfg(package_lift.PackageLiftCfg):
+    init_state = G1.init_state
+
+    class asset(G1.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "waist", "hip", "knee"]
+
+    class box(package_lift.PackageLiftCfg.box):
+        size = [0.5, 0.1, 0.7]
+        spawn_z = 0.35
+
+    class goal(package_lift.PackageLiftCfg.goal):
+        dz = [0.2, 0.4]
+
+    class rewards(package_lift.PackageLiftCfg.rewards):
+        class scales(package_lift.PackageLiftCfg.rewards.scales):
+            wrist_box_distance = 10.0
+
+
+class G1PackageLiftCfgPPO(package_lift.PackageLiftCfgPPO):
+    class runner(package_lift.PackageLiftCfgPPO.runner):
+        experiment_name = "g1_packagelift"
+
+    class policy(package_lift.PackageLiftCfgPPO.policy):
+        skills = skill_set("reaching", "squatting", **G1_TASK_CLAMPS)
+
+
+class G1BoxTransferCfg(box_transfer.BoxTransferCfg):
+    init_state = G1.init_state
+
+    class asset(G1.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "waist", "shoulder"]
+
+    class tables(box_transfer.BoxTransferCfg.tables):
+        centres = [[1.0, 0.0, 0.7], [-1.0, 0.0, 0.7]]
+
+    class box(box_transfer.BoxTransferCfg.box):
+        spawn_z = 0.775
+
+    class goal(box_transfer.BoxTransferCfg.goal):
+        z = 0.775
+
+    class rewards(box_transfer.BoxTransferCfg.rewards):
+        class scales(box_transfer.BoxTransferCfg.rewards.scales):
+            wrist_box_distance = 5.0
+
+
+class G1BoxTransferCfgPPO(box_transfer.BoxTransferCfgPPO):
+    class runner(box_transfer.BoxTransferCfgPPO.runner):
+        experiment_name = "g1_boxtransfer"
+
+    class policy(box_transfer.BoxTransferCfgPPO.policy):
+        skills = skill_set("walking", "reaching", **G1_TASK_CLAMPS)
+
+
+class G1PackageCarryCfg(package_carry.PackageCarryCfg):
+    init_state = G1.init_state
+    box = G1PackageLiftCfg.box
+
+    class asset(G1.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "waist", "hip", "knee"]
+
+    class goal(package_carry.PackageCarryCfg.goal):
+        dz = [0.2, 0.4]
+
+    class rewards(package_carry.PackageCarryCfg.rewards):
+        class scales(package_carry.PackageCarryCfg.rewards.scales):
+            wrist_box_distance = 10.0
+
+
+class G1PackageCarryCfgPPO(package_carry.PackageCarryCfgPPO):
+    class runner(package_carry.PackageCarryCfgPPO.runner):
+        experiment_name = "g1_packagecarry"
+        max_iterations = 60001
+
+    class policy(package_carry.PackageCarryCfgPPO.policy):
+        skills = skill_set("walking", "reaching", "squatting", **G1_TASK_CLAMPS)

@@ -60,6 +60,11 @@ class WalkingCfg(LeggedRobotCfg):
             dof_acc = -1e-7
             collision = -1.0
 
+    class evaluation(LeggedRobotCfg.evaluation):
+        success_threshold = 0.2  # [m/s] mean |v_xy - command| over the episode
+        # the reference's protocol: a constant 1 m/s forward command
+        overrides = {"commands": {"fixed": [1.0, 0.0, 0.0], "heading_command": False}}
+
 
 class WalkingCfgPPO(LeggedRobotCfgPPO):
     class runner(LeggedRobotCfgPPO.runner):
@@ -73,6 +78,8 @@ class WalkingEnv(LeggedRobot):
         super()._init_buffers()
         n, dev = self.num_envs, self.device
         self.commands = torch.zeros(n, 4, device=dev)  # v_x, v_y, yaw rate, heading
+        self.velocity_error_sum = torch.zeros(n, device=dev)  # for evaluation_error()
+        self.velocity_error_steps = torch.zeros(n, device=dev)
         self.feet_air_time = torch.zeros(n, 2, device=dev)
         self.feet_height = torch.zeros(n, 2, device=dev)
         self.last_contacts = torch.zeros(n, 2, dtype=torch.bool, device=dev)
@@ -112,6 +119,9 @@ class WalkingEnv(LeggedRobot):
         self.commands[:] = torch.where(mask[:, None], new, self.commands)
 
     def _post_physics_step_callback(self) -> None:
+        # velocity error under the command the actions were chosen for, before any resampling
+        self.velocity_error_sum += (self.base_lin_vel[:, :2] - self.commands[:, :2]).abs().mean(dim=1)
+        self.velocity_error_steps += 1
         interval = max(int(round(self.cfg.commands.resampling_time / self.dt)), 1)
         self._resample_commands((self.episode_length_buf % interval) == 0)
         if self.cfg.commands.heading_command:
@@ -133,6 +143,12 @@ class WalkingEnv(LeggedRobot):
         self.feet_air_time[:] = torch.where(m, zero, self.feet_air_time)
         self.feet_height[:] = torch.where(m, zero, self.feet_height)
         self.last_contacts[:] = torch.where(m, False, self.last_contacts)
+        self.velocity_error_sum[:] = torch.where(mask, zero, self.velocity_error_sum)
+        self.velocity_error_steps[:] = torch.where(mask, zero, self.velocity_error_steps)
+
+    def evaluation_error(self) -> torch.Tensor:
+        """Mean |v_xy − command_xy| (base frame, m/s) over the episode so far."""
+        return self.velocity_error_sum / self.velocity_error_steps.clamp(min=1)
 
     # ------------------------------------------------------------------------------------ gait
     def _gait_phase(self) -> torch.Tensor:

@@ -1,0 +1,84 @@
+"""What Reaching, Squatting and Stepping share: a target that changes every second, per env.
+
+Each env draws a new target whenever its own episode clock reaches a multiple of
+`goals.resampling_time` (the reference advanced one global counter, so all envs switched at the same
+step; with rsl_rl's random initial episode lengths the switches here are spread over the second).
+A target is placed where the robot stands when it is drawn:
+
+    target = root + R(heading) · (home + offset)
+
+`home` is the wrist or foot position at the default pose relative to the root, in the heading frame
+(a constant of the robot), `offset` the sampled displacement. The target then stays fixed in the
+world until the next change, and every reset draws a new one around the reset robot (the reference
+anchored all targets once, in the world frame, at construction). The goal in the observation is
+(current − target) rotated into the heading frame, so no skill depends on absolute yaw.
+"""
+
+from __future__ import annotations
+
+import torch
+
+from humanoid_gym.envs.base.legged_robot import LeggedRobot
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
+from humanoid_gym.utils.math import world_to_heading
+
+
+class GoalSkillCfg(LeggedRobotCfg):
+    class env(LeggedRobotCfg.env):
+        episode_length_s = 24.0
+
+    class goals:
+        resampling_time = 1.0  # [s] between goal changes, counted per env
+
+    class evaluation(LeggedRobotCfg.evaluation):
+        success_threshold = 0.05  # [m], the paper's reaching threshold
+
+
+class GoalSkillEnv(LeggedRobot):
+    cfg: GoalSkillCfg
+
+    def _init_buffers(self) -> None:
+        super()._init_buffers()
+        self.goal_interval = max(int(round(self.cfg.goals.resampling_time / self.dt)), 1)
+        self._record_home_positions()
+
+    def _record_home_positions(self) -> None:
+        """Wrists and feet at the default pose, relative to the root, with the root upright at yaw 0
+        (so world and heading frame agree). The first reset overwrites the pose written here."""
+        s, dev = self.sim, self.device
+        s.qpos[:, 0:3] = torch.tensor(self.cfg.init_state.pos, device=dev)
+        s.qpos[:, 3:7] = torch.tensor([1.0, 0.0, 0.0, 0.0], device=dev)
+        s.qpos[:, self.dof_qpos_idx] = self.default_dof_pos
+        s.forward()
+        root = s.qpos[0, 0:3]
+        self.wrist_home = (s.site_xpos[0, self.wrist_sites] - root).clone()  # (2, 3): left, right
+        self.foot_home = (s.site_xpos[0, self.foot_sites] - root).clone()
+
+    # ---------------------------------------------------------------------------------- goals
+    def _resample_goals(self, mask: torch.Tensor) -> None:
+        """Draw new targets for the masked envs (vectorised: all are drawn, the masked are kept)."""
+        raise NotImplementedError
+
+    def _post_physics_step_callback(self) -> None:
+        self._resample_goals((self.episode_length_buf % self.goal_interval) == 0)
+        super()._post_physics_step_callback()
+
+    def _reset_goals(self, mask: torch.Tensor) -> None:
+        self._resample_goals(mask)
+
+    def _place(self, home: torch.Tensor, offset: torch.Tensor) -> torch.Tensor:
+        """World positions (n, k, 3) of points given relative to the root in the heading frame."""
+        return self.root_pos[:, None] + world_to_heading(-self.heading[:, None], home + offset)
+
+    def _to_heading(self, v: torch.Tensor) -> torch.Tensor:
+        """World vectors (n, k, 3) in each robot's heading frame."""
+        return world_to_heading(self.heading[:, None], v)
+
+    def _goal_phase(self) -> torch.Tensor:
+        """(n, 1) fraction of the current goal's second that has passed (critic only)."""
+        return ((self.episode_length_buf % self.goal_interval).float() / self.goal_interval)[:, None]
+
+    # ----------------------------------------------------------------------------- evaluation
+    def rollout_boundary(self) -> torch.Tensor:
+        """A rollout is one goal: it ends on the step before the goal changes (or the episode ends)."""
+        return ((self.episode_length_buf + 1) % self.goal_interval == 0) | super().rollout_boundary()

@@ -1,0 +1,104 @@
+"""Reaching: stand still and bring both wrists to 3-D targets that change every second.
+
+Goal in the policy observation (6 numbers, metres, heading frame):
+[left wrist − left target (3), right wrist − right target (3)], wrists = sites left_wrist/right_wrist.
+Positions only: the reference's 8 quaternion numbers (a random unit quaternion added component-wise
+to the wrist's, never rewarded) are dropped.
+"""
+
+from __future__ import annotations
+
+import torch
+
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
+from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
+
+
+def sample_sphere_in_box(radius: float, box, count: int, device="cpu") -> torch.Tensor:
+    """`count` points uniform on the sphere of `radius` restricted to `box` [[x lo, hi], [y ..], [z ..]]
+    (rejection sampling of uniform directions, as the reference's sampler)."""
+    box = torch.as_tensor(box, dtype=torch.float)
+    found, total = [], 0
+    while total < count:
+        d = torch.randn(4 * count, 3)
+        p = radius * d / d.norm(dim=1, keepdim=True).clamp(min=1e-9)
+        inside = ((p >= box[:, 0]) & (p <= box[:, 1])).all(dim=1)
+        found.append(p[inside])
+        total += int(inside.sum())
+        if total == 0 and len(found) > 8:
+            raise ValueError(f"the sphere of radius {radius} does not meet the box {box.tolist()}")
+    return torch.cat(found)[:count].to(device)
+
+
+class ReachingCfg(GoalSkillCfg):
+    class goals(GoalSkillCfg.goals):
+        # offsets from each wrist's home lie on this sphere, inside the hand's box (heading frame:
+        # x forward, y left, z up) [[x lo, x hi], [y lo, y hi], [z lo, z hi]]
+        wrist_max_radius = 0.25
+        left_wrist_box = [[-0.10, 0.25], [-0.10, 0.25], [-0.25, 0.25]]
+        right_wrist_box = [[-0.10, 0.25], [-0.25, 0.10], [-0.25, 0.25]]
+        pool_size = 65536  # offsets per hand drawn once at construction; goals pick from them
+
+    class rewards(LeggedRobotCfg.rewards):
+        class scales:
+            wrist_pos = 5.0
+            feet_distance = 0.5
+            default_joint_pos = 0.5
+            upper_body_pos = 0.5  # torso joint only: the arms are what reaches
+            orientation = 1.0
+            torques = -1e-5
+            dof_vel = -5e-4
+            dof_acc = -1e-7
+
+
+class ReachingCfgPPO(LeggedRobotCfgPPO):
+    class runner(LeggedRobotCfgPPO.runner):
+        experiment_name = "reaching"
+
+
+class ReachingEnv(GoalSkillEnv):
+    cfg: ReachingCfg
+
+    def _init_buffers(self) -> None:
+        super()._init_buffers()
+        g, n, dev = self.cfg.goals, self.num_envs, self.device
+        self.offset_pool = torch.stack(
+            [sample_sphere_in_box(g.wrist_max_radius, box, g.pool_size, dev) for box in (g.left_wrist_box, g.right_wrist_box)]
+        )  # (2 hands, pool, 3)
+        self._hands = torch.arange(2, device=dev)
+        self.wrist_offsets = torch.zeros(n, 2, 3, device=dev)
+        self.wrist_targets = torch.zeros(n, 2, 3, device=dev)  # world frame
+
+    def sample_offsets(self, count: int) -> torch.Tensor:
+        """(count, 2, 3) wrist offsets from home, heading frame; the two hands are drawn independently."""
+        idx = torch.randint(self.offset_pool.shape[1], (count, 2), device=self.device)
+        return self.offset_pool[self._hands, idx]
+
+    def _resample_goals(self, mask: torch.Tensor) -> None:
+        offsets = self.sample_offsets(self.num_envs)
+        m = mask[:, None, None]
+        self.wrist_offsets[:] = torch.where(m, offsets, self.wrist_offsets)
+        self.wrist_targets[:] = torch.where(m, self._place(self.wrist_home, offsets), self.wrist_targets)
+
+    def wrist_error(self) -> torch.Tensor:
+        """(n, 2, 3) wrist − target in the heading frame."""
+        return self._to_heading(self.wrist_pos - self.wrist_targets)
+
+    def _goal_obs(self) -> torch.Tensor:
+        return self.wrist_error().reshape(self.num_envs, 6)
+
+    def _critic_extras(self) -> torch.Tensor:
+        root = self.root_pos[:, None]
+        wrists = self._to_heading(self.wrist_pos - root).reshape(self.num_envs, 6)
+        targets = self._to_heading(self.wrist_targets - root).reshape(self.num_envs, 6)
+        return torch.cat((wrists, targets, self._goal_phase()), dim=1)
+
+    def _upper_body_joints(self) -> list[int]:
+        return [i for i, n in enumerate(self.dof_names) if "torso" in n or "waist" in n]
+
+    def _reward_wrist_pos(self):
+        return torch.exp(-4.0 * self.wrist_error().abs().mean(dim=(1, 2)))
+
+    def evaluation_error(self) -> torch.Tensor:
+        """Mean |wrist − target| over both hands and xyz [m]."""
+        return self.wrist_error().abs().mean(dim=(1, 2))

@@ -1,0 +1,70 @@
+"""Squatting: stand and move the pelvis to a target height that changes every second.
+
+Goal in the policy observation (1 number, metres): root z − target z (height above the ground plane,
+which no rotation changes).
+"""
+
+from __future__ import annotations
+
+import torch
+
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
+from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
+
+
+class SquattingCfg(GoalSkillCfg):
+    class goals(GoalSkillCfg.goals):
+        # target ~ N(height_mean, height_std) clipped to height_range. The reference's upper clip
+        # (1.1 m) is above the pelvis height H1 can reach; the clip here is the standing pelvis height
+        # at the default pose minus 1 cm (H1 0.981 m)
+        height_mean = 0.89
+        height_std = 0.2
+        height_range = [0.2, 0.971]
+
+    class rewards(LeggedRobotCfg.rewards):
+        class scales:
+            squatting = 5.0
+            feet_distance = 0.5
+            default_joint_pos = 0.5
+            upper_body_pos = 1.0  # torso and arms
+            orientation = 1.0
+            torques = -1e-5
+            dof_vel = -5e-4
+            dof_acc = -1e-7
+
+
+class SquattingCfgPPO(LeggedRobotCfgPPO):
+    class runner(LeggedRobotCfgPPO.runner):
+        experiment_name = "squatting"
+
+
+class SquattingEnv(GoalSkillEnv):
+    cfg: SquattingCfg
+
+    def _init_buffers(self) -> None:
+        super()._init_buffers()
+        self.height_target = torch.zeros(self.num_envs, device=self.device)
+
+    def sample_heights(self, count: int) -> torch.Tensor:
+        g = self.cfg.goals
+        z = g.height_mean + g.height_std * torch.randn(count, device=self.device)
+        return torch.clamp(z, g.height_range[0], g.height_range[1])
+
+    def _resample_goals(self, mask: torch.Tensor) -> None:
+        self.height_target[:] = torch.where(mask, self.sample_heights(self.num_envs), self.height_target)
+
+    def height_error(self) -> torch.Tensor:
+        return self.root_pos[:, 2] - self.height_target
+
+    def _goal_obs(self) -> torch.Tensor:
+        return self.height_error()[:, None]
+
+    def _critic_extras(self) -> torch.Tensor:
+        return torch.cat((self.root_pos[:, 2:3], self.height_target[:, None], self._goal_phase()), dim=1)
+
+    def _reward_squatting(self):
+        return torch.exp(-4.0 * self.height_error().abs())
+
+    def evaluation_error(self) -> torch.Tensor:
+        """|root z − target z| [m]."""
+        return self.height_error().abs()

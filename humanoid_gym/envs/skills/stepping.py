@@ -1,0 +1,80 @@
+"""Stepping: place the feet on ground targets that change every second.
+
+Goal in the policy observation (4 numbers, metres, heading frame):
+[left foot xy − left target xy (2), right foot xy − right target xy (2)], feet = sites
+left_foot/right_foot. Each goal keeps one foot at its home (offset 0) and moves the other to a point
+on a circle of radius feet_max_radius around its home; either foot with probability 1/2.
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
+from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
+
+
+class SteppingCfg(GoalSkillCfg):
+    class goals(GoalSkillCfg.goals):
+        feet_max_radius = 0.25  # [m], distance of the moving foot's target from its home
+
+    class rewards(LeggedRobotCfg.rewards):
+        class scales:
+            feet_pos = 5.0
+            upper_body_pos = 0.5  # torso and arms
+            orientation = 1.0
+            torques = -1e-5
+            dof_vel = -5e-4
+            dof_acc = -1e-7
+
+
+class SteppingCfgPPO(LeggedRobotCfgPPO):
+    class runner(LeggedRobotCfgPPO.runner):
+        experiment_name = "stepping"
+
+
+class SteppingEnv(GoalSkillEnv):
+    cfg: SteppingCfg
+
+    def _init_buffers(self) -> None:
+        super()._init_buffers()
+        n, dev = self.num_envs, self.device
+        self.foot_offsets = torch.zeros(n, 2, 2, device=dev)  # heading frame xy, left, right
+        self.foot_targets = torch.zeros(n, 2, 3, device=dev)  # world frame; z is not used
+
+    def sample_offsets(self, count: int) -> torch.Tensor:
+        """(count, 2 feet, 2): one foot 0, the other on the circle; which one is a fair coin."""
+        angle = 2 * math.pi * torch.rand(count, device=self.device)
+        moving = self.cfg.goals.feet_max_radius * torch.stack((torch.cos(angle), torch.sin(angle)), dim=1)
+        left_moves = (torch.rand(count, device=self.device) < 0.5)[:, None]
+        zero = torch.zeros_like(moving)
+        return torch.stack((torch.where(left_moves, moving, zero), torch.where(left_moves, zero, moving)), dim=1)
+
+    def _resample_goals(self, mask: torch.Tensor) -> None:
+        offsets = self.sample_offsets(self.num_envs)
+        offsets_3d = torch.cat((offsets, torch.zeros_like(offsets[..., :1])), dim=-1)
+        m = mask[:, None, None]
+        self.foot_offsets[:] = torch.where(m, offsets, self.foot_offsets)
+        self.foot_targets[:] = torch.where(m, self._place(self.foot_home, offsets_3d), self.foot_targets)
+
+    def foot_error(self) -> torch.Tensor:
+        """(n, 2, 2) foot xy − target xy in the heading frame."""
+        return self._to_heading(self.foot_pos - self.foot_targets)[..., :2]
+
+    def _goal_obs(self) -> torch.Tensor:
+        return self.foot_error().reshape(self.num_envs, 4)
+
+    def _critic_extras(self) -> torch.Tensor:
+        root = self.root_pos[:, None]
+        feet = self._to_heading(self.foot_pos - root)[..., :2].reshape(self.num_envs, 4)
+        targets = self._to_heading(self.foot_targets - root)[..., :2].reshape(self.num_envs, 4)
+        return torch.cat((feet, targets, self._goal_phase()), dim=1)
+
+    def _reward_feet_pos(self):
+        return torch.exp(-4.0 * self.foot_error().abs().mean(dim=(1, 2)))
+
+    def evaluation_error(self) -> torch.Tensor:
+        """Mean |foot xy − target xy| over both feet [m]."""
+        return self.foot_error().abs().mean(dim=(1, 2))

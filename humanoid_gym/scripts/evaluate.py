@@ -1,0 +1,133 @@
+"""The paper's evaluation protocol and metrics, for one run or several in one table.
+
+    python humanoid_gym/scripts/evaluate.py --task=h1_reaching --load_run=-1
+    python humanoid_gym/scripts/evaluate.py --runs=h1_reaching:-1,h1_squatting:-1,h1_walking:<run>
+
+Each run is rebuilt from its saved config with observation noise, pushes and friction randomisation
+off, plus the task's `evaluation.overrides` (walking: a fixed 1 m/s forward command, no heading
+command). --num_envs worlds run in parallel until --rollouts rollouts have ended across all of them
+(a rollout is one goal for reaching / squatting / stepping, one episode for walking and the tasks).
+Per run, markdown / CSV / LaTeX tables and the per-rollout CSV go to <run_dir>/evaluation/.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+
+from humanoid_gym.utils.cli import get_args, run_main  # noqa: E402
+
+EXTRA = [
+    {"name": "--rollouts", "type": int, "default": 20, "help": "rollouts per run (the paper: 20)"},
+    {"name": "--runs", "type": str, "default": None,
+     "help": "several runs in one table: task:run[:checkpoint],... (run -1 = the latest)"},
+    {"name": "--out", "type": str, "default": None, "help": "folder for the combined table of all runs"},
+]
+DEFAULT_NUM_ENVS = 4
+
+
+def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None):
+    """Step `env` with `policy` until `rollouts` rollouts have ended; returns them (metrics.Rollout)."""
+    import torch
+
+    from humanoid_gym.utils.metrics import RolloutCollector, step_quantities
+
+    collector = RolloutCollector(env.num_envs, device=env.device)
+    if max_steps is None:  # every env ends a rollout at least once an episode
+        max_steps = (math.ceil(rollouts / env.num_envs) + 1) * env.max_episode_length
+    obs = env.get_observations()
+    # no_grad, not inference_mode: buffers the env re-creates here must stay usable outside
+    with torch.no_grad():
+        while len(collector.rollouts) < rollouts and collector.step < max_steps:
+            obs, _, dones, extras = env.step(policy(obs))
+            quantities = step_quantities(env.base_euler, env.root_pos[:, 2], env.torques, env.dof_vel)
+            collector.record(quantities, env.evaluation_error(), env.rollout_boundary(), dones, extras["time_outs"])
+    return collector.rollouts[:rollouts]
+
+
+def apply_evaluation_overrides(env_cfg) -> None:
+    from humanoid_gym.envs.base.base_config import update_from_dict
+
+    update_from_dict(env_cfg, copy.deepcopy(env_cfg.evaluation.overrides or {}))
+
+
+def evaluate_run(args) -> tuple[str, dict]:
+    """Evaluate --task/--load_run/--checkpoint; writes its tables, returns (label, summary)."""
+    from humanoid_gym.utils import metrics
+    from humanoid_gym.utils.errors import UserError
+    from humanoid_gym.utils.loading import load_run
+
+    env, env_cfg, runner, _, run_dir, checkpoint = load_run(
+        args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=apply_evaluation_overrides
+    )
+    policy = runner.get_inference_policy(device=str(env.device))
+    from humanoid_gym.utils.plots import BlendWeightRecorder
+
+    if BlendWeightRecorder.applies(policy):  # a blended task: keep env 0's per-joint skill weights
+        policy = BlendWeightRecorder(policy)
+    try:
+        rollouts = run_rollouts(env, policy, args.rollouts)
+    except NotImplementedError as e:
+        raise UserError(f"task '{args.task}' cannot be evaluated: {e}") from None
+    if len(rollouts) < args.rollouts:
+        print(f"warning: only {len(rollouts)} of {args.rollouts} rollouts ended within the step limit")
+    summary = metrics.summarize(rollouts, env_cfg.evaluation.success_threshold)
+    tag = os.path.splitext(os.path.basename(checkpoint))[0]
+    label = f"{args.task} {os.path.basename(run_dir)} {tag}"
+    out_dir = os.path.join(run_dir, "evaluation")
+    write_tables(out_dir, tag, [(label, summary)])
+    with open(os.path.join(out_dir, f"{tag}_rollouts.csv"), "w") as f:
+        f.write(metrics.rollouts_csv(rollouts))
+    if isinstance(policy, BlendWeightRecorder):  # the weights over env 0's first rollout
+        first = next((r.end_step + 1 for r in rollouts if r.env == 0), None)
+        policy.save(env.dof_names, env.dt, os.path.join(out_dir, f"{tag}_blend_weights.png"), first)
+    print(f"evaluated {checkpoint}: {summary['rollouts']} rollouts on {env.num_envs} envs -> {out_dir}")
+    return label, summary
+
+
+def write_tables(out_dir: str, name: str, rows) -> None:
+    from humanoid_gym.utils import metrics
+
+    os.makedirs(out_dir, exist_ok=True)
+    for ext, text in (("md", metrics.markdown_table(rows)), ("csv", metrics.csv_table(rows)),
+                      ("tex", metrics.latex_table(rows))):
+        with open(os.path.join(out_dir, f"{name}.{ext}"), "w") as f:
+            f.write(text)
+
+
+def run_specs(args) -> list[tuple[str, str, int | None]]:
+    """(task, load_run, checkpoint) from --runs, or from --task with a comma list in --load_run."""
+    if args.runs:
+        specs = []
+        for item in filter(None, (s.strip() for s in args.runs.split(","))):
+            parts = item.split(":")
+            run = parts[1] if len(parts) > 1 and parts[1] else "-1"
+            specs.append((parts[0], run, int(parts[2]) if len(parts) > 2 and parts[2] else args.checkpoint))
+        return specs
+    return [(args.task, run.strip(), args.checkpoint) for run in (args.load_run or "-1").split(",")]
+
+
+def evaluate(args) -> list[tuple[str, dict]]:
+    from humanoid_gym.utils import metrics
+
+    rows = []
+    for task, run, checkpoint in run_specs(args):
+        one = copy.copy(args)
+        one.task, one.load_run, one.checkpoint = task, run, checkpoint
+        rows.append(evaluate_run(one))
+    print(metrics.markdown_table(rows), end="")
+    if args.out:
+        write_tables(args.out, "evaluation", rows)
+    return rows
+
+
+def main() -> None:
+    evaluate(get_args("Evaluate trained humanoid_gym runs with the paper's metrics.", EXTRA))
+
+
+if __name__ == "__main__":
+    run_main(main)

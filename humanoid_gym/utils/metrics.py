@@ -1,0 +1,179 @@
+"""The paper's metrics: Error and success per rollout, feasibility (Tilt, h, τ, P) over every step.
+
+Pure torch / numpy, no simulator: evaluate.py feeds `RolloutCollector` the env's tensors after each
+step; the tests feed it synthetic ones.
+
+- Error: the env's `evaluation_error()` on the last step of a rollout (`rollout_boundary()`),
+  success = Error < the env's threshold. A reset that is not a time-out (a fall, or a broken world)
+  ends the rollout as a failure; its Error is left out of the Error statistics.
+- Over every step of the collected rollouts: Tilt = mean (|roll| + |pitch|) / 2 [rad], h = mean root
+  height [m], τ = mean |joint torque| [N·m], P = mean |τ · q̇| per joint [W] (true mean joint power),
+  and P_ref = mean |q̇| · mean |τ|, the product of means the reference implementation reported as
+  "power", so numbers can be compared with it.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+
+STEP_QUANTITIES = ("tilt", "height", "torque", "power", "joint_speed")
+
+
+def step_quantities(base_euler: torch.Tensor, root_height: torch.Tensor, torques: torch.Tensor,
+                    dof_vel: torch.Tensor) -> dict[str, torch.Tensor]:
+    """Per-env values (n,) of one step: Euler (n, 3), root z (n,), joint torques and velocities (n, d)."""
+    return {
+        "tilt": 0.5 * (base_euler[:, 0].abs() + base_euler[:, 1].abs()),
+        "height": root_height,
+        "torque": torques.abs().mean(dim=1),
+        "power": (torques * dof_vel).abs().mean(dim=1),
+        "joint_speed": dof_vel.abs().mean(dim=1),
+    }
+
+
+@dataclass
+class Rollout:
+    env: int
+    end_step: int  # collector step on which it ended
+    error: float
+    fell: bool
+    steps: int  # steps whose state counts in the feasibility sums
+    sums: dict[str, float] = field(default_factory=dict)
+
+
+class RolloutCollector:
+    """Cuts each env's stream of steps into rollouts."""
+
+    def __init__(self, num_envs: int, device="cpu") -> None:
+        self.num_envs = num_envs
+        self.sums = {k: torch.zeros(num_envs, dtype=torch.float64, device=device) for k in STEP_QUANTITIES}
+        self.steps = torch.zeros(num_envs, dtype=torch.long, device=device)
+        self.prev_error = torch.zeros(num_envs, dtype=torch.float64, device=device)
+        self.rollouts: list[Rollout] = []
+        self.step = 0
+
+    def record(self, quantities: dict[str, torch.Tensor], error: torch.Tensor, boundary: torch.Tensor,
+               done: torch.Tensor, time_out: torch.Tensor) -> None:
+        """One env step, with everything read after `env.step()` returned.
+
+        A reset env already shows its next episode, so its step is not counted: a fall ends the
+        rollout as failed, a time-out closes a rollout still open (Error of the step before)."""
+        done, time_out, boundary = done.bool(), time_out.bool(), boundary.bool()
+        error = error.to(torch.float64)
+        live = ~done
+        for k in STEP_QUANTITIES:
+            self.sums[k] += torch.where(live, quantities[k].to(torch.float64), 0.0)
+        self.steps += live.long()
+        fell = done & ~time_out
+        self._close(fell, self.prev_error, fell=True)
+        self._close(live & boundary, error, fell=False)
+        self._close(done & time_out & (self.steps > 0), self.prev_error, fell=False)
+        self.prev_error = error.clone()
+        self.step += 1
+
+    def _close(self, mask: torch.Tensor, error: torch.Tensor, fell: bool) -> None:
+        for i in torch.nonzero(mask).flatten().tolist():
+            sums = {k: float(self.sums[k][i]) for k in STEP_QUANTITIES}
+            self.rollouts.append(Rollout(i, self.step, float(error[i]), fell, int(self.steps[i]), sums))
+            for k in STEP_QUANTITIES:
+                self.sums[k][i] = 0.0
+            self.steps[i] = 0
+
+
+def summarize(rollouts: list[Rollout], success_threshold: float | None = None) -> dict:
+    """Error mean ± std (rollouts without a fall), success rate and falls (all rollouts), and the
+    feasibility means over every step of all rollouts."""
+    completed = np.array([r.error for r in rollouts if not r.fell], dtype=np.float64)
+    falls = sum(r.fell for r in rollouts)
+    steps = sum(r.steps for r in rollouts)
+    mean = {k: (sum(r.sums[k] for r in rollouts) / steps if steps else math.nan) for k in STEP_QUANTITIES}
+    if success_threshold is None or not rollouts:
+        success = math.nan
+    else:
+        success = sum((not r.fell) and r.error < success_threshold for r in rollouts) / len(rollouts)
+    return {
+        "rollouts": len(rollouts),
+        "falls": falls,
+        "error_mean": float(completed.mean()) if completed.size else math.nan,
+        "error_std": float(completed.std()) if completed.size else math.nan,
+        "success_rate": success,
+        "success_threshold": success_threshold,
+        "tilt": mean["tilt"],
+        "height": mean["height"],
+        "torque": mean["torque"],
+        "power": mean["power"],
+        "power_ref": mean["joint_speed"] * mean["torque"],
+        "steps": steps,
+    }
+
+
+# ------------------------------------------------------------------------------------- tables
+HEADERS = ("run", "Error", "success", "falls", "Tilt [rad]", "h [m]", "τ [N·m]", "P [W]", "P_ref [W]")
+LATEX_HEADERS = ("run", "Error", "success", "falls", r"Tilt [rad]", r"$h$ [m]", r"$\tau$ [N$\cdot$m]",
+                 r"$P$ [W]", r"$P_\mathrm{ref}$ [W]")
+CSV_FIELDS = ("run", "rollouts", "falls", "error_mean", "error_std", "success_rate", "success_threshold",
+              "tilt", "height", "torque", "power", "power_ref", "steps")
+
+
+def _num(x: float, digits: int) -> str:
+    return "–" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{digits}f}"
+
+
+def _cells(label: str, s: dict, pm: str) -> list[str]:
+    success = "–" if math.isnan(s["success_rate"]) else f"{100 * s['success_rate']:.0f}%"
+    return [
+        label,
+        f"{_num(s['error_mean'], 3)} {pm} {_num(s['error_std'], 3)}",
+        success,
+        f"{s['falls']}/{s['rollouts']}",
+        _num(s["tilt"], 3),
+        _num(s["height"], 3),
+        _num(s["torque"], 2),
+        _num(s["power"], 2),
+        _num(s["power_ref"], 2),
+    ]
+
+
+def markdown_table(rows: list[tuple[str, dict]]) -> str:
+    lines = ["| " + " | ".join(HEADERS) + " |", "|---|" + "---:|" * (len(HEADERS) - 1)]
+    lines += ["| " + " | ".join(_cells(label, s, "±")) + " |" for label, s in rows]
+    return "\n".join(lines) + "\n"
+
+
+def latex_table(rows: list[tuple[str, dict]]) -> str:
+    def esc(text: str) -> str:
+        return text.replace("\\", r"\textbackslash{}").replace("_", r"\_").replace("%", r"\%").replace("&", r"\&")
+
+    body = []
+    for label, s in rows:
+        cells = _cells(label, s, r"$\pm$")
+        cells = [esc(cells[0])] + [c.replace("%", r"\%").replace("–", "--") for c in cells[1:]]
+        body.append(" & ".join(cells) + r" \\")
+    return "\n".join(
+        [r"\begin{tabular}{l" + "r" * (len(HEADERS) - 1) + "}", r"\toprule", " & ".join(LATEX_HEADERS) + r" \\",
+         r"\midrule", *body, r"\bottomrule", r"\end{tabular}"]
+    ) + "\n"
+
+
+def csv_table(rows: list[tuple[str, dict]]) -> str:
+    out = io.StringIO()
+    writer = csv.DictWriter(out, fieldnames=CSV_FIELDS, extrasaction="ignore", lineterminator="\n")
+    writer.writeheader()
+    for label, s in rows:
+        writer.writerow({"run": label, **s})
+    return out.getvalue()
+
+
+def rollouts_csv(rollouts: list[Rollout]) -> str:
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(("env", "end_step", "error", "fell", "steps", *(f"mean_{k}" for k in STEP_QUANTITIES)))
+    for r in rollouts:
+        writer.writerow((r.env, r.end_step, r.error, int(r.fell), r.steps, *(r.sums[k] / max(r.steps, 1) for k in STEP_QUANTITIES)))
+    return out.getvalue()
