@@ -77,6 +77,7 @@ class FootballShootEnv(TaskEnv):
         self.ball_goal = torch.zeros(n, 3, device=dev)
         self.ball_spawn = torch.zeros(n, 3, device=dev)
         self.ball_mass = torch.full((n, 1), 0.5 * sum(self.cfg.ball.mass_range), device=dev)
+        self._identity_quat = torch.tensor([1.0, 0.0, 0.0, 0.0], device=dev).expand(n, 4)
 
     def _randomize_objects(self) -> bool:
         self.ball_mass = uniform(self.cfg.ball.mass_range, self.num_envs, self.device)[:, None]
@@ -91,8 +92,7 @@ class FootballShootEnv(TaskEnv):
         b, n, dev = self.cfg.ball, self.num_envs, self.device
         spawn = torch.stack((uniform(b.spawn_x, n, dev), uniform(b.spawn_y, n, dev), torch.full((n,), b.radius, device=dev)), 1)
         self.ball_spawn[:] = torch.where(mask[:, None], spawn, self.ball_spawn)
-        identity = torch.tensor([1.0, 0.0, 0.0, 0.0], device=dev).expand(n, 4)
-        self._write_free_object(mask, self.ball_qadr, self.ball_dadr, spawn, identity)
+        self._write_free_object(mask, self.ball_qadr, self.ball_dadr, spawn, self._identity_quat)
 
     def _reset_goals(self, mask: torch.Tensor) -> None:
         n, dev, w = self.num_envs, self.device, self.goal_half_width
