@@ -40,6 +40,11 @@ def train(args) -> str:
         if run_dir is not None:
             runs.save_config(run_dir, args.task, *config_dicts(env_cfg, train_cfg))
         runner.learn(train_cfg.runner.max_iterations, init_at_random_ep_len=True)
+    except KeyboardInterrupt:  # Ctrl-C (or timeout --signal=INT) keeps what was learned so far
+        if run_dir is not None and runner.current_learning_iteration > 0:
+            path = os.path.join(run_dir, f"model_{runner.current_learning_iteration}.pt")
+            runner.save(path)
+            print(f"interrupted: saved {path}")
     finally:
         if run_dir is not None:
             runs.remove_if_unfinished(run_dir)
