@@ -41,7 +41,7 @@ def train(args) -> str:
             runs.save_config(run_dir, args.task, *config_dicts(env_cfg, train_cfg))
         runner.learn(train_cfg.runner.max_iterations, init_at_random_ep_len=True)
     except KeyboardInterrupt:  # Ctrl-C (or timeout --signal=INT) keeps what was learned so far
-        if run_dir is not None and runner.current_learning_iteration > 0:
+        if run_dir is not None and runner.logger.tot_timesteps > 0:  # at least one iteration done
             path = os.path.join(run_dir, f"model_{runner.current_learning_iteration}.pt")
             runner.save(path)
             print(f"interrupted: saved {path}")
