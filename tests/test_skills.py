@@ -168,7 +168,7 @@ def _place_world_like_world0(env, world, yaw, xy):
 
 
 @pytest.mark.parametrize("task", ["h1_reaching", "h1_stepping"])
-def test_targets_sit_around_the_robot_in_its_heading_frame(skill_env, monkeypatch, task):
+def test_targets_sit_around_the_reset_robot_in_its_heading_frame(skill_env, monkeypatch, task):
     env = skill_env(task)
     env.reset_idx(torch.ones(env.num_envs, dtype=torch.bool))
     yaw = 2.0
@@ -180,7 +180,7 @@ def test_targets_sit_around_the_robot_in_its_heading_frame(skill_env, monkeypatc
         home, offset = env.foot_home, torch.tensor([[0.0, 0.0], [0.15, -0.2]])
         targets, error = lambda: env.foot_targets, env.foot_error
     monkeypatch.setattr(env, "sample_offsets", lambda count: offset.expand(count, *offset.shape).clone())
-    env._resample_goals(torch.ones(env.num_envs, dtype=torch.bool))
+    env._reset_goals(torch.ones(env.num_envs, dtype=torch.bool))  # as a reset of these poses would
 
     # world 1's targets are world 0's, turned by the yaw about world 1's root and moved with it
     c, s_ = math.cos(yaw), math.sin(yaw)
@@ -196,11 +196,19 @@ def test_targets_sit_around_the_robot_in_its_heading_frame(skill_env, monkeypatc
     env.reset_idx(torch.ones(env.num_envs, dtype=torch.bool))
 
 
-def test_a_reset_reanchors_the_targets_on_the_reset_robot(skill_env):
+def test_targets_stay_anchored_on_the_reset_robot_until_the_next_reset(skill_env):
     env = skill_env("h1_reaching")
     env.reset_idx(torch.ones(env.num_envs, dtype=torch.bool))
-    rel = env.wrist_targets - env.root_pos[:, None]
-    assert torch.allclose(rel, env.wrist_home + env.wrist_offsets, atol=1e-5)
+    root = env.root_pos.clone()
+    assert torch.allclose(env.wrist_targets - root[:, None], env.wrist_home + env.wrist_offsets, atol=1e-5)
+    # the robot moves and turns; a goal change still places the target around where it was reset
+    _place_world_like_world0(env, 1, 0.5, [0.3, 0.2])
+    env._resample_goals(torch.ones(env.num_envs, dtype=torch.bool))
+    assert torch.allclose(env.wrist_targets[1] - root[1], env.wrist_home + env.wrist_offsets[1], atol=1e-5)
+    # a reset re-anchors on the robot as it stands then
+    env.reset_idx(torch.tensor([False, True, False, False]))
+    assert torch.allclose(env.anchor_pos[1], env.root_pos[1]) and torch.allclose(env.anchor_yaw[1], env.heading[1])
+    env.reset_idx(torch.ones(env.num_envs, dtype=torch.bool))
 
 
 def test_goals_change_every_second_on_each_envs_own_clock(skill_env):
@@ -208,9 +216,9 @@ def test_goals_change_every_second_on_each_envs_own_clock(skill_env):
     env.reset_idx(torch.ones(env.num_envs, dtype=torch.bool))
     assert env.goal_interval == 100
     env.episode_length_buf[:] = torch.tensor([100, 37, 200, 99])
-    before = env.height_target.clone()
+    env.height_target[:] = -1.0  # a value no draw gives (a draw may repeat a clipped height)
     env._post_physics_step_callback()
-    changed = env.height_target != before
+    changed = env.height_target != -1.0
     assert changed.tolist() == [True, False, True, False]
     # a rollout ends on the step before its goal changes, and on an episode's last step
     env.episode_length_buf[:] = torch.tensor([99, 37, 199, env.max_episode_length - 1])

@@ -3,15 +3,15 @@
 Each env draws a new target whenever its own episode clock reaches a multiple of
 `goals.resampling_time` (the reference advanced one global counter, so all envs switched at the same
 step; with rsl_rl's random initial episode lengths the switches here are spread over the second).
-A target is placed where the robot stands when it is drawn:
+Targets are anchored on the robot as it stands after each reset (root position and heading):
 
-    target = root + R(heading) · (home + offset)
+    target = root_reset + R(heading_reset) · (home + offset)
 
 `home` is the wrist or foot position at the default pose relative to the root, in the heading frame
-(a constant of the robot), `offset` the sampled displacement. The target then stays fixed in the
-world until the next change, and every reset draws a new one around the reset robot (the reference
-anchored all targets once, in the world frame, at construction). The goal in the observation is
-(current − target) rotated into the heading frame, so no skill depends on absolute yaw.
+(a constant of the robot), `offset` the sampled displacement; a target stays fixed in the world
+until the next goal change. (The reference captured the world positions once, at construction,
+which only fits robots that always reset at the same spot facing +x.) The goal in the observation
+is (current − target) rotated into the current heading frame, so no skill depends on absolute yaw.
 """
 
 from __future__ import annotations
@@ -39,8 +39,10 @@ class GoalSkillEnv(LeggedRobot):
 
     def _init_buffers(self) -> None:
         super()._init_buffers()
-        self.goal_interval = max(int(round(self.cfg.goals.resampling_time / self.dt)), 1)
+        self.goal_interval = max(round(self.cfg.goals.resampling_time / self.dt), 1)
         self._record_home_positions()
+        self.anchor_pos = torch.zeros(self.num_envs, 3, device=self.device)  # root after the last reset
+        self.anchor_yaw = torch.zeros(self.num_envs, device=self.device)  # heading after the last reset
 
     def _record_home_positions(self) -> None:
         """Wrists and feet at the default pose, relative to the root, with the root upright at yaw 0
@@ -64,11 +66,13 @@ class GoalSkillEnv(LeggedRobot):
         super()._post_physics_step_callback()
 
     def _reset_goals(self, mask: torch.Tensor) -> None:
+        self.anchor_pos[:] = torch.where(mask[:, None], self.root_pos, self.anchor_pos)
+        self.anchor_yaw[:] = torch.where(mask, self.heading, self.anchor_yaw)
         self._resample_goals(mask)
 
     def _place(self, home: torch.Tensor, offset: torch.Tensor) -> torch.Tensor:
-        """World positions (n, k, 3) of points given relative to the root in the heading frame."""
-        return self.root_pos[:, None] + world_to_heading(-self.heading[:, None], home + offset)
+        """World positions (n, k, 3) of points given in the heading frame of the reset robot."""
+        return self.anchor_pos[:, None] + world_to_heading(-self.anchor_yaw[:, None], home + offset)
 
     def _to_heading(self, v: torch.Tensor) -> torch.Tensor:
         """World vectors (n, k, 3) in each robot's heading frame."""
