@@ -17,8 +17,9 @@ setup(
         "tensorboard",
     ],
     extras_require={
-        "dev": ["pytest", "onnxruntime", "imageio", "imageio-ffmpeg"],
+        "dev": ["pytest", "onnxruntime", "imageio", "imageio-ffmpeg", "matplotlib"],
         "video": ["imageio", "imageio-ffmpeg"],
+        "plots": ["matplotlib"],
         "onnx": ["onnxruntime"],
     },
 )
