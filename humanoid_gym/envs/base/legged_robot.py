@@ -107,7 +107,7 @@ class LeggedRobot(VecEnv):
         self.rew_buf = torch.zeros(n, device=dev)
         self.reset_buf = torch.zeros(n, dtype=torch.bool, device=dev)
         self.time_out_buf = torch.zeros(n, dtype=torch.bool, device=dev)
-        self.episode_length_buf = torch.zeros(n, dtype=torch.long, device=dev)
+        self._episode_length = torch.zeros(n, dtype=torch.long, device=dev)
         self.common_step_counter = 0
         self.push_vel = torch.zeros(n, 5, device=dev)
         self.friction_coeffs = torch.ones(n, 1, device=dev)
@@ -137,6 +137,16 @@ class LeggedRobot(VecEnv):
             changed = True
         if changed:
             self.sim.set_const()
+
+    @property
+    def episode_length_buf(self) -> torch.Tensor:
+        return self._episode_length
+
+    @episode_length_buf.setter
+    def episode_length_buf(self, value: torch.Tensor) -> None:
+        # rsl_rl assigns a new tensor (random initial lengths); a captured step graph reads this
+        # buffer's memory, so the values are copied in, never rebound
+        self._episode_length.copy_(value)
 
     # ==================================================================================== step
     def step(self, actions: torch.Tensor):
