@@ -50,8 +50,7 @@ def test_every_task_scene_builds_and_steps(robot, task):
     assert ((rew >= 0) & (rew <= sum(env.reward_scales.values()) + 1e-6)).all()
     err = env.evaluation_error()
     assert err.shape == (2,) and torch.isfinite(err).all()
-    if task != "footballshoot":  # its 1.5 m threshold on mean |Δ| can hold for a ball that never moved
-        assert not env.success().any()
+    assert not env.success().any()  # nothing is solved by standing still
     assert env.cfg.evaluation.success_threshold > 0
 
 

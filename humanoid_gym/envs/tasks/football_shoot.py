@@ -114,5 +114,6 @@ class FootballShootEnv(TaskEnv):
         return self.kernel(self.ball_pos - self.ball_goal, k=1.0)
 
     def evaluation_error(self) -> torch.Tensor:
-        """Mean |ball − goal| over xyz [m]."""
-        return (self.ball_pos - self.ball_goal).abs().mean(dim=1)
+        """||ball − goal|| [m]. The reference's mean |Δ| over xyz is 1.3–1.9 m for a ball that never
+        moved, under the paper's 1.5 m threshold; the distance (over 4 m at spawn) is not."""
+        return torch.norm(self.ball_pos - self.ball_goal, dim=1)
