@@ -25,6 +25,7 @@ EXTRA = [
     {"name": "--steps", "type": int, "default": 200, "help": "timed env steps per measurement"},
     {"name": "--ppo_iterations", "type": int, "default": 3, "help": "timed PPO iterations"},
     {"name": "--eager", "action": "store_true", "help": "do not record the env step as a CUDA graph"},
+    {"name": "--graph", "action": "store_true", "help": "record the env step as one CUDA graph"},
     {"name": "--single", "action": "store_true", "help": "(internal) measure one env count, print JSON"},
 ]
 
@@ -57,7 +58,8 @@ def measure(args) -> dict:
 
     t0 = time.perf_counter()
     env_cfg, _ = task_registry.get_cfgs(args.task)
-    env_cfg.sim.capture_env_step = not args.eager
+    if args.graph or args.eager:
+        env_cfg.sim.capture_env_step = bool(args.graph)
     env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
     runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, log_dir=None)
     setup_s = time.perf_counter() - t0
@@ -75,7 +77,7 @@ def measure(args) -> dict:
 
     result = {
         "num_envs": n,
-        "graph": not args.eager,
+        "graph": bool(env_cfg.sim.capture_env_step),
         "device": str(dev),
         "setup_s": setup_s,
         "physics": _rate(env.sim.step, args.steps, n, dev),
@@ -128,6 +130,7 @@ def main() -> None:
         cmd = [sys.executable, os.path.abspath(__file__), "--single", f"--task={args.task}", f"--num_envs={count}",
                f"--device={args.device}", f"--steps={args.steps}", f"--ppo_iterations={args.ppo_iterations}"]
         cmd += ["--eager"] if args.eager else []
+        cmd += ["--graph"] if args.graph else []
         proc = subprocess.run(cmd, capture_output=True, text=True)
         line = [ln for ln in proc.stdout.splitlines() if ln.startswith("BENCHMARK_JSON ")]
         if proc.returncode != 0 or not line:

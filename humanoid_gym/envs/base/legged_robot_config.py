@@ -98,7 +98,10 @@ class LeggedRobotCfg(BaseConfig):
         nconmax = 32  # expected contacts per world (pooled over worlds)
         njmax = 192  # hard per-world constraint rows: 4 per pyramidal contact + joint limits
         use_graphs = True
-        capture_env_step = True  # on CUDA, the whole policy step (torch + physics) as one CUDA graph
+        # On CUDA, record the whole policy step (torch + physics) as one CUDA graph. Off by default
+        # until tools/check_step_graph.py has confirmed it on a GPU (it has not yet been run on one);
+        # the physics itself is always a captured graph.
+        capture_env_step = False
 
 
 class LeggedRobotCfgPPO(BaseConfig):
