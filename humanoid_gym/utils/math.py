@@ -14,13 +14,6 @@ def quat_rotate_inverse(q: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
     return v - w * t + torch.cross(xyz, t, dim=-1)
 
 
-def quat_rotate(q: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
-    """Rotate body vectors `v` into the world (R(q) v)."""
-    w, xyz = q[..., :1], q[..., 1:]
-    t = 2.0 * torch.cross(xyz, v, dim=-1)
-    return v + w * t + torch.cross(xyz, t, dim=-1)
-
-
 def quat_to_euler_xyz(q: torch.Tensor) -> torch.Tensor:
     """Roll, pitch, yaw (fixed-axis x-y-z), each wrapped to (-pi, pi]."""
     w, x, y, z = q.unbind(-1)

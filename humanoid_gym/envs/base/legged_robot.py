@@ -271,6 +271,17 @@ class LeggedRobot(VecEnv):
         self.extras["time_outs"] = self.time_out_buf
         self.reset_buf = terminated | self.time_out_buf
 
+    def _sites_at_default_pose(self, sites: torch.Tensor) -> torch.Tensor:
+        """(k, 3) positions of `sites` relative to the root, with the robot upright at yaw 0 in its
+        default pose (world and heading frame agree). Construction only: the first reset
+        overwrites the pose written here."""
+        s, dev = self.sim, self.device
+        s.qpos[:, 0:3] = torch.tensor(self.cfg.init_state.pos, device=dev)
+        s.qpos[:, 3:7] = torch.tensor([1.0, 0.0, 0.0, 0.0], device=dev)
+        s.qpos[:, self.dof_qpos_idx] = self.default_dof_pos
+        s.forward()
+        return (s.site_xpos[0, sites] - s.qpos[0, 0:3]).clone()
+
     # ================================================================================== resets
     def reset_idx(self, mask: torch.Tensor) -> None:
         """Reset the envs where `mask` is True; vectorised, the others are untouched."""

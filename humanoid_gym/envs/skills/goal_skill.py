@@ -45,16 +45,9 @@ class GoalSkillEnv(LeggedRobot):
         self.anchor_yaw = torch.zeros(self.num_envs, device=self.device)  # heading after the last reset
 
     def _record_home_positions(self) -> None:
-        """Wrists and feet at the default pose, relative to the root, with the root upright at yaw 0
-        (so world and heading frame agree). The first reset overwrites the pose written here."""
-        s, dev = self.sim, self.device
-        s.qpos[:, 0:3] = torch.tensor(self.cfg.init_state.pos, device=dev)
-        s.qpos[:, 3:7] = torch.tensor([1.0, 0.0, 0.0, 0.0], device=dev)
-        s.qpos[:, self.dof_qpos_idx] = self.default_dof_pos
-        s.forward()
-        root = s.qpos[0, 0:3]
-        self.wrist_home = (s.site_xpos[0, self.wrist_sites] - root).clone()  # (2, 3): left, right
-        self.foot_home = (s.site_xpos[0, self.foot_sites] - root).clone()
+        """Wrists and feet at the default pose, relative to the root (upright, yaw 0)."""
+        self.wrist_home = self._sites_at_default_pose(self.wrist_sites)  # (2, 3): left, right
+        self.foot_home = self._sites_at_default_pose(self.foot_sites)
 
     # ---------------------------------------------------------------------------------- goals
     def _resample_goals(self, mask: torch.Tensor) -> None:

@@ -77,14 +77,8 @@ class FarReachEnv(TaskEnv):
         self.wrist_targets = torch.zeros(n, 2, 3, device=dev)
 
     def _wrist_home(self) -> torch.Tensor:
-        """(2, 3) wrists at the default pose relative to the root (upright, yaw 0); the first reset
-        overwrites the pose written here."""
-        s, dev = self.sim, self.device
-        s.qpos[:, 0:3] = torch.tensor(self.cfg.init_state.pos, device=dev)
-        s.qpos[:, 3:7] = torch.tensor([1.0, 0.0, 0.0, 0.0], device=dev)
-        s.qpos[:, self.dof_qpos_idx] = self.default_dof_pos
-        s.forward()
-        return (s.site_xpos[0, self.wrist_sites] - s.qpos[0, 0:3]).clone()
+        """(2, 3) wrists at the default pose relative to the root (upright, yaw 0)."""
+        return self._sites_at_default_pose(self.wrist_sites)
 
     def _sample_targets(self) -> torch.Tensor:
         """(n, 2, 3) world targets around each robot's current xy and heading, at standing height."""
