@@ -10,3 +10,17 @@ def logs_dir() -> str:
 
 
 LOGS_DIR = logs_dir()
+
+
+def project_path(path: str) -> str:
+    """A path a config or a saved run names, made absolute. Run folders store project files relative to
+    the project root; an absolute path from where the project used to be is found under resources/ here."""
+    if not path:
+        return path
+    if not os.path.isabs(path):
+        return os.path.join(ROOT_DIR, path)
+    if not os.path.exists(path) and f"{os.sep}resources{os.sep}" in path:
+        moved = os.path.join(RESOURCES_DIR, path.rsplit(f"{os.sep}resources{os.sep}", 1)[1])
+        if os.path.exists(moved):
+            return moved
+    return path

@@ -134,7 +134,7 @@ def test_skills_are_saved_inside_the_actor_state(skill_files):
 def test_export_contains_the_whole_blended_pipeline(skill_files, tmp_path):
     import onnxruntime
 
-    from humanoid_gym.rl.export import export_jit, export_onnx
+    from humanoid_gym.rl.export import export_onnx
 
     files, _ = skill_files
     actor, obs = make_actor(files)
@@ -142,7 +142,8 @@ def test_export_contains_the_whole_blended_pipeline(skill_files, tmp_path):
     actor.eval()
     with torch.no_grad():
         expected = actor(obs)
-    jit = torch.jit.load(export_jit(actor, str(tmp_path / "p.pt")))
+    torch.jit.script(actor.as_jit()).save(str(tmp_path / "p.pt"))  # what rsl_rl's export_policy_to_jit does
+    jit = torch.jit.load(str(tmp_path / "p.pt"))
     torch.testing.assert_close(jit(obs["policy"]), expected, rtol=1e-5, atol=1e-5)
     torch.testing.assert_close(jit.blend_weights(obs["policy"]), actor.blend_weights, rtol=1e-5, atol=1e-5)
     session = onnxruntime.InferenceSession(export_onnx(actor, str(tmp_path / "p.onnx")))

@@ -149,7 +149,7 @@ class BlendActorCritic(MLPModel):
     def as_jit(self) -> nn.Module:
         return _ExportedBlend(self)
 
-    def as_onnx(self, verbose: bool = False) -> nn.Module:
+    def as_onnx(self) -> nn.Module:  # rsl_rl >= 5.5.2's signature
         return _OnnxExportedBlend(self)
 
 

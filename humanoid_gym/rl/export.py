@@ -1,4 +1,10 @@
-"""Export a trained actor (normaliser + network + deterministic head) to TorchScript and ONNX."""
+"""Export a trained policy (normaliser + network + deterministic head) to TorchScript and ONNX.
+
+TorchScript goes through rsl_rl's own `OnPolicyRunner.export_policy_to_jit`. ONNX is written here
+because rsl_rl's exporter uses torch's dynamo path, which puts the weights in a second `.data`
+file and prints its progress; one self-contained file is what a deployment tool wants. Both take
+the model's `as_jit()` / `as_onnx()`, so every actor (MLP, blended, baselines) exports the same way.
+"""
 
 from __future__ import annotations
 
@@ -7,17 +13,17 @@ import os
 import torch
 
 
-def export_jit(actor, path: str) -> str:
-    model = actor.as_jit().to("cpu").eval()
-    scripted = torch.jit.script(model)
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    scripted.save(path)
-    return path
+def export_policy(runner, out_dir: str, tag: str) -> dict:
+    """<out_dir>/<tag>_policy.pt (TorchScript) and <tag>_policy.onnx of the runner's policy."""
+    jit_name = f"{tag}_policy.pt"
+    runner.export_policy_to_jit(out_dir, jit_name)
+    onnx = export_onnx(runner.alg.get_policy(), os.path.join(out_dir, f"{tag}_policy.onnx"))
+    return {"jit": os.path.join(out_dir, jit_name), "onnx": onnx}
 
 
-def export_onnx(actor, path: str) -> str:
-    """One self-contained .onnx file (the legacy exporter; the dynamo one splits out the weights)."""
-    model = actor.as_onnx(verbose=False).to("cpu").eval()
+def export_onnx(policy, path: str) -> str:
+    """`policy`: the actor model (runner.alg.get_policy()); one .onnx file with the weights inside."""
+    model = policy.as_onnx().to("cpu").eval()
     os.makedirs(os.path.dirname(path), exist_ok=True)
     torch.onnx.export(
         model,

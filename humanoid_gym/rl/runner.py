@@ -2,13 +2,18 @@
 
 from __future__ import annotations
 
+import contextlib
 import copy
-import os
+import datetime
+import io
+import re
+import statistics
+import sys
 
-import torch
 from rsl_rl.runners import OnPolicyRunner
 
 from humanoid_gym.envs.base.base_config import to_dict
+from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
 
 
@@ -63,13 +68,60 @@ def _shape_mismatches(expected: dict, found: dict) -> list[str]:
     return out
 
 
+_ESCAPES = re.compile(r"\x1b\[[0-9;]*m")
+
+
 class Runner(OnPolicyRunner):
-    """OnPolicyRunner whose `load` checks shapes first and continues the iteration count."""
+    """OnPolicyRunner whose `load` checks shapes first and continues the iteration count, and whose
+    console output is one line per iteration, with rsl_rl's full block every `full_log_interval`
+    iterations (every iteration when verbose); no escape codes when stdout is not a terminal."""
+
+    def __init__(self, env, train_cfg: dict, log_dir: str | None = None, device: str = "cpu",
+                 full_log_interval: int = 50, verbose: bool = False) -> None:
+        quiet = contextlib.nullcontext() if verbose else contextlib.redirect_stdout(io.StringIO())
+        with quiet:  # rsl_rl prints both models' layer lists at construction
+            super().__init__(env, train_cfg, log_dir=log_dir, device=device)
+        self.full_log_interval = max(int(full_log_interval), 1)
+        self.verbose = verbose
+        self._log_block = self.logger.log
+        self.logger.log = self._log_iteration
+        if not verbose:  # rsl_rl reports every repository it cannot find a git state for
+            init_writer = self.logger.init_logging_writer
+
+            def quiet_init_writer():
+                with contextlib.redirect_stdout(io.StringIO()):
+                    init_writer()
+
+            self.logger.init_logging_writer = quiet_init_writer
+
+    def _log_iteration(self, it: int, start_it: int, total_it: int, collect_time: float, learn_time: float,
+                       *args, **kwargs) -> None:
+        logger = self.logger
+        errors = [float(e["Task/error"]) for e in logger.ep_extras if "Task/error" in e]
+        block = io.StringIO()
+        with contextlib.redirect_stdout(block):  # rsl_rl also writes TensorBoard scalars here
+            self._log_block(it, start_it, total_it, collect_time, learn_time, *args, **kwargs)
+        if logger.writer is None:
+            return
+        done = it + 1 - start_it
+        if self.verbose or done == 1 or (it + 1) % self.full_log_interval == 0 or it + 1 == total_it:
+            text = block.getvalue()
+            print(text if sys.stdout.isatty() else _ESCAPES.sub("", text), end="", flush=True)
+            return
+        steps = self.cfg["num_steps_per_env"] * self.env.num_envs * logger.gpu_world_size
+        fps = steps / max(collect_time + learn_time, 1e-9)
+        eta = datetime.timedelta(seconds=int(logger.tot_time / done * (total_it - it - 1)))
+        line = f"it {it + 1}/{total_it}  {fps:,.0f} steps/s"
+        if logger.rewbuffer:
+            line += f"  reward {statistics.mean(logger.rewbuffer):.2f}  ep len {statistics.mean(logger.lenbuffer):.0f}"
+        if errors:
+            line += f"  error {statistics.mean(errors):.3f}"
+        print(f"{line}  ETA {eta}", flush=True)
 
     def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None) -> dict:
-        if not os.path.isfile(path):
-            raise UserError(f"checkpoint not found: {path}")
-        loaded = torch.load(path, weights_only=False, map_location=map_location or self.device)
+        loaded = runs.load_checkpoint(path, map_location=map_location or self.device)
+        if "actor_state_dict" not in loaded or "iter" not in loaded:
+            raise UserError(f"checkpoint {path} is not a training checkpoint (model_<it>.pt of a run)")
         for part, model in (("actor", self.alg.actor), ("critic", self.alg.critic)):
             diffs = _shape_mismatches(model.state_dict(), loaded.get(f"{part}_state_dict", {}))
             if diffs:

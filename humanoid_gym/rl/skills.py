@@ -104,10 +104,12 @@ def skill_source(spec: dict, robot: str, skill: str) -> str:
 
 def read_skill(path: str, skill: str) -> tuple[dict, dict]:
     """(arch, state_dict of a FrozenSkill) from a skill file or from a run's model_<it>.pt."""
-    loaded = torch.load(path, map_location="cpu", weights_only=False)
-    if isinstance(loaded, dict) and loaded.get("format") == SKILL_FORMAT:
+    from humanoid_gym.utils import runs
+
+    loaded = runs.load_checkpoint(path, map_location="cpu")
+    if loaded.get("format") == SKILL_FORMAT:
         return {k: loaded[k] for k in ARCH_KEYS}, loaded["state_dict"]
-    if isinstance(loaded, dict) and "actor_state_dict" in loaded:
+    if "actor_state_dict" in loaded:
         return _read_run_checkpoint(path, loaded, skill)
     raise UserError(f"skill '{skill}': {path} is neither a skill file ({SKILL_FORMAT}) nor an rsl_rl checkpoint")
 
@@ -228,7 +230,16 @@ def save_skill(skill: FrozenSkill, out: str, source: str = "") -> str:
 
 
 def check_skill_sources(skills: dict, robot: str) -> None:
-    """Fail fast (before an env is built) when a skill a task names cannot be found."""
+    """Fail fast (before an env is built) when skills a task names cannot be found: all of them in
+    one error, each with the commands that make it."""
+    problems = []
     for name, spec in (skills or {}).items():
         if not spec.get("arch"):
-            skill_source(spec, robot, name)
+            try:
+                skill_source(spec, robot, name)
+            except UserError as e:
+                problems.append(str(e))
+    if len(problems) == 1:
+        raise UserError(problems[0])
+    if problems:
+        raise UserError(f"{len(problems)} skills are missing:\n  - " + "\n  - ".join(problems))

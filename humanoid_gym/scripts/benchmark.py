@@ -20,10 +20,12 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspa
 
 from humanoid_gym.utils.cli import get_args, run_main  # noqa: E402
 
+FLAGS = ("task", "num_envs", "device", "verbose")
+EXAMPLE = "python humanoid_gym/scripts/benchmark.py --task=h1_walking --num_envs_list=1024,4096,8192"
 EXTRA = [
     {"name": "--num_envs_list", "type": str, "default": None, "help": "comma-separated env counts"},
-    {"name": "--steps", "type": int, "default": 200, "help": "timed env steps per measurement"},
-    {"name": "--ppo_iterations", "type": int, "default": 3, "help": "timed PPO iterations"},
+    {"name": "--steps", "type": int, "default": 200, "min": 1, "help": "timed env steps per measurement (default: 200)"},
+    {"name": "--ppo_iterations", "type": int, "default": 3, "min": 1, "help": "timed PPO iterations (default: 3)"},
     {"name": "--eager", "action": "store_true", "help": "do not record the env step as a CUDA graph"},
     {"name": "--graph", "action": "store_true", "help": "record the env step as one CUDA graph"},
     {"name": "--single", "action": "store_true", "help": "(internal) measure one env count, print JSON"},
@@ -119,18 +121,31 @@ def table(results: list[dict], task: str) -> str:
     return "\n".join(lines)
 
 
+def parse_counts(text: str) -> list[int]:
+    from humanoid_gym.utils.errors import UserError
+
+    try:
+        counts = [int(c) for c in text.split(",") if c.strip()]
+    except ValueError:
+        raise UserError(f"--num_envs_list must be comma-separated integers, like 1024,4096 (got '{text}')") from None
+    if not counts or min(counts) < 1:
+        raise UserError(f"--num_envs_list needs env counts of at least 1 (got '{text}')")
+    return counts
+
+
 def main() -> None:
-    args = get_args("Benchmark env and training throughput.", EXTRA)
+    args = get_args("Benchmark env and training throughput (env-steps/s).", EXTRA, flags=FLAGS, example=EXAMPLE)
     if args.single:
         print("BENCHMARK_JSON " + json.dumps(measure(args)))
         return
-    counts = [int(c) for c in args.num_envs_list.split(",")] if args.num_envs_list else [args.num_envs or 16]
+    counts = parse_counts(args.num_envs_list) if args.num_envs_list else [args.num_envs or 16]
     results = []
     for count in counts:
         cmd = [sys.executable, os.path.abspath(__file__), "--single", f"--task={args.task}", f"--num_envs={count}",
                f"--device={args.device}", f"--steps={args.steps}", f"--ppo_iterations={args.ppo_iterations}"]
         cmd += ["--eager"] if args.eager else []
         cmd += ["--graph"] if args.graph else []
+        cmd += ["--verbose"] if args.verbose else []
         proc = subprocess.run(cmd, capture_output=True, text=True)
         line = [ln for ln in proc.stdout.splitlines() if ln.startswith("BENCHMARK_JSON ")]
         if proc.returncode != 0 or not line:

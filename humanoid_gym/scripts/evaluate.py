@@ -19,15 +19,17 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 
-from humanoid_gym.utils.cli import get_args, run_main  # noqa: E402
+from humanoid_gym.utils.cli import RUN_FLAGS, check_task, get_args, run_main  # noqa: E402
 
 EXTRA = [
-    {"name": "--rollouts", "type": int, "default": 20, "help": "rollouts per run (the paper: 20)"},
+    {"name": "--rollouts", "type": int, "default": 20, "min": 1, "help": "rollouts per run (default: 20, as the paper)"},
     {"name": "--runs", "type": str, "default": None,
      "help": "several runs in one table: task:run[:checkpoint],... (run -1 = the latest)"},
     {"name": "--out", "type": str, "default": None, "help": "folder for the combined table of all runs"},
 ]
 DEFAULT_NUM_ENVS = 4
+EXAMPLE = ("python humanoid_gym/scripts/evaluate.py --task=h1_reaching --load_run=-1\n"
+           "  python humanoid_gym/scripts/evaluate.py --runs=h1_reaching:-1,h1_walking:-1 --out=tables")
 
 
 def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None):
@@ -101,11 +103,16 @@ def write_tables(out_dir: str, name: str, rows) -> None:
 
 def run_specs(args) -> list[tuple[str, str, int | None]]:
     """(task, load_run, checkpoint) from --runs, or from --task with a comma list in --load_run."""
+    from humanoid_gym.utils.errors import UserError
+
     if args.runs:
         specs = []
         for item in filter(None, (s.strip() for s in args.runs.split(","))):
             parts = item.split(":")
+            check_task(parts[0])
             run = parts[1] if len(parts) > 1 and parts[1] else "-1"
+            if len(parts) > 2 and parts[2] and not parts[2].lstrip("-").isdigit():
+                raise UserError(f"--runs entry '{item}': the checkpoint must be an iteration number")
             specs.append((parts[0], run, int(parts[2]) if len(parts) > 2 and parts[2] else args.checkpoint))
         return specs
     return [(args.task, run.strip(), args.checkpoint) for run in (args.load_run or "-1").split(",")]
@@ -126,7 +133,8 @@ def evaluate(args) -> list[tuple[str, dict]]:
 
 
 def main() -> None:
-    evaluate(get_args("Evaluate trained humanoid_gym runs with the paper's metrics.", EXTRA))
+    evaluate(get_args("Evaluate trained runs with the paper's metrics (Error, success, Tilt, h, tau, P).", EXTRA,
+                      flags=RUN_FLAGS, example=EXAMPLE, defaults={"num_envs": DEFAULT_NUM_ENVS, "load_run": -1}))
 
 
 if __name__ == "__main__":

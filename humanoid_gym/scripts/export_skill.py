@@ -15,6 +15,9 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspa
 
 from humanoid_gym.utils.cli import get_args, run_main  # noqa: E402
 
+FLAGS = ("task", "load_run", "checkpoint", "experiment_name", "verbose")
+EXAMPLE = "python humanoid_gym/scripts/export_skill.py --task=h1_walking --load_run=-1"
+
 EXTRA = [{"name": "--out", "type": str, "default": None, "help": "file to write (default: the shipped location)"}]
 
 
@@ -33,7 +36,8 @@ def export_skill(args) -> str:
 
 
 def main() -> None:
-    export_skill(get_args("Write a trained skill as a skill file for the blended tasks.", EXTRA))
+    export_skill(get_args("Write a trained skill run as the skill file the blended tasks load.", EXTRA,
+                          flags=FLAGS, example=EXAMPLE, defaults={"load_run": -1}))
 
 
 if __name__ == "__main__":

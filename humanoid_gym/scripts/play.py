@@ -10,19 +10,20 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 
-from humanoid_gym.utils.cli import get_args, run_main  # noqa: E402
+from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main  # noqa: E402
 
 EXTRA = [
-    {"name": "--steps", "type": int, "default": 500, "help": "policy steps to run"},
+    {"name": "--steps", "type": int, "default": 500, "min": 1, "help": "policy steps to run (default: %(default)s)"},
     {"name": "--no_video", "action": "store_true", "help": "skip the mp4"},
     {"name": "--no_export", "action": "store_true", "help": "skip TorchScript/ONNX export"},
 ]
+EXAMPLE = "python humanoid_gym/scripts/play.py --task=h1_walking --load_run=-1"
 
 
 def play(args) -> dict:
     import torch
 
-    from humanoid_gym.rl.export import export_jit, export_onnx
+    from humanoid_gym.rl.export import export_policy
     from humanoid_gym.utils.loading import load_run
 
     env, env_cfg, runner, _, run_dir, checkpoint = load_run(args, default_num_envs=1)
@@ -31,8 +32,7 @@ def play(args) -> dict:
     tag = os.path.splitext(os.path.basename(checkpoint))[0]
     written = {}
     if not args.no_export:
-        written["jit"] = export_jit(runner.alg.get_policy(), os.path.join(out_dir, f"{tag}_policy.pt"))
-        written["onnx"] = export_onnx(runner.alg.get_policy(), os.path.join(out_dir, f"{tag}_policy.onnx"))
+        written.update(export_policy(runner, out_dir, tag))
 
     video = None
     if not args.no_video:
@@ -67,7 +67,8 @@ def play(args) -> dict:
 
 
 def main() -> None:
-    play(get_args("Play, record and export a trained humanoid_gym policy.", EXTRA))
+    play(get_args("Play a trained policy: record an mp4 of env 0, export TorchScript and ONNX.", EXTRA,
+                  flags=RUN_FLAGS, example=EXAMPLE, defaults={"num_envs": 1, "load_run": -1}))
 
 
 if __name__ == "__main__":

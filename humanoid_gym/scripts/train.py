@@ -7,7 +7,11 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 
-from humanoid_gym.utils.cli import get_args, run_main  # noqa: E402
+from humanoid_gym.utils.cli import TRAIN_FLAGS, get_args, run_main  # noqa: E402
+from humanoid_gym.utils.errors import UserError  # noqa: E402
+
+EXAMPLE = ("python humanoid_gym/scripts/train.py --task=h1_walking --num_envs=4096\n"
+           "  python humanoid_gym/scripts/train.py --task=h1_walking --resume --load_run=-1 --max_iterations=500")
 
 
 def train(args) -> str:
@@ -17,8 +21,13 @@ def train(args) -> str:
     from humanoid_gym.utils import runs
     from humanoid_gym.utils.task_registry import apply_train_args, config_dicts, task_registry
 
+    if not args.resume and (args.load_run is not None or args.checkpoint is not None):
+        raise UserError("--load_run and --checkpoint choose what to continue: add --resume "
+                        "(a new run always starts from scratch)")
     env_cfg, train_cfg = task_registry.get_cfgs(args.task)  # fails fast on an unknown task
     apply_train_args(train_cfg, args)
+    if train_cfg.runner.max_iterations < 1:
+        raise UserError(f"max_iterations must be at least 1 (the config of {args.task} says {train_cfg.runner.max_iterations})")
     if getattr(train_cfg.policy, "skills", None):  # a blended task: its skills must exist first
         from humanoid_gym.rl.skills import check_skill_sources
 
@@ -29,30 +38,35 @@ def train(args) -> str:
         experiment = train_cfg.runner.experiment_name
         run = runs.find_run(experiment, train_cfg.runner.load_run if train_cfg.runner.load_run is not None else -1)
         resume_path = runs.find_checkpoint(run, train_cfg.runner.checkpoint if train_cfg.runner.checkpoint is not None else -1)
+        runs.load_checkpoint(resume_path)  # a broken checkpoint fails before the env is built
 
-    env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
     run_dir = runs.new_run_dir(train_cfg.runner.experiment_name, train_cfg.runner.run_name) if is_main_rank else None
-    runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, train_cfg, log_dir=run_dir)
-    if resume_path is not None:
-        print(f"resuming from {resume_path}")
-        runner.load(resume_path)
     try:
+        env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
+        runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, train_cfg, log_dir=run_dir)
+        if resume_path is not None:
+            runner.load(resume_path)
+            print(f"resuming from {resume_path} at iteration {runner.current_learning_iteration}")
         if run_dir is not None:
             runs.save_config(run_dir, args.task, *config_dicts(env_cfg, train_cfg))
-        runner.learn(train_cfg.runner.max_iterations, init_at_random_ep_len=True)
-    except KeyboardInterrupt:  # Ctrl-C (or timeout --signal=INT) keeps what was learned so far
-        if run_dir is not None and runner.logger.tot_timesteps > 0:  # at least one iteration done
-            path = os.path.join(run_dir, f"model_{runner.current_learning_iteration}.pt")
-            runner.save(path)
-            print(f"interrupted: saved {path}")
+            print(f"run folder: {run_dir}", flush=True)
+        try:
+            runner.learn(train_cfg.runner.max_iterations, init_at_random_ep_len=True)
+        except KeyboardInterrupt:  # Ctrl-C (or timeout --signal=INT) keeps what was learned so far
+            if run_dir is not None and runner.logger.tot_timesteps > 0:  # at least one iteration done
+                path = os.path.join(run_dir, f"model_{runner.current_learning_iteration}.pt")
+                runner.save(path)
+                print(f"interrupted: saved {path}")
     finally:
         if run_dir is not None:
             runs.remove_if_unfinished(run_dir)
+    if run_dir is not None:
+        print(f"done: {run_dir}")
     return run_dir
 
 
 def main() -> None:
-    train(get_args("Train a humanoid_gym task with PPO."))
+    train(get_args("Train a humanoid_gym skill or task with PPO.", flags=TRAIN_FLAGS, example=EXAMPLE))
 
 
 if __name__ == "__main__":

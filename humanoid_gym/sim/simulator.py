@@ -9,6 +9,8 @@ here rebinds a data array, which would silently detach a captured graph.
 from __future__ import annotations
 
 import gc
+import os
+import sys
 from contextlib import contextmanager
 
 import mujoco
@@ -17,7 +19,26 @@ import numpy as np
 import torch
 import warp as wp
 
-wp.config.quiet = True
+
+
+def _init_warp_quietly() -> None:
+    """Start Warp without its banner, its per-kernel "Module ... load" lines and, on a machine without
+    CUDA, the driver warning its C++ side prints to stderr; HUMANOID_GYM_VERBOSE=1 shows them all."""
+    if os.environ.get("HUMANOID_GYM_VERBOSE", "0") == "1":
+        wp.init()
+        return
+    wp.config.quiet = True
+    if hasattr(wp.config, "log_level"):  # warp >= 1.20 logs module loads at INFO
+        wp.config.log_level = wp.LOG_WARNING
+    sys.stderr.flush()
+    saved = os.dup(2)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 2)
+            wp.init()
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
 
 # Buffer overflows corrupt a world's contacts or constraints; solver iteration limits do not.
 BUFFER_OVERFLOWS = int(
@@ -59,6 +80,7 @@ class Simulator:
         batched_fields: tuple[str, ...] = (),
         use_graphs: bool = True,
     ) -> None:
+        _init_warp_quietly()
         self.mj_model = mj_model
         self.num_worlds = num_worlds
         self.decimation = decimation

@@ -1,41 +1,158 @@
-"""legged_gym's command-line flags, and the wrapper that turns bad input into one error line."""
+"""Command-line flags (legged_gym's names), checked up front, and the wrapper that turns bad input
+into one error line.
+
+Each script names the common flags it takes (`flags=`) plus its own (`extra=`), so its `--help` lists
+only what it uses, with true defaults, the known tasks and an example.
+"""
 
 from __future__ import annotations
 
 import argparse
+import difflib
+import os
+import re
 import sys
-
-import torch
 
 from humanoid_gym.utils.errors import UserError
 
+# name -> argparse keywords; a script picks the ones it uses
+COMMON_FLAGS = {
+    "task": dict(type=str, default="h1_walking", help="registered task name (default: %(default)s)"),
+    "num_envs": dict(type=int, default=None, help="parallel worlds (default: the task's config on cuda, 16 on cpu)"),
+    "resume": dict(action="store_true", help="continue training a run (the latest, or --load_run)"),
+    "load_run": dict(type=str, default=None, help="run folder name, or -1 for the newest run (default: -1)"),
+    "checkpoint": dict(type=int, default=None, help="iteration of model_<it>.pt to load (default: -1, the last)"),
+    "experiment_name": dict(type=str, default=None, help="log folder under logs/ (default: the task name)"),
+    "run_name": dict(type=str, default=None, help="suffix of the run folder name"),
+    "max_iterations": dict(type=int, default=None, help="PPO iterations to run (default: the task's config)"),
+    "seed": dict(type=int, default=None, help="random seed (default: the task's config)"),
+    "device": dict(type=str, default=None, help="cpu, cuda or cuda:N (default: cuda:0 if CUDA is present, else cpu)"),
+    "verbose": dict(action="store_true", help="show kernel loading, warnings and rsl_rl's full block every iteration"),
+}
+ALL_FLAGS = tuple(COMMON_FLAGS)
+TRAIN_FLAGS = ALL_FLAGS
+RUN_FLAGS = ("task", "num_envs", "load_run", "checkpoint", "experiment_name", "seed", "device", "verbose")
+# the legged_gym flag that scripts here accept and ignore (rendering is always offscreen)
+_IGNORED = ("--headless",)
+
 
 def default_device() -> str:
+    import torch
+
     return "cuda:0" if torch.cuda.is_available() else "cpu"
 
 
-def get_args(description: str = "", extra: list[dict] | None = None, argv=None) -> argparse.Namespace:
-    parser = argparse.ArgumentParser(description=description)
-    parser.add_argument("--task", type=str, default="h1_walking", help="registered task name")
-    parser.add_argument("--num_envs", type=int, default=None, help="parallel worlds (default: config; 16 on cpu)")
-    parser.add_argument("--headless", action="store_true", help="no viewer (always true: rendering is offscreen)")
-    parser.add_argument("--resume", action="store_true", help="resume training from a checkpoint")
-    parser.add_argument("--load_run", type=str, default=None, help="run folder name, or -1 for the latest")
-    parser.add_argument("--checkpoint", type=int, default=None, help="iteration of model_<it>.pt, -1 = latest")
-    parser.add_argument("--experiment_name", type=str, default=None)
-    parser.add_argument("--run_name", type=str, default=None)
-    parser.add_argument("--max_iterations", type=int, default=None)
-    parser.add_argument("--seed", type=int, default=None)
-    parser.add_argument("--device", type=str, default=None, help="cpu, cuda or cuda:i (default: cuda:0 if present)")
+def known_tasks() -> list[str]:
+    import humanoid_gym.envs  # noqa: F401  (registers the tasks)
+    from humanoid_gym.utils.task_registry import task_registry
+
+    return task_registry.task_names()
+
+
+def check_task(name: str) -> None:
+    tasks = known_tasks()
+    if name in tasks:
+        return
+    close = difflib.get_close_matches(name, tasks, n=3, cutoff=0.6)
+    hint = f" did you mean {' or '.join(close)}?" if close else ""
+    raise UserError(f"unknown task '{name}';{hint} known tasks: {', '.join(tasks)}")
+
+
+def check_device(device: str | None) -> str:
+    """'cpu', 'cuda' or 'cuda:N', present on this machine; returns the normalised name."""
+    import torch
+
+    if device is None:
+        return default_device()
+    m = re.fullmatch(r"cuda(?::(\d+))?", device)
+    if device != "cpu" and m is None:
+        raise UserError(f"unknown device '{device}': use cpu, cuda or cuda:N")
+    if m is not None:
+        if not torch.cuda.is_available():
+            raise UserError(f"--device={device}, but CUDA is not available here (torch {torch.__version__}); use --device=cpu")
+        index = int(m.group(1) or 0)
+        if index >= torch.cuda.device_count():
+            raise UserError(f"--device={device}, but this machine has {torch.cuda.device_count()} CUDA device(s)")
+        return f"cuda:{index}"
+    return device
+
+
+def _check_positive(args, name: str) -> None:
+    value = getattr(args, name, None)
+    if value is not None and value < 1:
+        raise UserError(f"--{name} must be at least 1 (got {value})")
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str):
+        # argparse prints the whole usage block; one line says the same
+        raise UserError(f"{message} (see {self.prog} --help)")
+
+
+def build_parser(description: str, flags=ALL_FLAGS, extra: list[dict] | None = None,
+                 example: str = "", defaults: dict | None = None, task_list: bool = True) -> argparse.ArgumentParser:
+    epilog = []
+    if example:
+        epilog.append(f"example:\n  {example}")
+    if task_list and "task" in flags:
+        epilog.append("tasks:\n  " + "\n  ".join(_columns(known_tasks())))
+    parser = _Parser(description=description, epilog="\n\n".join(epilog) or None,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    for name in flags:
+        spec = dict(COMMON_FLAGS[name])
+        if defaults and name in defaults:
+            spec["help"] = spec["help"].split(" (default")[0] + f" (default: {defaults[name]})"
+        parser.add_argument(f"--{name}", **spec)
     for spec in extra or []:
         spec = dict(spec)
+        spec.pop("min", None)
         parser.add_argument(spec.pop("name"), **spec)
+    for flag in _IGNORED:
+        parser.add_argument(flag, action="store_true", help=argparse.SUPPRESS)
+    return parser
+
+
+def _columns(names: list[str], width: int = 76) -> list[str]:
+    lines, line = [], ""
+    for name in names:
+        if line and len(line) + len(name) + 2 > width:
+            lines.append(line.rstrip(", "))
+            line = ""
+        line += name + ", "
+    return lines + ([line.rstrip(", ")] if line else [])
+
+
+def get_args(description: str = "", extra: list[dict] | None = None, argv=None, flags=ALL_FLAGS,
+             example: str = "", defaults: dict | None = None) -> argparse.Namespace:
+    """Parse and check the flags: a bad value is a UserError (one line, exit 2 under run_main)."""
+    want_help = argv is None and any(a in ("-h", "--help") for a in sys.argv[1:])
+    parser = build_parser(description, flags, extra, example, defaults, task_list=want_help)
     args = parser.parse_args(argv)
-    if args.device is None:
-        args.device = default_device()
-    if args.device == "cuda":
-        args.device = "cuda:0"
+    for name in COMMON_FLAGS:  # scripts and library code read these whether or not a script takes them
+        if not hasattr(args, name):
+            setattr(args, name, False if COMMON_FLAGS[name].get("action") == "store_true" else None)
+    _check_positive(args, "num_envs")
+    _check_positive(args, "max_iterations")
+    for spec in extra or []:
+        if "min" in spec:
+            name = spec["name"].lstrip("-")
+            value = getattr(args, name, None)
+            if value is not None and value < spec["min"]:
+                raise UserError(f"--{name} must be at least {spec['min']} (got {value})")
+    if getattr(args, "task", None) is not None:
+        check_task(args.task)
+    args.device = check_device(args.device)
+    configure_output(args.verbose)
     return args
+
+
+def configure_output(verbose: bool) -> None:
+    """Quiet by default: MuJoCo Warp's kernel-loading lines and the banner only with --verbose."""
+    os.environ["HUMANOID_GYM_VERBOSE"] = "1" if verbose else "0"
+
+
+def is_verbose() -> bool:
+    return os.environ.get("HUMANOID_GYM_VERBOSE", "0") == "1"
 
 
 def run_main(main) -> None:

@@ -13,6 +13,20 @@ def disable_training_randomisation(env_cfg) -> None:
     env_cfg.domain_rand.randomize_friction = False
 
 
+def saved_configs(task: str, saved: dict, run_dir: str):
+    """The task's configs with a run's saved values written in, each value type-checked first."""
+    import os
+
+    from humanoid_gym.utils.config_check import check_saved_types
+    from humanoid_gym.utils.task_registry import task_registry
+
+    env_cfg, train_cfg = task_registry.get_cfgs(task)
+    where = os.path.join(run_dir, runs.CONFIG_FILE)
+    check_saved_types(env_cfg, saved["env"], where, "env.")
+    check_saved_types(train_cfg, saved["train"], where, "train.")
+    return task_registry.get_cfgs(task, saved=saved)
+
+
 def load_run(args, default_num_envs: int = 1, edit_env_cfg=None):
     """(env, env_cfg, runner, train_cfg, run_dir, checkpoint_path) for --task/--load_run/--checkpoint.
 
@@ -27,7 +41,7 @@ def load_run(args, default_num_envs: int = 1, edit_env_cfg=None):
     saved = runs.load_config(run_dir)
     if saved.get("task") != args.task:
         raise UserError(f"run {run_dir} was trained on task '{saved.get('task')}', not '{args.task}'")
-    env_cfg, train_cfg = task_registry.get_cfgs(args.task, saved=saved)
+    env_cfg, train_cfg = saved_configs(args.task, saved, run_dir)
     env_cfg.env.num_envs = args.num_envs or default_num_envs
     disable_training_randomisation(env_cfg)
     if edit_env_cfg is not None:

@@ -9,7 +9,7 @@ from datetime import datetime
 
 import yaml
 
-from humanoid_gym import logs_dir
+from humanoid_gym import ROOT_DIR, logs_dir
 from humanoid_gym.utils.errors import UserError
 
 CONFIG_FILE = "config.yaml"
@@ -21,9 +21,27 @@ def experiment_dir(experiment_name: str) -> str:
 
 
 def new_run_dir(experiment_name: str, run_name: str = "") -> str:
+    """Create logs/<experiment>/<date>_<run>/ now, so an unwritable log folder fails before any work."""
     stamp = datetime.now().strftime("%Y-%m-%d_%H-%M-%S")
     name = f"{stamp}_{run_name}" if run_name else stamp
-    return os.path.join(experiment_dir(experiment_name), name)
+    path = os.path.join(experiment_dir(experiment_name), name)
+    existed = os.path.isdir(experiment_dir(experiment_name))
+    try:
+        os.makedirs(path)
+        probe = os.path.join(path, ".write_test")
+        open(probe, "w").close()
+        os.remove(probe)
+    except FileExistsError:
+        raise UserError(f"run folder {path} exists already (two runs started in the same second?); "
+                        "pass --run_name to tell them apart") from None
+    except OSError as e:
+        if os.path.isdir(path):
+            shutil.rmtree(path, ignore_errors=True)
+        if not existed and os.path.isdir(experiment_dir(experiment_name)):
+            shutil.rmtree(experiment_dir(experiment_name), ignore_errors=True)
+        raise UserError(f"cannot write the run folder {path} ({e.strerror}); "
+                        "set HUMANOID_GYM_LOGS to a writable folder") from None
+    return path
 
 
 def checkpoints(run_dir: str) -> list[tuple[int, str]]:
@@ -35,19 +53,33 @@ def checkpoints(run_dir: str) -> list[tuple[int, str]]:
     return sorted(found)
 
 
+def started_at(run_dir: str) -> float:
+    """When a run started: the time its config.yaml records, else (older runs) the file's mtime."""
+    path = os.path.join(run_dir, CONFIG_FILE)
+    try:
+        with open(path) as f:
+            started = (yaml.safe_load(f) or {}).get("started")
+        return datetime.fromisoformat(str(started)).timestamp()
+    except (OSError, ValueError, TypeError, AttributeError, yaml.YAMLError):
+        return os.path.getmtime(path) if os.path.isfile(path) else 0.0
+
+
 def find_run(experiment_name: str, load_run: str | int = -1) -> str:
-    """A run folder by name, or the latest (-1) run of the experiment that holds a checkpoint."""
+    """A run folder by name, or (-1) the newest run of the experiment, by recorded start time,
+    that holds a checkpoint (folder names can be copied or renamed; the record travels with them)."""
     root = experiment_dir(experiment_name)
     if str(load_run) not in ("-1", ""):
         path = load_run if os.path.isabs(str(load_run)) else os.path.join(root, str(load_run))
         if not os.path.isdir(path):
-            raise UserError(f"run '{load_run}' not found: looked for {path}")
+            known = sorted(d for d in os.listdir(root) if os.path.isdir(os.path.join(root, d))) if os.path.isdir(root) else []
+            raise UserError(f"run '{load_run}' not found: looked for {path}"
+                            + (f"; runs there: {', '.join(known[-5:])}" if known else ""))
         return path
-    runs = sorted(d for d in os.listdir(root) if os.path.isdir(os.path.join(root, d))) if os.path.isdir(root) else []
-    runs = [r for r in runs if checkpoints(os.path.join(root, r))]
+    runs = [os.path.join(root, d) for d in os.listdir(root)] if os.path.isdir(root) else []
+    runs = [r for r in runs if os.path.isdir(r) and checkpoints(r)]
     if not runs:
         raise UserError(f"no run with a checkpoint found: looked in {root}")
-    return os.path.join(root, runs[-1])
+    return max(runs, key=started_at)
 
 
 def find_checkpoint(run_dir: str, checkpoint: int = -1) -> str:
@@ -62,18 +94,55 @@ def find_checkpoint(run_dir: str, checkpoint: int = -1) -> str:
     raise UserError(f"checkpoint {checkpoint} not in {run_dir}; it has {[it for it, _ in found]}")
 
 
+def _relative_to_package(value):
+    """Paths inside the project are stored relative to it, so a run folder can be moved or shared."""
+    if isinstance(value, dict):
+        return {k: _relative_to_package(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_relative_to_package(v) for v in value]
+    if isinstance(value, str) and os.path.isabs(value) and value.startswith(ROOT_DIR + os.sep):
+        return os.path.relpath(value, ROOT_DIR)
+    return value
+
+
 def save_config(run_dir: str, task: str, env_cfg: dict, train_cfg: dict) -> None:
     os.makedirs(run_dir, exist_ok=True)
+    record = {"task": task, "started": datetime.now().isoformat(timespec="microseconds")}
+    record.update({"env": _relative_to_package(env_cfg), "train": _relative_to_package(train_cfg)})
     with open(os.path.join(run_dir, CONFIG_FILE), "w") as f:
-        yaml.safe_dump({"task": task, "env": env_cfg, "train": train_cfg}, f, sort_keys=False)
+        yaml.safe_dump(record, f, sort_keys=False)
 
 
 def load_config(run_dir: str) -> dict:
     path = os.path.join(run_dir, CONFIG_FILE)
     if not os.path.isfile(path):
         raise UserError(f"run {run_dir} has no {CONFIG_FILE}")
-    with open(path) as f:
-        return yaml.safe_load(f)
+    try:
+        with open(path) as f:
+            saved = yaml.safe_load(f)
+    except yaml.YAMLError as e:
+        where = getattr(e, "problem_mark", None)
+        line = f" (line {where.line + 1})" if where is not None else ""
+        raise UserError(f"{path} is not valid YAML{line}: fix or restore it") from None
+    if not isinstance(saved, dict) or not isinstance(saved.get("env"), dict) or not isinstance(saved.get("train"), dict):
+        raise UserError(f"{path} is not a humanoid_gym run config (it needs 'task', 'env' and 'train')")
+    return saved
+
+
+def load_checkpoint(path: str, map_location="cpu") -> dict:
+    """torch.load of a model_<it>.pt or skill file; a truncated or foreign file is one clear error."""
+    import torch
+
+    if not os.path.isfile(path):
+        raise UserError(f"checkpoint not found: {path}")
+    try:
+        loaded = torch.load(path, weights_only=False, map_location=map_location)
+    except Exception as e:  # torch raises RuntimeError, EOFError, UnpicklingError, ... for a bad file
+        raise UserError(f"checkpoint {path} cannot be read ({type(e).__name__}): it is truncated or not a "
+                        "humanoid_gym checkpoint; pick another with --checkpoint or retrain") from None
+    if not isinstance(loaded, dict):
+        raise UserError(f"checkpoint {path} is not a humanoid_gym checkpoint (it holds a {type(loaded).__name__})")
+    return loaded
 
 
 def remove_if_unfinished(run_dir: str) -> None:

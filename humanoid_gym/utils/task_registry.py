@@ -76,7 +76,10 @@ class TaskRegistry:
                 raise UserError("make_alg_runner needs a task name or a train_cfg")
             _, train_cfg = self.get_cfgs(name)
         apply_train_args(train_cfg, args)
-        runner = Runner(env, rsl_rl_config(train_cfg, env), log_dir=log_dir, device=str(env.device))
+        from humanoid_gym.utils.cli import is_verbose
+
+        runner = Runner(env, rsl_rl_config(train_cfg, env), log_dir=log_dir, device=str(env.device),
+                        full_log_interval=train_cfg.runner.full_log_interval, verbose=is_verbose())
         return runner, train_cfg
 
 

@@ -14,9 +14,11 @@ import torch
 from rsl_rl.env import VecEnv
 from tensordict import TensorDict
 
+from humanoid_gym import project_path
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
 from humanoid_gym.sim import Simulator, build_scene
+from humanoid_gym.utils.errors import UserError
 from humanoid_gym.utils.math import heading_yaw, quat_rotate_inverse, quat_to_euler_xyz, yaw_quat
 
 
@@ -29,9 +31,9 @@ class LeggedRobot(VecEnv):
         self.max_episode_length = int(math.ceil(cfg.env.episode_length_s / self.dt))
         self.reward_scales = {k: float(v) * self.dt for k, v in to_dict(cfg.rewards.scales).items() if v != 0}
 
-        robot_file = cfg.asset.file
+        robot_file = project_path(cfg.asset.file)
         if not os.path.isfile(robot_file):
-            raise FileNotFoundError(f"robot model not found: {robot_file}")
+            raise UserError(f"robot model not found: {cfg.asset.file} (asset.file of the config)")
         mj_model = build_scene(
             robot_file,
             timestep=cfg.sim.dt,
@@ -113,6 +115,7 @@ class LeggedRobot(VecEnv):
         self.friction_coeffs = torch.ones(n, 1, device=dev)
         self.added_mass = torch.zeros(n, 1, device=dev)
         self.bad_world_count = torch.zeros((), device=dev)
+        self._ended_means: dict[str, torch.Tensor] = {}
         self._step_graph = None
         self._eager_steps = 0
         self._steps_before_capture = 3  # eager steps first: lazy buffers exist before recording
@@ -319,10 +322,24 @@ class LeggedRobot(VecEnv):
             self._critic_history_reset = mask.clone()
 
     def _log_episode_sums(self, mask: torch.Tensor) -> None:
-        # boolean indexing syncs once per step; rsl_rl's logger already does the same
-        count = mask.sum().clamp(min=1)
         for name, total in self.episode_sums.items():
-            self.extras["log"][f"Episode_Reward/{name}"] = (total * mask).sum() / count / self.cfg.env.episode_length_s
+            self.extras["log"][f"Episode_Reward/{name}"] = self._mean_of_ended(
+                f"reward/{name}", total / self.cfg.env.episode_length_s, mask)
+        if type(self).evaluation_error is not LeggedRobot.evaluation_error:
+            # at each rollout's end, and where an episode ends early (a fall ends the rollout too)
+            ended = self.rollout_boundary() | mask
+            self.extras["log"]["Task/error"] = self._mean_of_ended("error", self.evaluation_error(), ended)
+
+    def _mean_of_ended(self, key: str, values: torch.Tensor, ended: torch.Tensor) -> torch.Tensor:
+        """Mean of `values` over the envs where `ended`, held until more end: rsl_rl averages a log
+        value over every step, and a step where nothing ended would otherwise count as a zero. The
+        buffer is updated in place so a captured step graph keeps it current."""
+        if key not in self._ended_means:
+            self._ended_means[key] = torch.zeros((), device=self.device)
+        held = self._ended_means[key]
+        count = ended.sum()
+        held.copy_(torch.where(count > 0, (values * ended).sum() / count.clamp(min=1), held))
+        return held
 
     # ============================================================================ observations
     def proprioception(self) -> torch.Tensor:

@@ -117,6 +117,7 @@ class LeggedRobotCfgPPO(BaseConfig):
         load_run = -1
         checkpoint = -1
         logger = "tensorboard"
+        full_log_interval = 50  # rsl_rl's full block every N iterations; one line per iteration between
 
     class algorithm:
         class_name = "PPO"

@@ -1,0 +1,246 @@
+"""The command line a new user meets: one error line (exit 2) for bad input, nothing left behind,
+per-script help, quiet output, runs that can be moved, and -1 as the newest run."""
+
+import importlib
+import os
+import shutil
+import subprocess
+import sys
+
+import pytest
+import torch
+import yaml
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCRIPTS = os.path.join(ROOT, "humanoid_gym", "scripts")
+CPU = ["--device=cpu", "--num_envs=2"]
+
+
+def run_script(name, *argv, monkeypatch, capsys):
+    """(exit status, stdout, stderr lines) of scripts/<name>.py's main(), run in this process."""
+    module = importlib.import_module(f"humanoid_gym.scripts.{name}")
+    from humanoid_gym.utils.cli import run_main
+
+    monkeypatch.setattr(sys, "argv", [f"{name}.py", *argv])
+    capsys.readouterr()
+    try:
+        run_main(module.main)
+        code = 0
+    except SystemExit as e:
+        code = e.code
+    out, err = capsys.readouterr()
+    return code, out, [line for line in err.splitlines() if line.strip()]
+
+
+def one_error(result, *expected):
+    code, _, err = result
+    assert code == 2, err
+    assert len(err) == 1 and err[0].startswith("error: "), err
+    for text in expected:
+        assert text in err[0], err[0]
+    return err[0]
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory):
+    """A logs folder holding one 1-iteration h1_walking run; tests copy it before breaking it."""
+    from humanoid_gym.scripts.train import train
+    from humanoid_gym.utils.cli import get_args
+
+    logs = tmp_path_factory.mktemp("trained") / "logs"
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setenv("HUMANOID_GYM_LOGS", str(logs))
+        run = train(get_args(argv=["--task=h1_walking", "--max_iterations=1", *CPU]))
+    return logs, run
+
+
+@pytest.fixture()
+def run_copy(trained, tmp_path, monkeypatch):
+    """A private copy of the trained logs folder, as HUMANOID_GYM_LOGS; returns the run folder."""
+    logs, run = trained
+    shutil.copytree(logs, tmp_path / "logs")
+    monkeypatch.setenv("HUMANOID_GYM_LOGS", str(tmp_path / "logs"))
+    return str(tmp_path / "logs" / "h1_walking" / os.path.basename(run))
+
+
+# ---------------------------------------------------------------------------------- bad flags
+@pytest.mark.parametrize("script", ["train", "play", "evaluate", "benchmark"])
+@pytest.mark.parametrize("value", ["0", "-5"])
+def test_non_positive_num_envs_is_one_line(script, value, logs_root, monkeypatch, capsys):
+    one_error(run_script(script, f"--num_envs={value}", "--device=cpu", monkeypatch=monkeypatch, capsys=capsys),
+              "--num_envs must be at least 1")
+    assert not logs_root.exists()
+
+
+@pytest.mark.parametrize("device, expected", [("gpu", "unknown device 'gpu'"), ("cuda:0", "CUDA is not available")])
+def test_a_device_this_machine_lacks_is_one_line(device, expected, logs_root, monkeypatch, capsys):
+    if device.startswith("cuda") and torch.cuda.is_available():
+        pytest.skip("this machine has CUDA")
+    one_error(run_script("train", f"--device={device}", monkeypatch=monkeypatch, capsys=capsys), expected)
+
+
+@pytest.mark.parametrize("value", ["0", "-3"])
+def test_non_positive_max_iterations_is_refused(value, logs_root, monkeypatch, capsys):
+    one_error(run_script("train", f"--max_iterations={value}", *CPU, monkeypatch=monkeypatch, capsys=capsys),
+              "--max_iterations must be at least 1")
+    assert not logs_root.exists()
+
+
+def test_load_run_without_resume_is_refused(logs_root, monkeypatch, capsys):
+    one_error(run_script("train", "--load_run=-1", *CPU, monkeypatch=monkeypatch, capsys=capsys), "add --resume")
+
+
+def test_a_misspelt_task_gets_did_you_mean(logs_root, monkeypatch, capsys):
+    line = one_error(run_script("train", "--task=h1_walkng", *CPU, monkeypatch=monkeypatch, capsys=capsys),
+                     "unknown task 'h1_walkng'", "did you mean h1_walking")
+    assert "h1_farreach" in line  # and the list of known tasks
+
+
+def test_an_unwritable_log_folder_is_one_line_and_leaves_nothing(monkeypatch, capsys):
+    # root may write anywhere on a normal disk; /proc takes no new folders, like a read-only mount
+    monkeypatch.setenv("HUMANOID_GYM_LOGS", "/proc/humanoid_gym_logs")
+    one_error(run_script("train", "--max_iterations=1", *CPU, monkeypatch=monkeypatch, capsys=capsys),
+              "cannot write the run folder", "HUMANOID_GYM_LOGS")
+
+
+# --------------------------------------------------------------------------- broken run files
+def _truncate(path):
+    with open(path, "rb") as f:
+        data = f.read()
+    with open(path, "wb") as f:
+        f.write(data[: len(data) // 3])
+
+
+@pytest.mark.parametrize("script, argv", [
+    ("play", ["--no_video", "--no_export", "--steps=1"]),
+    ("evaluate", ["--rollouts=1"]),
+    ("export_skill", []),
+    ("train", ["--resume", "--max_iterations=1"]),
+])
+def test_a_truncated_checkpoint_is_one_line(script, argv, run_copy, monkeypatch, capsys):
+    _truncate(os.path.join(run_copy, "model_0.pt"))
+    before = sorted(os.listdir(os.path.dirname(run_copy)))
+    flags = [] if script == "export_skill" else CPU
+    one_error(run_script(script, "--task=h1_walking", *flags, *argv, monkeypatch=monkeypatch, capsys=capsys),
+              "model_0.pt cannot be read", "truncated")
+    assert sorted(os.listdir(os.path.dirname(run_copy))) == before  # no new run folder left behind
+
+
+def test_a_wrong_typed_config_value_names_the_key(run_copy, monkeypatch, capsys):
+    path = os.path.join(run_copy, "config.yaml")
+    saved = yaml.safe_load(open(path))
+    saved["env"]["control"]["decimation"] = "two"
+    yaml.safe_dump(saved, open(path, "w"), sort_keys=False)
+    one_error(run_script("play", "--task=h1_walking", "--no_video", *CPU, monkeypatch=monkeypatch, capsys=capsys),
+              "env.control.decimation", "'two'", "int")
+
+
+def test_invalid_yaml_is_one_line(run_copy, monkeypatch, capsys):
+    with open(os.path.join(run_copy, "config.yaml"), "a") as f:
+        f.write("env: [unclosed\n")
+    one_error(run_script("evaluate", "--task=h1_walking", "--rollouts=1", *CPU, monkeypatch=monkeypatch, capsys=capsys),
+              "config.yaml is not valid YAML")
+
+
+def test_runs_store_project_paths_relative_and_old_absolute_paths_still_load(run_copy, monkeypatch, capsys):
+    path = os.path.join(run_copy, "config.yaml")
+    saved = yaml.safe_load(open(path))
+    assert saved["env"]["asset"]["file"] == os.path.join("resources", "robots", "h1", "h1.xml")
+    saved["env"]["asset"]["file"] = "/home/someone/old_checkout/resources/robots/h1/h1.xml"  # a moved repo
+    yaml.safe_dump(saved, open(path, "w"), sort_keys=False)
+    code, out, err = run_script("play", "--task=h1_walking", "--no_video", "--no_export", "--steps=2", *CPU,
+                                monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 0, err
+    assert "played 2 steps" in out
+
+
+def test_newest_run_is_chosen_by_start_time_not_by_name(run_copy, monkeypatch):
+    from humanoid_gym.utils import runs
+
+    older = os.path.join(os.path.dirname(run_copy), "zz_copied_old_run")
+    shutil.copytree(run_copy, older)
+    saved = yaml.safe_load(open(os.path.join(older, "config.yaml")))
+    saved["started"] = "2020-01-01T00:00:00.000000"
+    yaml.safe_dump(saved, open(os.path.join(older, "config.yaml"), "w"), sort_keys=False)
+    assert runs.find_run("h1_walking", -1) == run_copy
+    assert runs.find_run("h1_walking", "-1") == run_copy
+
+
+def test_missing_skills_are_named_together_with_the_commands_that_make_them(logs_root, monkeypatch, capsys):
+    monkeypatch.setenv("HUMANOID_GYM_SKILLS", str(logs_root / "no_skills_here"))
+    code, _, err = run_script("train", "--task=h1_packagecarry", *CPU, monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 2
+    text = "\n".join(err)
+    assert text.startswith("error: 3 skills are missing")
+    for skill in ("walking", "reaching", "squatting"):
+        assert f"--task=h1_{skill}" in text and f"export_skill.py --task=h1_{skill}" in text
+    assert not logs_root.exists()
+
+
+# ------------------------------------------------------------------------------ help and output
+def _help(script):
+    out = subprocess.run([sys.executable, os.path.join(SCRIPTS, f"{script}.py"), "--help"], capture_output=True,
+                         text=True, cwd="/")
+    assert out.returncode == 0, out.stderr
+    return out.stdout
+
+
+def test_an_unknown_flag_is_one_line(monkeypatch, capsys):
+    one_error(run_script("export_skill", "--num_envs=2", monkeypatch=monkeypatch, capsys=capsys),
+              "unrecognized arguments: --num_envs=2", "--help")
+
+
+def test_each_script_has_its_own_help():
+    train, play = _help("train"), _help("play")
+    assert "--max_iterations" in train and "--resume" in train
+    assert "--max_iterations" not in play and "--resume" not in play and "--headless" not in play
+    assert "--no_video" in play and "(default: 1)" in play  # play's true num_envs default
+    for text in (train, play):
+        assert "example:" in text and "h1_farreach" in text and "g1_packagecarry" in text
+
+
+def test_training_output_is_quiet_and_plain_when_piped(tmp_path):
+    env = dict(os.environ, HUMANOID_GYM_LOGS=str(tmp_path / "logs"))
+    out = subprocess.run([sys.executable, os.path.join(SCRIPTS, "train.py"), "--task=h1_walking", "--max_iterations=3",
+                          *CPU], capture_output=True, text=True, env=env, cwd="/")
+    assert out.returncode == 0, out.stderr[-2000:]
+    text = out.stdout + out.stderr
+    assert "Module " not in text and "Warp CUDA warning" not in text and "Warp 1." not in text
+    assert "\x1b[" not in text  # no escape codes in a redirected log
+    assert "MLPModel(" not in text  # no layer listing
+    lines = out.stdout.splitlines()
+    assert lines[0].startswith("run folder: " + str(tmp_path / "logs" / "h1_walking"))
+    compact = [line for line in lines if line.startswith("it 2/3 ")]
+    assert compact and "steps/s" in compact[0] and "reward" in compact[0] and "ETA" in compact[0]
+
+
+def test_episode_reward_terms_average_over_ended_episodes():
+    """A step where no episode ended keeps the last mean instead of logging a zero."""
+    import humanoid_gym.envs  # noqa: F401
+    from types import SimpleNamespace
+
+    from humanoid_gym.utils.task_registry import task_registry
+
+    env, _ = task_registry.make_env("h1_walking", SimpleNamespace(num_envs=2, device="cpu", seed=0))
+    values = torch.tensor([1.0, 3.0])
+    assert env._mean_of_ended("k", values, torch.tensor([True, True])) == 2.0
+    assert env._mean_of_ended("k", values * 10, torch.tensor([False, False])) == 2.0
+    assert env._mean_of_ended("k", values, torch.tensor([False, True])) == 3.0
+
+
+def test_dependencies_are_bounded_and_installed_within_bounds():
+    from importlib.metadata import version
+
+    from packaging.requirements import Requirement
+
+    import re
+
+    setup_py = open(os.path.join(ROOT, "setup.py")).read()
+    reqs = {}
+    for text in re.findall(r'"([A-Za-z0-9_.-]+\s*[<>=~!][^"]*)"', setup_py):
+        req = Requirement(text)
+        reqs[req.name] = req
+    for name in ("rsl-rl-lib", "mujoco", "mujoco-warp", "warp-lang"):
+        spec = reqs[name].specifier
+        assert any(s.operator in ("<", "==", "~=") for s in spec), f"{name} has no upper bound in setup.py"
+        assert version(name) in spec, f"installed {name} {version(name)} is outside {spec}"
