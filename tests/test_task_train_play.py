@@ -94,13 +94,14 @@ def test_a_task_run_evaluates_with_farreach_rollouts_per_target(farreach_run):
     assert all(end <= 99 for end in ends)  # each env's first target (or an earlier fall)
 
 
-def test_a_missing_skill_file_is_one_line_that_says_how_to_make_it(logs_root, tmp_path):
+def test_missing_skill_files_are_one_error_that_says_how_to_make_them(logs_root, tmp_path):
     env = dict(os.environ, HUMANOID_GYM_SKILLS=str(tmp_path / "no_skills"))
     result = subprocess.run([sys.executable, os.path.join(ROOT, "humanoid_gym", "scripts", "train.py"),
                              "--task=h1_farreach", "--device=cpu"], capture_output=True, text=True, env=env, cwd="/")
     assert result.returncode == 2
     lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1, result.stderr
-    assert "skill file missing: " + os.path.join(str(tmp_path), "no_skills", "h1", "walking.pt") in lines[0]
-    assert "--task=h1_walking" in lines[0] and "export_skill.py" in lines[0]
+    assert lines[0] == "error: 2 skills are missing:", result.stderr
+    for skill, line in zip(("walking", "reaching"), lines[1:]):
+        assert "skill file missing: " + os.path.join(str(tmp_path), "no_skills", "h1", f"{skill}.pt") in line
+        assert f"--task=h1_{skill}" in line and "export_skill.py" in line
     assert not os.path.exists(logs_root)

@@ -13,4 +13,4 @@ last=$(ls "$run" | grep -E '^model_[0-9]+\.pt$' | sort -t_ -k2 -n | tail -1)
 mkdir -p "$OUT/run"
 cp "$run/config.yaml" "$run/$last" "$OUT/run/" && cp "$run"/events.out.tfevents.* "$OUT/run/" 2>/dev/null
 echo "run $(basename "$run") last checkpoint $last"
-grep -E "Learning iteration|Mean reward|Mean episode length|tracking_lin_vel|Total steps|Iteration time|ETA" "$OUT/train_$task.log" | tail -9
+grep -E "^it |run folder|resuming|interrupted" "$OUT/train_$task.log" | tail -12
