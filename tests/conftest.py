@@ -3,6 +3,10 @@ import sys
 
 import pytest
 
+# mujoco picks its GL backend when first imported, and test modules import it directly: without
+# this, a module collected before any humanoid_gym.sim import would leave tests/test_render.py on GLFW
+os.environ.setdefault("MUJOCO_GL", "egl")
+
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
