@@ -3,7 +3,10 @@
 from __future__ import annotations
 
 import copy
+import difflib
 import inspect
+
+from humanoid_gym.utils.errors import UserError
 
 
 class BaseConfig:
@@ -31,18 +34,23 @@ class BaseConfig:
                 setattr(obj, key, copy.deepcopy(var))
 
 
+def _is_group(value) -> bool:
+    return inspect.isclass(value) or (hasattr(value, "__dict__") and not callable(value))
+
+
+def config_keys(obj) -> list[str]:
+    """The public settings and groups of a config class or instance."""
+    return [k for k in dir(obj) if not k.startswith("_") and (_is_group(getattr(obj, k)) or not callable(getattr(obj, k)))]
+
+
 def to_dict(obj) -> dict:
     """A config instance as plain nested dicts (for yaml and for rsl_rl)."""
-    if not hasattr(obj, "__dict__") and not inspect.isclass(obj):
+    if not _is_group(obj):
         return obj
     result = {}
-    for key in dir(obj):
-        if key.startswith("_"):
-            continue
+    for key in config_keys(obj):
         value = getattr(obj, key)
-        if callable(value) and not inspect.isclass(value):
-            continue
-        if hasattr(value, "__dict__") or inspect.isclass(value):
+        if _is_group(value):
             result[key] = to_dict(value)
         elif isinstance(value, tuple):
             result[key] = list(value)
@@ -51,11 +59,35 @@ def to_dict(obj) -> dict:
     return result
 
 
-def update_from_dict(obj, values: dict) -> None:
-    """Write nested dict values into a config instance (loading a run's saved config)."""
+def _known(obj, key: str, path: str) -> object:
+    """obj.key, or a UserError naming the full path and the nearest existing names: a typo in an
+    override must not create a setting nothing reads."""
+    if key in config_keys(obj):
+        return getattr(obj, key)
+    near = difflib.get_close_matches(key, config_keys(obj), n=3)
+    hint = f"; did you mean {', '.join(near)}?" if near else f"; known: {', '.join(config_keys(obj))}"
+    raise UserError(f"unknown config key '{path}{key}'{hint}")
+
+
+def update_from_dict(obj, values: dict, path: str = "") -> None:
+    """Write nested dict values into a config instance (a run's saved config, an evaluation
+    override); every key must already exist."""
     for key, value in values.items():
-        current = getattr(obj, key, None)
-        if isinstance(value, dict) and current is not None and hasattr(current, "__dict__"):
-            update_from_dict(current, value)
+        current = _known(obj, key, path)
+        if isinstance(value, dict) and _is_group(current):
+            update_from_dict(current, value, f"{path}{key}.")
         else:
             setattr(obj, key, value)
+
+
+def derive(base: type, name: str, values: dict, path: str = "") -> type:
+    """A subclass of config class `base` named `name` with nested `values` overriding its settings,
+    as a hand-written `class name(base)` with nested group subclasses would."""
+    attrs = {}
+    for key, value in values.items():
+        current = _known(base, key, path)
+        if isinstance(value, dict) and inspect.isclass(current):
+            attrs[key] = derive(current, key, value, f"{path}{key}.")
+        else:
+            attrs[key] = value
+    return type(name, (base,), attrs)

@@ -35,8 +35,10 @@ class LeggedRobotCfg(BaseConfig):
         wrist_sites = ["left_wrist", "right_wrist"]
         torso_site = "torso"
         knee_body_substring = "knee"
-        terminate_after_contacts_on = []  # body-name substrings
-        penalize_contacts_on = []
+        # body-name substrings, in the names skills and tasks use (a robot's body_aliases map them):
+        # contact here ends the episode (a fall), or is penalised by `collision`
+        terminate_after_contacts_on = ["pelvis", "torso", "shoulder", "elbow"]
+        penalize_contacts_on = ["hip", "knee"]
 
     class domain_rand:
         randomize_friction = True

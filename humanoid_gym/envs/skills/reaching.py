@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import torch
 
-from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
 from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
 
 
@@ -50,10 +50,6 @@ class ReachingCfg(GoalSkillCfg):
             dof_vel = -5e-4
             dof_acc = -1e-7
 
-
-class ReachingCfgPPO(LeggedRobotCfgPPO):
-    class runner(LeggedRobotCfgPPO.runner):
-        experiment_name = "reaching"
 
 
 class ReachingEnv(GoalSkillEnv):

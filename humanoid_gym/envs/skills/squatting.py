@@ -8,11 +8,16 @@ from __future__ import annotations
 
 import torch
 
-from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
 from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
 
 
 class SquattingCfg(GoalSkillCfg):
+    class asset(GoalSkillCfg.asset):
+        # the legs fold (squatting) or lift (stepping) near the ground: a knee or hip that
+        # touches it is a fall
+        terminate_after_contacts_on = GoalSkillCfg.asset.terminate_after_contacts_on + ["hip", "knee"]
+
     class goals(GoalSkillCfg.goals):
         # target ~ N(height_mean, height_std) clipped to height_range. The reference's upper clip
         # (1.1 m) is above the pelvis height H1 can reach; the clip here is the standing pelvis height
@@ -32,10 +37,6 @@ class SquattingCfg(GoalSkillCfg):
             dof_vel = -5e-4
             dof_acc = -1e-7
 
-
-class SquattingCfgPPO(LeggedRobotCfgPPO):
-    class runner(LeggedRobotCfgPPO.runner):
-        experiment_name = "squatting"
 
 
 class SquattingEnv(GoalSkillEnv):

@@ -12,11 +12,16 @@ import math
 
 import torch
 
-from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
 from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
 
 
 class SteppingCfg(GoalSkillCfg):
+    class asset(GoalSkillCfg.asset):
+        # the legs fold (squatting) or lift (stepping) near the ground: a knee or hip that
+        # touches it is a fall
+        terminate_after_contacts_on = GoalSkillCfg.asset.terminate_after_contacts_on + ["hip", "knee"]
+
     class goals(GoalSkillCfg.goals):
         feet_max_radius = 0.25  # [m], distance of the moving foot's target from its home
 
@@ -29,10 +34,6 @@ class SteppingCfg(GoalSkillCfg):
             dof_vel = -5e-4
             dof_acc = -1e-7
 
-
-class SteppingCfgPPO(LeggedRobotCfgPPO):
-    class runner(LeggedRobotCfgPPO.runner):
-        experiment_name = "stepping"
 
 
 class SteppingEnv(GoalSkillEnv):

@@ -11,7 +11,7 @@ import math
 import torch
 
 from humanoid_gym.envs.base.legged_robot import LeggedRobot
-from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
 from humanoid_gym.utils.math import wrap_to_pi
 
 
@@ -65,10 +65,6 @@ class WalkingCfg(LeggedRobotCfg):
         # the reference's protocol: a constant 1 m/s forward command
         overrides = {"commands": {"fixed": [1.0, 0.0, 0.0], "heading_command": False}}
 
-
-class WalkingCfgPPO(LeggedRobotCfgPPO):
-    class runner(LeggedRobotCfgPPO.runner):
-        experiment_name = "walking"
 
 
 class WalkingEnv(LeggedRobot):

@@ -17,6 +17,9 @@ from humanoid_gym.envs.tasks.task_env import BoxTaskCfg, BoxTaskEnv, TaskCfgPPO,
 
 
 class BoxPushCfg(BoxTaskCfg):
+    class asset(BoxTaskCfg.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "shoulder"]
+
     class tables(BoxTaskCfg.tables):
         centres = [[1.0, 0.0, 0.975]]
 
@@ -35,7 +38,6 @@ class BoxPushCfg(BoxTaskCfg):
 
 class BoxPushCfgPPO(TaskCfgPPO):
     class runner(TaskCfgPPO.runner):
-        experiment_name = "boxpush"
         max_iterations = 30001
 
     class policy(TaskCfgPPO.policy):

@@ -16,6 +16,9 @@ from humanoid_gym.envs.tasks.task_env import BoxTaskCfg, BoxTaskEnv, TaskCfgPPO,
 
 
 class BoxTransferCfg(BoxTaskCfg):
+    class asset(BoxTaskCfg.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "shoulder"]
+
     class tables(BoxTaskCfg.tables):
         centres = [[1.0, 0.0, 0.975], [-1.0, 0.0, 0.975]]
 
@@ -39,7 +42,6 @@ class BoxTransferCfg(BoxTaskCfg):
 
 class BoxTransferCfgPPO(TaskCfgPPO):
     class runner(TaskCfgPPO.runner):
-        experiment_name = "boxtransfer"
         max_iterations = 100001
 
     class policy(TaskCfgPPO.policy):

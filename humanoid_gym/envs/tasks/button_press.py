@@ -14,6 +14,9 @@ from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, skill
 
 
 class ButtonPressCfg(TaskCfg):
+    class asset(TaskCfg.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "shoulder", "hip", "knee"]
+
     class wall:
         size = [0.05, 2.0, 3.0]  # full lengths x, y, z [m]
         centre = [1.5, 0.0, 1.5]
@@ -32,9 +35,6 @@ class ButtonPressCfg(TaskCfg):
 
 
 class ButtonPressCfgPPO(TaskCfgPPO):
-    class runner(TaskCfgPPO.runner):
-        experiment_name = "buttonpress"
-
     class policy(TaskCfgPPO.policy):
         skills = skill_set("walking", "reaching")
 

@@ -24,6 +24,9 @@ DOOR = dict(contype=2, conaffinity=1)  # touches the robot but not the carcass o
 
 
 class CabinetCloseCfg(TaskCfg):
+    class asset(TaskCfg.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "shoulder", "hip", "knee"]
+
     class cabinet:
         centre = [1.5, 0.0, 1.0]  # carcass centre (the reference's root at scale 0.5)
         size = [0.4, 0.7, 0.6]  # carcass outer full lengths x (depth), y (width), z [m]
@@ -44,9 +47,6 @@ class CabinetCloseCfg(TaskCfg):
 
 
 class CabinetCloseCfgPPO(TaskCfgPPO):
-    class runner(TaskCfgPPO.runner):
-        experiment_name = "cabinetclose"
-
     class policy(TaskCfgPPO.policy):
         skills = skill_set("walking", "reaching")
 

@@ -55,9 +55,6 @@ class FarReachCfg(TaskCfg):
 
 
 class FarReachCfgPPO(TaskCfgPPO):
-    class runner(TaskCfgPPO.runner):
-        experiment_name = "farreach"
-
     class policy(TaskCfgPPO.policy):
         skills = skill_set("walking", "reaching")
 

@@ -17,6 +17,9 @@ from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, skill
 
 
 class FootballShootCfg(TaskCfg):
+    class asset(TaskCfg.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "shoulder", "elbow", "hip"]
+
     class ball:
         radius = 0.2
         mass_range = [0.3, 0.5]  # [kg] per world, drawn at creation
@@ -43,9 +46,6 @@ class FootballShootCfg(TaskCfg):
 
 
 class FootballShootCfgPPO(TaskCfgPPO):
-    class runner(TaskCfgPPO.runner):
-        experiment_name = "footballshoot"
-
     class policy(TaskCfgPPO.policy):
         skills = skill_set("walking", "stepping")
 

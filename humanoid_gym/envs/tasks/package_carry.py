@@ -16,6 +16,9 @@ from humanoid_gym.envs.tasks.task_env import BoxTaskCfg, BoxTaskEnv, TaskCfgPPO,
 
 
 class PackageCarryCfg(BoxTaskCfg):
+    class asset(BoxTaskCfg.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "hip", "knee"]
+
     box = PackageLiftCfg.box
 
     class goal:
@@ -29,7 +32,6 @@ class PackageCarryCfg(BoxTaskCfg):
 
 class PackageCarryCfgPPO(TaskCfgPPO):
     class runner(TaskCfgPPO.runner):
-        experiment_name = "packagecarry"
         max_iterations = 30001
 
     class policy(TaskCfgPPO.policy):

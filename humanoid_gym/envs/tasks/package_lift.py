@@ -15,6 +15,9 @@ from humanoid_gym.envs.tasks.task_env import BoxTaskCfg, BoxTaskEnv, TaskCfgPPO,
 
 
 class PackageLiftCfg(BoxTaskCfg):
+    class asset(BoxTaskCfg.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "hip", "knee"]
+
     class box(BoxTaskCfg.box):
         size = [0.5, 0.1, 1.0]
         mass_range = [0.1, 2.0]
@@ -36,7 +39,6 @@ class PackageLiftCfg(BoxTaskCfg):
 
 class PackageLiftCfgPPO(TaskCfgPPO):
     class runner(TaskCfgPPO.runner):
-        experiment_name = "packagelift"
         max_iterations = 30001
 
     class policy(TaskCfgPPO.policy):

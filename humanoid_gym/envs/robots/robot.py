@@ -1,0 +1,69 @@
+"""A robot is data: its model, its default pose, how its body names map onto the names skills and
+tasks use, and its numbers for each skill and task as overrides of their configs.
+
+`robot_configs` turns one robot and one skill/task config into that pair's config classes; the
+catalog (envs/catalog.py) calls it once per registered name. PD gains, torque limits and armature
+live in the robot's MJCF actuators and joints, so a robot file holds none.
+"""
+
+from __future__ import annotations
+
+import copy
+import os
+from dataclasses import dataclass, field
+
+from humanoid_gym import RESOURCES_DIR
+from humanoid_gym.envs.base.base_config import derive
+
+
+@dataclass(frozen=True)
+class Robot:
+    name: str  # prefix of its registered names, `asset.name`, folder of its MJCF and skill files
+    root_height: float  # root z at reset [m]: just above the standing height at the default pose
+    default_joint_angles: dict  # joint-name substring -> angle [rad]; later keys win
+    # a body-name substring used by skills and tasks -> the substrings of this robot's bodies
+    body_aliases: dict = field(default_factory=dict)
+    # skill/task key ("walking", "farreach"; "*" = every one) -> nested env config values
+    overrides: dict = field(default_factory=dict)
+    ppo_overrides: dict = field(default_factory=dict)  # the same for the PPO config
+    # skill -> the subgoal clamp blended tasks give it on this robot (its scale, not the default's)
+    subgoal_clamps: dict = field(default_factory=dict)
+
+    @property
+    def model_file(self) -> str:
+        return os.path.join(RESOURCES_DIR, "robots", self.name, f"{self.name}.xml")
+
+    def bodies(self, names: list[str]) -> list[str]:
+        """Skill/task body names as this robot's body-name substrings, in order."""
+        return [b for n in names for b in self.body_aliases.get(n, [n])]
+
+
+def merge(into: dict, values: dict) -> dict:
+    """Nested dict update (later values win, groups merge)."""
+    for key, value in values.items():
+        if isinstance(value, dict) and isinstance(into.get(key), dict):
+            merge(into[key], value)
+        else:
+            into[key] = copy.deepcopy(value)
+    return into
+
+
+def robot_configs(robot: Robot, key: str, env_base: type, ppo_base: type) -> tuple[type, type]:
+    """(env config class, PPO config class) of `robot` doing skill/task `key`."""
+    values = {
+        "asset": {"file": robot.model_file, "name": robot.name},
+        "init_state": {"pos": [0.0, 0.0, robot.root_height], "default_joint_angles": dict(robot.default_joint_angles)},
+    }
+    merge(values, robot.overrides.get("*", {}))
+    merge(values, robot.overrides.get(key, {}))
+    asset = values["asset"]
+    for bodies in ("terminate_after_contacts_on", "penalize_contacts_on"):
+        asset[bodies] = robot.bodies(asset.get(bodies, getattr(env_base.asset, bodies)))
+
+    ppo = merge(merge({}, robot.ppo_overrides.get("*", {})), robot.ppo_overrides.get(key, {}))
+    skills = getattr(ppo_base.policy, "skills", None)
+    if skills and robot.subgoal_clamps:
+        clamped = {n: {**s, "clamp": list(robot.subgoal_clamps.get(n, s["clamp"]))} for n, s in skills.items()}
+        merge(ppo, {"policy": {"skills": clamped}})
+    name = f"{robot.name.upper()}{env_base.__name__}"
+    return derive(env_base, name, values), derive(ppo_base, f"{name}PPO", ppo)
