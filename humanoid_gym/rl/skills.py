@@ -26,23 +26,13 @@ from rsl_rl.modules import MLP, EmpiricalNormalization
 from torch import nn
 
 from humanoid_gym import RESOURCES_DIR, logs_dir
+from humanoid_gym.envs.skills.contract import SKILL_GOALS, proprio_dim
 from humanoid_gym.utils.errors import UserError
 
 SKILL_FORMAT = "humanoid_gym.skill/1"
 
-# The skill goal contract: the first entries of every skill's observation (DESIGN.md, README).
-SKILL_GOAL_DIMS = {
-    "walking": 3,  # scaled command (v_x * 2, v_y * 2, yaw rate * 1)
-    "reaching": 6,  # [left wrist - left target, right wrist - right target], heading frame [m]
-    "squatting": 1,  # root z - target z [m]
-    "stepping": 4,  # [left foot xy - target, right foot xy - target], heading frame [m]
-}
+SKILL_GOAL_DIMS = {name: goal.dim for name, goal in SKILL_GOALS.items()}
 ARCH_KEYS = ("skill", "robot", "num_actions", "goal_dim", "obs_dim", "hidden_dims", "activation", "obs_normalization")
-
-
-def proprio_dim(num_actions: int) -> int:
-    """LeggedRobot.proprioception(): q, dq, last action (d each), angular velocity, gravity (3 each)."""
-    return 3 * num_actions + 6
 
 
 class FrozenSkill(nn.Module):

@@ -16,11 +16,14 @@ from tensordict import TensorDict
 
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
+from humanoid_gym.envs.skills.contract import SKILL_GOALS
 from humanoid_gym.sim import Simulator, build_scene
-from humanoid_gym.utils.math import heading_yaw, quat_rotate_inverse, quat_to_euler_xyz, yaw_quat
+from humanoid_gym.utils.math import heading_yaw, quat_rotate_inverse, quat_to_euler_xyz, world_to_heading, yaw_quat
 
 
 class LeggedRobot(VecEnv):
+    skill: str | None = None  # a skill env names its entry of the skill contract (skills/contract.py)
+
     def __init__(self, cfg: LeggedRobotCfg, device: str = "cpu") -> None:
         self.cfg = cfg
         self.device = torch.device(device)
@@ -59,6 +62,8 @@ class LeggedRobot(VecEnv):
         self._prepare_rewards()
         self.reset_idx(torch.ones(self.num_envs, dtype=torch.bool, device=self.device))
         self._compute_observations()
+        if self.skill is not None and self.goal_dim != SKILL_GOALS[self.skill].dim:
+            raise ValueError(f"{type(self).__name__}: goal of {self.goal_dim}, the {self.skill} contract says {SKILL_GOALS[self.skill].dim}")
 
     # =================================================================================== setup
     def _find_indices(self) -> None:
@@ -397,7 +402,22 @@ class LeggedRobot(VecEnv):
     def goal_dim(self) -> int:
         return self._goal_obs().shape[1]
 
+    # ============================================================================ heading frame
+    def to_heading(self, v: torch.Tensor) -> torch.Tensor:
+        """World vectors (n, 3) or (n, k, 3) in each robot's current heading frame."""
+        yaw = self.heading if v.dim() == 2 else self.heading[:, None]
+        return world_to_heading(yaw, v)
+
+    def heading_to_world(self, v: torch.Tensor) -> torch.Tensor:
+        yaw = self.heading if v.dim() == 2 else self.heading[:, None]
+        return world_to_heading(-yaw, v)
+
     # ================================================================================= rewards
+    @staticmethod
+    def kernel(delta: torch.Tensor, k: float = 4.0) -> torch.Tensor:
+        """exp(−k · mean |Δ|) over every dimension but the first: the reference's goal kernel."""
+        return torch.exp(-k * delta.abs().flatten(1).mean(dim=1))
+
     def _prepare_rewards(self) -> None:
         self.reward_functions = {}
         for name in self.reward_scales:
@@ -473,8 +493,7 @@ class LeggedRobot(VecEnv):
     def _reward_upper_body_pos(self):
         if not hasattr(self, "_upper_body_idx"):
             self._upper_body_idx = torch.as_tensor(self._upper_body_joints(), device=self.device)
-        dq = self.dof_pos[:, self._upper_body_idx] - self.default_dof_pos[self._upper_body_idx]
-        return torch.exp(-4.0 * torch.mean(torch.abs(dq), dim=1))
+        return self.kernel(self.dof_pos[:, self._upper_body_idx] - self.default_dof_pos[self._upper_body_idx])
 
     def _upper_body_joints(self) -> list[int]:
         """Torso/waist and arm joints (the skill config may narrow this to the torso)."""

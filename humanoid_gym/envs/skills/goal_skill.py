@@ -1,4 +1,5 @@
-"""What Reaching, Squatting and Stepping share: a target that changes every second, per env.
+"""What Reaching, Squatting, Stepping (and FarReach) share: a target that changes every
+`goals.resampling_time`, per env.
 
 Each env draws a new target whenever its own episode clock reaches a multiple of
 `goals.resampling_time` (the reference advanced one global counter, so all envs switched at the same
@@ -34,22 +35,18 @@ class GoalSkillCfg(LeggedRobotCfg):
         success_threshold = 0.05  # [m], the paper's reaching threshold
 
 
-class GoalSkillEnv(LeggedRobot):
-    cfg: GoalSkillCfg
+class TimedGoals:
+    """The goal clock, mixed into a LeggedRobot env (a skill or a task) whose `cfg.goals` has a
+    `resampling_time`: new goals on each env's own clock, a rollout per goal, the wrists' and feet's
+    home positions that goals are placed around."""
 
     def _init_buffers(self) -> None:
         super()._init_buffers()
         self.goal_interval = max(round(self.cfg.goals.resampling_time / self.dt), 1)
-        self._record_home_positions()
-        self.anchor_pos = torch.zeros(self.num_envs, 3, device=self.device)  # root after the last reset
-        self.anchor_yaw = torch.zeros(self.num_envs, device=self.device)  # heading after the last reset
-
-    def _record_home_positions(self) -> None:
-        """Wrists and feet at the default pose, relative to the root (upright, yaw 0)."""
-        self.wrist_home = self._sites_at_default_pose(self.wrist_sites)  # (2, 3): left, right
+        # wrists and feet at the default pose, relative to the root (upright, yaw 0): (2, 3) each
+        self.wrist_home = self._sites_at_default_pose(self.wrist_sites)
         self.foot_home = self._sites_at_default_pose(self.foot_sites)
 
-    # ---------------------------------------------------------------------------------- goals
     def _resample_goals(self, mask: torch.Tensor) -> None:
         """Draw new targets for the masked envs (vectorised: all are drawn, the masked are kept)."""
         raise NotImplementedError
@@ -59,23 +56,30 @@ class GoalSkillEnv(LeggedRobot):
         super()._post_physics_step_callback()
 
     def _reset_goals(self, mask: torch.Tensor) -> None:
+        self._resample_goals(mask)
+
+    def _goal_phase(self) -> torch.Tensor:
+        """(n, 1) fraction of the current goal's interval that has passed (critic only)."""
+        return ((self.episode_length_buf % self.goal_interval).float() / self.goal_interval)[:, None]
+
+    def rollout_boundary(self) -> torch.Tensor:
+        """A rollout is one goal: it ends on the step before the goal changes (or the episode ends)."""
+        return ((self.episode_length_buf + 1) % self.goal_interval == 0) | super().rollout_boundary()
+
+
+class GoalSkillEnv(TimedGoals, LeggedRobot):
+    cfg: GoalSkillCfg
+
+    def _init_buffers(self) -> None:
+        super()._init_buffers()
+        self.anchor_pos = torch.zeros(self.num_envs, 3, device=self.device)  # root after the last reset
+        self.anchor_yaw = torch.zeros(self.num_envs, device=self.device)  # heading after the last reset
+
+    def _reset_goals(self, mask: torch.Tensor) -> None:
         self.anchor_pos[:] = torch.where(mask[:, None], self.root_pos, self.anchor_pos)
         self.anchor_yaw[:] = torch.where(mask, self.heading, self.anchor_yaw)
-        self._resample_goals(mask)
+        super()._reset_goals(mask)
 
     def _place(self, home: torch.Tensor, offset: torch.Tensor) -> torch.Tensor:
         """World positions (n, k, 3) of points given in the heading frame of the reset robot."""
         return self.anchor_pos[:, None] + world_to_heading(-self.anchor_yaw[:, None], home + offset)
-
-    def _to_heading(self, v: torch.Tensor) -> torch.Tensor:
-        """World vectors (n, k, 3) in each robot's heading frame."""
-        return world_to_heading(self.heading[:, None], v)
-
-    def _goal_phase(self) -> torch.Tensor:
-        """(n, 1) fraction of the current goal's second that has passed (critic only)."""
-        return ((self.episode_length_buf % self.goal_interval).float() / self.goal_interval)[:, None]
-
-    # ----------------------------------------------------------------------------- evaluation
-    def rollout_boundary(self) -> torch.Tensor:
-        """A rollout is one goal: it ends on the step before the goal changes (or the episode ends)."""
-        return ((self.episode_length_buf + 1) % self.goal_interval == 0) | super().rollout_boundary()

@@ -52,8 +52,9 @@ class ReachingCfg(GoalSkillCfg):
 
 
 
-class ReachingEnv(GoalSkillEnv):
-    cfg: ReachingCfg
+class WristGoals:
+    """Both wrists to world targets: mixed into a TimedGoals env whose `cfg.goals` gives the
+    offsets' sphere and per-hand boxes (reaching, FarReach). Goal: wrists − targets, heading frame."""
 
     def _init_buffers(self) -> None:
         super()._init_buffers()
@@ -62,7 +63,6 @@ class ReachingEnv(GoalSkillEnv):
             [sample_sphere_in_box(g.wrist_max_radius, box, g.pool_size, dev) for box in (g.left_wrist_box, g.right_wrist_box)]
         )  # (2 hands, pool, 3)
         self._hands = torch.arange(2, device=dev)
-        self.wrist_offsets = torch.zeros(n, 2, 3, device=dev)
         self.wrist_targets = torch.zeros(n, 2, 3, device=dev)  # world frame
 
     def sample_offsets(self, count: int) -> torch.Tensor:
@@ -70,31 +70,40 @@ class ReachingEnv(GoalSkillEnv):
         idx = torch.randint(self.offset_pool.shape[1], (count, 2), device=self.device)
         return self.offset_pool[self._hands, idx]
 
+    def wrist_error(self) -> torch.Tensor:
+        """(n, 2, 3) wrist − target in the heading frame."""
+        return self.to_heading(self.wrist_pos - self.wrist_targets)
+
+    def _goal_obs(self) -> torch.Tensor:
+        return self.wrist_error().reshape(self.num_envs, 6)
+
+    def _reward_wrist_pos(self):
+        return self.kernel(self.wrist_error())
+
+    def evaluation_error(self) -> torch.Tensor:
+        """Mean |wrist − target| over both hands and xyz [m]."""
+        return self.wrist_error().abs().mean(dim=(1, 2))
+
+
+class ReachingEnv(WristGoals, GoalSkillEnv):
+    cfg: ReachingCfg
+    skill = "reaching"
+
+    def _init_buffers(self) -> None:
+        super()._init_buffers()
+        self.wrist_offsets = torch.zeros(self.num_envs, 2, 3, device=self.device)
+
     def _resample_goals(self, mask: torch.Tensor) -> None:
         offsets = self.sample_offsets(self.num_envs)
         m = mask[:, None, None]
         self.wrist_offsets[:] = torch.where(m, offsets, self.wrist_offsets)
         self.wrist_targets[:] = torch.where(m, self._place(self.wrist_home, offsets), self.wrist_targets)
 
-    def wrist_error(self) -> torch.Tensor:
-        """(n, 2, 3) wrist − target in the heading frame."""
-        return self._to_heading(self.wrist_pos - self.wrist_targets)
-
-    def _goal_obs(self) -> torch.Tensor:
-        return self.wrist_error().reshape(self.num_envs, 6)
-
     def _critic_extras(self) -> torch.Tensor:
         root = self.root_pos[:, None]
-        wrists = self._to_heading(self.wrist_pos - root).reshape(self.num_envs, 6)
-        targets = self._to_heading(self.wrist_targets - root).reshape(self.num_envs, 6)
+        wrists = self.to_heading(self.wrist_pos - root).reshape(self.num_envs, 6)
+        targets = self.to_heading(self.wrist_targets - root).reshape(self.num_envs, 6)
         return torch.cat((wrists, targets, self._goal_phase()), dim=1)
 
     def _upper_body_joints(self) -> list[int]:
         return [i for i, n in enumerate(self.dof_names) if "torso" in n or "waist" in n]
-
-    def _reward_wrist_pos(self):
-        return torch.exp(-4.0 * self.wrist_error().abs().mean(dim=(1, 2)))
-
-    def evaluation_error(self) -> torch.Tensor:
-        """Mean |wrist − target| over both hands and xyz [m]."""
-        return self.wrist_error().abs().mean(dim=(1, 2))

@@ -41,6 +41,7 @@ class SquattingCfg(GoalSkillCfg):
 
 class SquattingEnv(GoalSkillEnv):
     cfg: SquattingCfg
+    skill = "squatting"
 
     def _init_buffers(self) -> None:
         super()._init_buffers()
@@ -64,7 +65,7 @@ class SquattingEnv(GoalSkillEnv):
         return torch.cat((self.root_pos[:, 2:3], self.height_target[:, None], self._goal_phase()), dim=1)
 
     def _reward_squatting(self):
-        return torch.exp(-4.0 * self.height_error().abs())
+        return self.kernel(self.height_error()[:, None])
 
     def evaluation_error(self) -> torch.Tensor:
         """|root z − target z| [m]."""

@@ -38,12 +38,11 @@ class SteppingCfg(GoalSkillCfg):
 
 class SteppingEnv(GoalSkillEnv):
     cfg: SteppingCfg
+    skill = "stepping"
 
     def _init_buffers(self) -> None:
         super()._init_buffers()
-        n, dev = self.num_envs, self.device
-        self.foot_offsets = torch.zeros(n, 2, 2, device=dev)  # heading frame xy, left, right
-        self.foot_targets = torch.zeros(n, 2, 3, device=dev)  # world frame; z is not used
+        self.foot_targets = torch.zeros(self.num_envs, 2, 3, device=self.device)  # world frame; z is not used
 
     def sample_offsets(self, count: int) -> torch.Tensor:
         """(count, 2 feet, 2): one foot 0, the other on the circle; which one is a fair coin."""
@@ -57,24 +56,23 @@ class SteppingEnv(GoalSkillEnv):
         offsets = self.sample_offsets(self.num_envs)
         offsets_3d = torch.cat((offsets, torch.zeros_like(offsets[..., :1])), dim=-1)
         m = mask[:, None, None]
-        self.foot_offsets[:] = torch.where(m, offsets, self.foot_offsets)
         self.foot_targets[:] = torch.where(m, self._place(self.foot_home, offsets_3d), self.foot_targets)
 
     def foot_error(self) -> torch.Tensor:
         """(n, 2, 2) foot xy − target xy in the heading frame."""
-        return self._to_heading(self.foot_pos - self.foot_targets)[..., :2]
+        return self.to_heading(self.foot_pos - self.foot_targets)[..., :2]
 
     def _goal_obs(self) -> torch.Tensor:
         return self.foot_error().reshape(self.num_envs, 4)
 
     def _critic_extras(self) -> torch.Tensor:
         root = self.root_pos[:, None]
-        feet = self._to_heading(self.foot_pos - root)[..., :2].reshape(self.num_envs, 4)
-        targets = self._to_heading(self.foot_targets - root)[..., :2].reshape(self.num_envs, 4)
+        feet = self.to_heading(self.foot_pos - root)[..., :2].reshape(self.num_envs, 4)
+        targets = self.to_heading(self.foot_targets - root)[..., :2].reshape(self.num_envs, 4)
         return torch.cat((feet, targets, self._goal_phase()), dim=1)
 
     def _reward_feet_pos(self):
-        return torch.exp(-4.0 * self.foot_error().abs().mean(dim=(1, 2)))
+        return self.kernel(self.foot_error())
 
     def evaluation_error(self) -> torch.Tensor:
         """Mean |foot xy − target xy| over both feet [m]."""

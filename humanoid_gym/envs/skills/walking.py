@@ -69,6 +69,7 @@ class WalkingCfg(LeggedRobotCfg):
 
 class WalkingEnv(LeggedRobot):
     cfg: WalkingCfg
+    skill = "walking"
 
     def _init_buffers(self) -> None:
         super()._init_buffers()

@@ -17,7 +17,8 @@ import math
 import mujoco  # MjSpec building only
 import torch
 
-from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, skill_set
+from humanoid_gym.envs.skills.contract import skill_set
+from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv
 
 CARCASS = dict(contype=4, conaffinity=1)  # touches the robot (contype 1) but not the doors
 DOOR = dict(contype=2, conaffinity=1)  # touches the robot but not the carcass or the other door

@@ -11,23 +11,10 @@ from __future__ import annotations
 
 import torch
 
-from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, skill_set
-
-
-def sphere_points_in_box(radius: float, box, count: int, device) -> torch.Tensor:
-    """`count` points uniform on a sphere of `radius`, kept only inside `box` [[lo, hi]] * 3
-    (the reference's rejection sampler)."""
-    box = torch.as_tensor(box, dtype=torch.float)
-    kept, total = [], 0
-    for _ in range(64):
-        d = torch.randn(4 * count, 3)
-        p = radius * d / d.norm(dim=1, keepdim=True).clamp(min=1e-9)
-        p = p[((p >= box[:, 0]) & (p <= box[:, 1])).all(dim=1)]
-        kept.append(p)
-        total += p.shape[0]
-        if total >= count:
-            return torch.cat(kept)[:count].to(device)
-    raise ValueError(f"a sphere of radius {radius} barely meets the box {box.tolist()}")
+from humanoid_gym.envs.skills.contract import skill_set
+from humanoid_gym.envs.skills.goal_skill import TimedGoals
+from humanoid_gym.envs.skills.reaching import WristGoals
+from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, uniform
 
 
 class FarReachCfg(TaskCfg):
@@ -59,69 +46,23 @@ class FarReachCfgPPO(TaskCfgPPO):
         skills = skill_set("walking", "reaching")
 
 
-class FarReachEnv(TaskEnv):
+class FarReachEnv(WristGoals, TimedGoals, TaskEnv):
+    """Reaching's wrist goals and goal clock; the targets are drawn around where the robot stands
+    when they are drawn, not where it was reset."""
+
     cfg: FarReachCfg
 
-    def _init_buffers(self) -> None:
-        super()._init_buffers()
+    def _resample_goals(self, mask: torch.Tensor) -> None:
+        """World targets around each robot's current xy and heading, at standing height."""
         g, n, dev = self.cfg.goals, self.num_envs, self.device
-        self.goal_interval = max(int(round(g.resampling_time / self.dt)), 1)
-        self.wrist_home = self._wrist_home()
-        self.offset_pool = torch.stack(
-            [sphere_points_in_box(g.wrist_max_radius, box, g.pool_size, dev) for box in (g.left_wrist_box, g.right_wrist_box)]
-        )  # (2 hands, pool, 3)
-        self._hands = torch.arange(2, device=dev)
-        self.wrist_targets = torch.zeros(n, 2, 3, device=dev)
-
-    def _wrist_home(self) -> torch.Tensor:
-        """(2, 3) wrists at the default pose relative to the root (upright, yaw 0)."""
-        return self._sites_at_default_pose(self.wrist_sites)
-
-    def _sample_targets(self) -> torch.Tensor:
-        """(n, 2, 3) world targets around each robot's current xy and heading, at standing height."""
-        g, n, dev = self.cfg.goals, self.num_envs, self.device
-        d = g.max_center_distance
-        centre = torch.stack((uniform_pm(d, n, dev), uniform_pm(d, n, dev), g.center_height[0]
-                              + (g.center_height[1] - g.center_height[0]) * torch.rand(n, device=dev)), 1)
-        hand = self.offset_pool[self._hands, torch.randint(self.offset_pool.shape[1], (n, 2), device=dev)]
-        local = self.wrist_home + centre[:, None] + hand
+        centre = torch.stack((uniform((-g.max_center_distance, g.max_center_distance), n, dev),
+                              uniform((-g.max_center_distance, g.max_center_distance), n, dev),
+                              uniform(g.center_height, n, dev)), 1)
         base = self.root_pos.clone()
         base[:, 2] = self.cfg.init_state.pos[2]
-        return base[:, None] + self.heading_to_world(local)
-
-    def _resample(self, mask: torch.Tensor) -> None:
-        self.wrist_targets[:] = torch.where(mask[:, None, None], self._sample_targets(), self.wrist_targets)
-
-    def _reset_goals(self, mask: torch.Tensor) -> None:
-        self._resample(mask)
-
-    def _post_physics_step_callback(self) -> None:
-        self._resample((self.episode_length_buf % self.goal_interval) == 0)
-        super()._post_physics_step_callback()
-
-    def wrist_error(self) -> torch.Tensor:
-        """(n, 2, 3) wrist − target, heading frame."""
-        return self.to_heading(self.wrist_pos - self.wrist_targets)
-
-    def _goal_obs(self) -> torch.Tensor:
-        return self.wrist_error().reshape(self.num_envs, 6)
+        targets = base[:, None] + self.heading_to_world(self.wrist_home + centre[:, None] + self.sample_offsets(n))
+        self.wrist_targets[:] = torch.where(mask[:, None, None], targets, self.wrist_targets)
 
     def _critic_extras(self) -> torch.Tensor:
         targets = self.to_heading(self.wrist_targets - self.root_pos[:, None]).reshape(self.num_envs, 6)
-        phase = ((self.episode_length_buf % self.goal_interval).float() / self.goal_interval)[:, None]
-        return torch.cat((targets, phase), dim=1)
-
-    def _reward_wrist_pos(self):
-        return self.kernel(self.wrist_error())
-
-    def evaluation_error(self) -> torch.Tensor:
-        """Mean |wrist − target| over both hands and xyz [m]."""
-        return self.wrist_error().abs().mean(dim=(1, 2))
-
-    def rollout_boundary(self) -> torch.Tensor:
-        """One rollout per target: the step before the target changes (or the episode ends)."""
-        return ((self.episode_length_buf + 1) % self.goal_interval == 0) | super().rollout_boundary()
-
-
-def uniform_pm(d: float, n: int, device) -> torch.Tensor:
-    return d * (2 * torch.rand(n, device=device) - 1)
+        return torch.cat((targets, self._goal_phase()), dim=1)

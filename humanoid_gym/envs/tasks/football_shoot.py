@@ -13,7 +13,8 @@ from __future__ import annotations
 
 import torch
 
-from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, skill_set, uniform
+from humanoid_gym.envs.skills.contract import skill_set
+from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, uniform
 
 
 class FootballShootCfg(TaskCfg):

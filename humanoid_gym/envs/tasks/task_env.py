@@ -19,24 +19,7 @@ import torch
 
 from humanoid_gym.envs.base.legged_robot import LeggedRobot
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
-from humanoid_gym.utils.math import world_to_heading, yaw_quat
-
-# Subgoal ranges the blender clamps to (§9.3). Walking's subgoal is in scaled command units
-# (lin × 2, yaw × 1): ±2 = ±1 m/s (H1, H1-2; G1 ±1). Reaching's is wrist − target in metres: the
-# reference's ±1 m is four times the 0.25 m sphere reaching is trained on; ±0.5 m leaves the blender
-# twice the trained reach without asking the skill for goals it has never seen.
-DEFAULT_SUBGOAL_CLAMPS = {
-    "walking": [-2.0, 2.0],
-    "reaching": [-0.5, 0.5],
-    "squatting": [-1.0, 1.0],
-    "stepping": [-1.0, 1.0],
-}
-
-
-def skill_set(*names: str, **clamps) -> dict:
-    """`policy.skills` for these skills, from the default sources, with optional clamp overrides:
-    skill_set("walking", "reaching", walking=[-1.0, 1.0])."""
-    return {name: {"clamp": list(clamps.get(name, DEFAULT_SUBGOAL_CLAMPS[name]))} for name in names}
+from humanoid_gym.utils.math import yaw_quat
 
 
 def uniform(lo_hi, n: int, device) -> torch.Tensor:
@@ -70,7 +53,7 @@ class TaskCfgPPO(LeggedRobotCfgPPO):
 
     class policy(LeggedRobotCfgPPO.policy):
         actor_class_name = "humanoid_gym.rl.blend:BlendActorCritic"
-        skills = {}  # name -> {clamp, file | run (+ checkpoint)}: see skill_set and rl/skills.py
+        skills = {}  # name -> {clamp, file | run (+ checkpoint)}: see skills/contract.py and rl/skills.py
 
 
 class TaskEnv(LeggedRobot):
@@ -137,21 +120,6 @@ class TaskEnv(LeggedRobot):
     def _randomize_objects(self) -> bool:
         """Per-world object masses etc., drawn once at creation; True if a mass changed."""
         return False
-
-    # ========================================================================== frames
-    def to_heading(self, v: torch.Tensor) -> torch.Tensor:
-        """World vectors (n, 3) or (n, k, 3) in each robot's heading frame."""
-        yaw = self.heading if v.dim() == 2 else self.heading[:, None]
-        return world_to_heading(yaw, v)
-
-    def heading_to_world(self, v: torch.Tensor) -> torch.Tensor:
-        yaw = self.heading if v.dim() == 2 else self.heading[:, None]
-        return world_to_heading(-yaw, v)
-
-    @staticmethod
-    def kernel(delta: torch.Tensor, k: float = 4.0) -> torch.Tensor:
-        """exp(−k · mean |Δ|) over every dimension but the first: the reference's goal kernel."""
-        return torch.exp(-k * delta.abs().flatten(1).mean(dim=1))
 
     # ====================================================================== evaluation
     def evaluation_error(self) -> torch.Tensor:

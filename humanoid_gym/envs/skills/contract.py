@@ -1,0 +1,40 @@
+"""The skill contract, the one place both sides read: a skill's policy observation is
+[goal (dim) | proprio (3d + 6)], and a blended task feeds it a subgoal clamped to a range.
+
+Env side: each skill env names its skill (`LeggedRobot.skill`) and is checked against `dim` when
+built. Blender side (rl/skills.py, rl/blend.py): a frozen skill must have this goal size, and
+`skill_set` gives a task's `policy.skills` the default clamps (a robot's data may narrow them).
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+
+class SkillGoal(NamedTuple):
+    dim: int
+    clamp: tuple[float, float]
+    meaning: str
+
+
+# Default clamps (§9.3). Walking's subgoal is in scaled command units (lin × 2, yaw × 1): ±2 =
+# ±1 m/s. Reaching's is wrist − target in metres: the reference's ±1 m is four times the 0.25 m
+# sphere reaching is trained on; ±0.5 m leaves the blender twice the trained reach without asking
+# the skill for goals it has never seen.
+SKILL_GOALS = {
+    "walking": SkillGoal(3, (-2.0, 2.0), "scaled command (v_x * 2, v_y * 2, yaw rate * 1)"),
+    "reaching": SkillGoal(6, (-0.5, 0.5), "[left wrist - left target, right wrist - right target], heading frame [m]"),
+    "squatting": SkillGoal(1, (-1.0, 1.0), "root z - target z [m]"),
+    "stepping": SkillGoal(4, (-1.0, 1.0), "[left foot xy - target, right foot xy - target], heading frame [m]"),
+}
+
+
+def proprio_dim(num_actions: int) -> int:
+    """LeggedRobot.proprioception(): q, dq, last action (d each), angular velocity, gravity (3 each)."""
+    return 3 * num_actions + 6
+
+
+def skill_set(*names: str, **clamps) -> dict:
+    """`policy.skills` for these skills, from the default sources, with optional clamp overrides:
+    skill_set("walking", "reaching", walking=[-1.0, 1.0])."""
+    return {name: {"clamp": list(clamps.get(name, SKILL_GOALS[name].clamp))} for name in names}

@@ -1,0 +1,43 @@
+"""One home for the skill contract and the goal machinery: skill envs and the blender read the same
+goal sizes; FarReach uses reaching's goal clock, sampler, reward kernel and heading-frame helper."""
+
+from humanoid_gym.envs.base.legged_robot import LeggedRobot
+from humanoid_gym.envs.skills.contract import SKILL_GOALS, skill_set
+from humanoid_gym.envs.skills.goal_skill import TimedGoals
+from humanoid_gym.envs.skills.reaching import ReachingEnv, WristGoals
+from humanoid_gym.envs.tasks.far_reach import FarReachEnv
+from humanoid_gym.rl.skills import SKILL_GOAL_DIMS
+
+
+def test_skill_envs_and_the_blender_share_the_goal_sizes(skill_env):
+    assert SKILL_GOAL_DIMS == {name: goal.dim for name, goal in SKILL_GOALS.items()}
+    for skill, goal in SKILL_GOALS.items():
+        env = skill_env(f"h1_{skill}")
+        assert env.skill == skill and env.goal_dim == goal.dim
+        assert env.get_observations()["policy"].shape[1] == goal.dim + 3 * env.num_actions + 6
+
+
+def test_skill_set_takes_the_contract_clamps():
+    assert skill_set("walking", "reaching", walking=[-1.0, 1.0]) == {
+        "walking": {"clamp": [-1.0, 1.0]},
+        "reaching": {"clamp": list(SKILL_GOALS["reaching"].clamp)},
+    }
+
+
+def test_farreach_uses_the_goal_skill_machinery():
+    assert issubclass(FarReachEnv, TimedGoals) and issubclass(FarReachEnv, WristGoals)
+    for name in ("_reward_wrist_pos", "wrist_error", "sample_offsets", "evaluation_error", "_goal_obs"):
+        assert getattr(FarReachEnv, name) is getattr(ReachingEnv, name) is getattr(WristGoals, name)
+    for name in ("rollout_boundary", "_goal_phase", "_post_physics_step_callback"):
+        assert getattr(FarReachEnv, name) is getattr(TimedGoals, name)
+    for name in ("to_heading", "heading_to_world", "kernel"):
+        owners = [c for c in FarReachEnv.__mro__ + ReachingEnv.__mro__ if name in vars(c)]
+        assert set(owners) == {LeggedRobot}, (name, owners)
+
+
+def test_farreach_targets_lie_around_the_robot(skill_env):
+    env = skill_env("h1_farreach")
+    g = env.cfg.goals
+    local = env.to_heading(env.wrist_targets - env.root_pos[:, None]) - env.wrist_home
+    reach = g.max_center_distance + g.wrist_max_radius + 1e-4
+    assert (local[..., :2].abs() <= reach).all()
