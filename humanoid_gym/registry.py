@@ -25,6 +25,17 @@ def set_seed(seed: int) -> None:
         torch.cuda.manual_seed_all(seed)
 
 
+# settings runs saved before they were removed (nothing read them): dropped when such a run is rebuilt
+RETIRED_ENV_KEYS = (("env", "send_timeouts"), ("terrain", "mesh_type"))
+
+
+def _without_retired(saved_env: dict) -> dict:
+    saved_env = copy.deepcopy(saved_env)
+    for group, key in RETIRED_ENV_KEYS:
+        saved_env.get(group, {}).pop(key, None)
+    return saved_env
+
+
 class TaskRegistry:
     def __init__(self) -> None:
         self.task_classes: dict[str, type] = {}
@@ -57,7 +68,7 @@ class TaskRegistry:
         env_cfg = copy.deepcopy(self.env_cfgs[name])
         train_cfg = copy.deepcopy(self.train_cfgs[name])
         if saved is not None:
-            update_from_dict(env_cfg, saved["env"])
+            update_from_dict(env_cfg, _without_retired(saved["env"]))
             update_from_dict(train_cfg, saved["train"])
         return env_cfg, train_cfg
 

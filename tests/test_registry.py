@@ -98,3 +98,20 @@ def test_robot_overrides_refuse_unknown_keys():
     typo = dataclasses.replace(H1, overrides={"walking": {"rewards": {"base_hieght_target": 1.0}}})
     with pytest.raises(UserError, match=r"rewards\.base_hieght_target.*base_height_target"):
         robot_configs(typo, "walking", WalkingCfg, LeggedRobotCfgPPO)
+
+
+def test_a_saved_config_rebuilds_and_a_typo_in_it_is_refused():
+    import pytest
+
+    from humanoid_gym.registry import config_dicts
+    from humanoid_gym.utils.errors import UserError
+    from humanoid_gym.utils.task_registry import task_registry
+
+    env, train = config_dicts(*task_registry.get_cfgs("g1_reaching"))
+    env["rewards"]["scales"]["wrist_pos"] = 3.0
+    env["env"]["send_timeouts"] = True  # saved by runs from before the key was retired
+    env_cfg, _ = task_registry.get_cfgs("g1_reaching", saved={"env": env, "train": train})
+    assert env_cfg.rewards.scales.wrist_pos == 3.0
+    env["rewards"]["scales"]["wrist_poss"] = 1.0
+    with pytest.raises(UserError, match=r"'rewards\.scales\.wrist_poss'.*wrist_pos"):
+        task_registry.get_cfgs("g1_reaching", saved={"env": env, "train": train})

@@ -29,7 +29,7 @@ def rollout(capture: bool, steps: int = 40):
 
 e1, o1, r1 = rollout(False)
 e2, o2, r2 = rollout(True)
-print("graph captured:", e2._step_graph is not None)
+print("graph captured:", e2.step_graph.captured)
 print("max |qpos diff|", (e1.sim.qpos - e2.sim.qpos).abs().max().item())
 print("max |policy obs diff|", (o1["policy"] - o2["policy"]).abs().max().item())
 print("reward sums eager", [round(x, 3) for x in r1[-3:]], "graph", [round(x, 3) for x in r2[-3:]])

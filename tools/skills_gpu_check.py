@@ -36,7 +36,7 @@ def main(task: str, seconds: float, out: str, device: str) -> None:
         runner.learn(n)
     total = time.time() - t1
     print(f"{task}: {env.num_envs} envs, built in {built:.0f} s, {10 + n} iterations in {total:.0f} s "
-          f"({total / (10 + n):.2f} s/it), step graph captured: {env._step_graph is not None}")
+          f"({total / (10 + n):.2f} s/it), step graph captured: {env.step_graph.captured}")
     del runner, env
     envs, rollouts = (64, 128) if device.startswith("cuda") else (4, 8)
     for checkpoint in ("0", "-1"):

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import copy
 import os
 
 import torch
@@ -27,7 +26,6 @@ def rsl_rl_config(train_cfg, env=None) -> dict:
         "obs_normalization": p.actor_obs_normalization,
         "distribution_cfg": {"class_name": "GaussianDistribution", "init_std": p.init_noise_std, "std_type": "scalar"},
     }
-    actor.update(copy.deepcopy(getattr(p, "actor_kwargs", {}) or {}))
     if getattr(p, "skills", None):
         from humanoid_gym.rl.skills import resolve_skills
 

@@ -7,6 +7,6 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 
 from humanoid_gym.sim.scene import build_scene  # noqa: E402
-from humanoid_gym.sim.simulator import Simulator  # noqa: E402
+from humanoid_gym.sim.simulator import CapturedStep, Simulator  # noqa: E402
 
-__all__ = ["build_scene", "Simulator"]
+__all__ = ["build_scene", "CapturedStep", "Simulator"]

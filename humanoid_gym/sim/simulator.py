@@ -33,6 +33,10 @@ BUFFER_OVERFLOWS = int(
 )
 
 
+# the Data fields the envs read or write, exposed as torch views of the same name
+DATA_VIEWS = ("qpos", "qvel", "ctrl", "xpos", "site_xpos", "cfrc_ext", "actuator_force", "overflow", "nacon")
+
+
 @contextmanager
 def _gc_paused():
     # destructors of stale warp objects must not be recorded into a graph being captured
@@ -73,23 +77,11 @@ class Simulator:
             self.data = mjw.make_data(mj_model, nworld=num_worlds, nconmax=nconmax, njmax=njmax)
             self._reset_mask_wp = wp.zeros(num_worlds, dtype=bool)
 
-        d = self.data
-        view = wp.to_torch
-        self.qpos = view(d.qpos)
-        self.qvel = view(d.qvel)
-        self.ctrl = view(d.ctrl)
-        self.xpos = view(d.xpos)
-        self.xquat = view(d.xquat)
-        self.site_xpos = view(d.site_xpos)
-        self.site_xmat = view(d.site_xmat)
-        self.cvel = view(d.cvel)
-        self.cfrc_ext = view(d.cfrc_ext)
-        self.actuator_force = view(d.actuator_force)
-        self.overflow = view(d.overflow)
-        self.nacon = view(d.nacon)
-        self.reset_mask = view(self._reset_mask_wp)
-        self.body_mass = view(self.model.body_mass)
-        self.geom_friction = view(self.model.geom_friction)
+        for name in DATA_VIEWS:
+            setattr(self, name, wp.to_torch(getattr(self.data, name)))
+        self.reset_mask = wp.to_torch(self._reset_mask_wp)
+        self.body_mass = wp.to_torch(self.model.body_mass)
+        self.geom_friction = wp.to_torch(self.model.geom_friction)
 
         self.use_graphs = use_graphs
         self._graphs: dict[str, object] = {}
@@ -171,7 +163,7 @@ class Simulator:
         self._run("step", self._physics_steps)
 
     def forward(self) -> None:
-        """Recompute derived quantities (xpos, site_xpos, cvel, ...) after writing qpos/qvel."""
+        """Recompute derived quantities (xpos, site_xpos, contact forces, ...) after writing qpos/qvel."""
         self._run("forward", self._forward)
 
     def refresh_kinematics(self) -> None:
@@ -230,3 +222,53 @@ class Simulator:
         mjd = mujoco.MjData(self.mj_model)
         mjw.get_data_into(mjd, self.mj_model, self.data, world_id=world)
         return mjd
+
+
+class CapturedStep:
+    """`step(x)`: a function of one tensor that runs torch ops and `sim`'s warp work (an env's whole
+    policy step), recorded as one CUDA graph and replayed.
+
+    The first `warmup` calls run eagerly, so that buffers created lazily exist before recording;
+    the next call is recorded with `x` copied into a static input. Off CUDA, when not `enabled`, or
+    once an op has refused capture, every call runs eagerly. `drop()` discards the graph when state
+    was changed outside it (it is recorded again `warmup` calls later).
+    """
+
+    def __init__(self, sim: Simulator, fn, enabled: bool, warmup: int = 3) -> None:
+        self.sim, self.fn, self.warmup = sim, fn, warmup
+        self.enabled = enabled and sim.device.type == "cuda"
+        self.graph = None
+        self._eager_calls = 0
+        self._input = None
+
+    @property
+    def captured(self) -> bool:
+        return self.graph is not None
+
+    def __call__(self, x: torch.Tensor) -> None:
+        if self.graph is not None:
+            self._input.copy_(x)
+            self.graph.replay()
+            return
+        self.fn(x)
+        self._eager_calls += 1
+        if self.enabled and self._eager_calls == self.warmup:
+            self._capture(x)
+
+    def _capture(self, x: torch.Tensor) -> None:
+        self._input = x.clone()
+        graph = torch.cuda.CUDAGraph()
+        try:
+            with self.sim.torch_stream_capture(graph):
+                self.fn(self._input)
+        except Exception as e:  # an op that cannot be captured: keep stepping eagerly
+            torch.cuda.synchronize(self.sim.device)
+            print(f"[humanoid_gym] env step not captured as a CUDA graph ({type(e).__name__}: {e}); running eagerly")
+            self.enabled = False
+            return
+        self.graph = graph
+
+    def drop(self) -> None:
+        if self.graph is not None:
+            self.graph = None
+            self._eager_calls = 0

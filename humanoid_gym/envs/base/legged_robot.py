@@ -17,7 +17,7 @@ from tensordict import TensorDict
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
 from humanoid_gym.envs.skills.contract import SKILL_GOALS
-from humanoid_gym.sim import Simulator, build_scene
+from humanoid_gym.sim import CapturedStep, Simulator, build_scene
 from humanoid_gym.utils.math import heading_yaw, quat_rotate_inverse, quat_to_euler_xyz, world_to_heading, yaw_quat
 
 
@@ -56,6 +56,9 @@ class LeggedRobot(VecEnv):
             batched_fields=("geom_friction", "body_mass"),
             use_graphs=cfg.sim.use_graphs,
         )
+        # on CUDA the whole policy step is one graph (sim/simulator.py); a reset from outside the
+        # step changes state the graph does not know, so it drops the graph
+        self.step_graph = CapturedStep(self.sim, self._step_once, enabled=cfg.sim.capture_env_step)
         self._find_indices()
         self._init_buffers()
         self._randomize_model()
@@ -113,14 +116,10 @@ class LeggedRobot(VecEnv):
         self.reset_buf = torch.zeros(n, dtype=torch.bool, device=dev)
         self.time_out_buf = torch.zeros(n, dtype=torch.bool, device=dev)
         self._episode_length = torch.zeros(n, dtype=torch.long, device=dev)
-        self.common_step_counter = 0
         self.push_vel = torch.zeros(n, 5, device=dev)
         self.friction_coeffs = torch.ones(n, 1, device=dev)
         self.added_mass = torch.zeros(n, 1, device=dev)
         self.bad_world_count = torch.zeros((), device=dev)
-        self._step_graph = None
-        self._eager_steps = 0
-        self._steps_before_capture = 3  # eager steps first: lazy buffers exist before recording
         self._in_step = False
         self.extras = {"time_outs": self.time_out_buf, "log": {}}
         self._gravity_dir = torch.tensor([0.0, 0.0, -1.0], device=dev).expand(n, 3)
@@ -155,22 +154,19 @@ class LeggedRobot(VecEnv):
 
     # ==================================================================================== step
     def step(self, actions: torch.Tensor):
-        actions = actions.to(self.device)
-        if self._step_graph is not None:
-            self._graph_actions.copy_(actions)
-            self._step_graph.replay()
-        else:
-            self._step_once(actions)
-            self._eager_steps += 1
-            if self._eager_steps == self._steps_before_capture:
-                self._capture_step_graph(actions)
-        self.common_step_counter += 1
+        self.step_graph(actions.to(self.device))
         return self._step_outputs()
 
     def _step_once(self, actions: torch.Tensor) -> None:
         """One policy step. On CUDA this is recorded once into a CUDA graph and replayed, so it
         must not sync with the host or branch on changing Python state."""
         self._in_step = True
+        try:
+            self._policy_step(actions)
+        finally:
+            self._in_step = False
+
+    def _policy_step(self, actions: torch.Tensor) -> None:
         clip = self.cfg.normalization.clip_actions
         actions = torch.clamp(actions, -clip, clip)
         dr = self.cfg.domain_rand
@@ -190,7 +186,6 @@ class LeggedRobot(VecEnv):
         self._log_keys = list(self.extras["log"])
         self._log_values = torch.stack([torch.as_tensor(v, dtype=torch.float, device=self.device).reshape(())
                                         for v in self.extras["log"].values()])
-        self._in_step = False
 
     def _step_outputs(self):
         """Copies of this step's results: a replayed graph overwrites its buffers in place, and
@@ -199,29 +194,6 @@ class LeggedRobot(VecEnv):
         self.extras["log"] = dict(zip(self._log_keys, values.unbind()))
         self.extras["time_outs"] = self.time_out_buf.clone()
         return self.get_observations(), self.rew_buf.clone(), self.reset_buf.long(), self.extras
-
-    def _capture_step_graph(self, actions: torch.Tensor) -> None:
-        """Record the whole policy step (torch and MuJoCo Warp) as one CUDA graph."""
-        if self.device.type != "cuda" or not self.cfg.sim.capture_env_step:
-            return
-        self._graph_actions = actions.clone()
-        graph = torch.cuda.CUDAGraph()
-        try:
-            with self.sim.torch_stream_capture(graph):
-                self._step_once(self._graph_actions)
-        except Exception as e:  # an op that cannot be captured: keep stepping eagerly
-            torch.cuda.synchronize(self.device)
-            print(f"[humanoid_gym] env step not captured as a CUDA graph ({type(e).__name__}: {e}); running eagerly")
-            self._in_step = False
-            self._steps_before_capture = -1
-            return
-        self._step_graph = graph
-
-    def _drop_step_graph(self) -> None:
-        """State was changed outside the captured step: record it again after a few steps."""
-        if self._step_graph is not None:
-            self._step_graph = None
-            self._eager_steps = 0
 
     def _post_physics_step(self) -> None:
         self.episode_length_buf += 1
@@ -291,7 +263,7 @@ class LeggedRobot(VecEnv):
     def reset_idx(self, mask: torch.Tensor) -> None:
         """Reset the envs where `mask` is True; vectorised, the others are untouched."""
         if not self._in_step:
-            self._drop_step_graph()
+            self.step_graph.drop()
         s, dev, n = self.sim, self.device, self.num_envs
         s.reset_worlds(mask)
         qpos = s.qpos.clone()

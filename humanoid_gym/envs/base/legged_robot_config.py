@@ -11,10 +11,8 @@ class LeggedRobotCfg(BaseConfig):
         num_envs = 4096
         episode_length_s = 24.0
         critic_frame_stack = 3  # privileged frames stacked for the critic, oldest first
-        send_timeouts = True
 
-    class terrain:
-        mesh_type = "plane"  # only flat ground is implemented
+    class terrain:  # flat ground only
         friction = 1.0  # robot geoms' friction is randomised; feet have contact priority over the ground
 
     class init_state:
@@ -113,7 +111,7 @@ class LeggedRobotCfgPPO(BaseConfig):
         num_steps_per_env = 24
         max_iterations = 1500
         save_interval = 100
-        experiment_name = ""
+        experiment_name = ""  # "": the registered task name
         run_name = ""
         resume = False
         load_run = -1

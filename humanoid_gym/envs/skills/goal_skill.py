@@ -31,6 +31,13 @@ class GoalSkillCfg(LeggedRobotCfg):
     class goals:
         resampling_time = 1.0  # [s] between goal changes, counted per env
 
+    class rewards(LeggedRobotCfg.rewards):
+        class scales:  # the regularisers every goal skill shares; each adds its own terms
+            orientation = 1.0
+            torques = -1e-5
+            dof_vel = -5e-4
+            dof_acc = -1e-7
+
     class evaluation(LeggedRobotCfg.evaluation):
         success_threshold = 0.05  # [m], the paper's reaching threshold
 

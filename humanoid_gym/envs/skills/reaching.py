@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import torch
 
-from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
 from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
 
 
@@ -39,17 +38,12 @@ class ReachingCfg(GoalSkillCfg):
         right_wrist_box = [[-0.10, 0.25], [-0.25, 0.10], [-0.25, 0.25]]
         pool_size = 65536  # offsets per hand drawn once at construction; goals pick from them
 
-    class rewards(LeggedRobotCfg.rewards):
-        class scales:
+    class rewards(GoalSkillCfg.rewards):
+        class scales(GoalSkillCfg.rewards.scales):
             wrist_pos = 5.0
             feet_distance = 0.5
             default_joint_pos = 0.5
             upper_body_pos = 0.5  # torso joint only: the arms are what reaches
-            orientation = 1.0
-            torques = -1e-5
-            dof_vel = -5e-4
-            dof_acc = -1e-7
-
 
 
 class WristGoals:

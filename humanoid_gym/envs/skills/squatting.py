@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import torch
 
-from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
 from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
 
 
@@ -26,17 +25,12 @@ class SquattingCfg(GoalSkillCfg):
         height_std = 0.2
         height_range = [0.2, 0.971]
 
-    class rewards(LeggedRobotCfg.rewards):
-        class scales:
+    class rewards(GoalSkillCfg.rewards):
+        class scales(GoalSkillCfg.rewards.scales):
             squatting = 5.0
             feet_distance = 0.5
             default_joint_pos = 0.5
             upper_body_pos = 1.0  # torso and arms
-            orientation = 1.0
-            torques = -1e-5
-            dof_vel = -5e-4
-            dof_acc = -1e-7
-
 
 
 class SquattingEnv(GoalSkillEnv):

@@ -12,7 +12,6 @@ import math
 
 import torch
 
-from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
 from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
 
 
@@ -25,15 +24,10 @@ class SteppingCfg(GoalSkillCfg):
     class goals(GoalSkillCfg.goals):
         feet_max_radius = 0.25  # [m], distance of the moving foot's target from its home
 
-    class rewards(LeggedRobotCfg.rewards):
-        class scales:
+    class rewards(GoalSkillCfg.rewards):
+        class scales(GoalSkillCfg.rewards.scales):
             feet_pos = 5.0
             upper_body_pos = 0.5  # torso and arms
-            orientation = 1.0
-            torques = -1e-5
-            dof_vel = -5e-4
-            dof_acc = -1e-7
-
 
 
 class SteppingEnv(GoalSkillEnv):

@@ -66,7 +66,6 @@ class WalkingCfg(LeggedRobotCfg):
         overrides = {"commands": {"fixed": [1.0, 0.0, 0.0], "heading_command": False}}
 
 
-
 class WalkingEnv(LeggedRobot):
     cfg: WalkingCfg
     skill = "walking"

@@ -90,8 +90,8 @@ class FootballShootEnv(TaskEnv):
         return self.sim.qpos[:, self.ball_qadr : self.ball_qadr + 3]
 
     def _reset_objects(self, mask: torch.Tensor) -> None:
-        b, n, dev = self.cfg.ball, self.num_envs, self.device
-        spawn = torch.stack((uniform(b.spawn_x, n, dev), uniform(b.spawn_y, n, dev), torch.full((n,), b.radius, device=dev)), 1)
+        b = self.cfg.ball
+        spawn = self._spawn_points(b.spawn_x, b.spawn_y, b.radius)
         self.ball_spawn[:] = torch.where(mask[:, None], spawn, self.ball_spawn)
         self._write_free_object(mask, self.ball_qadr, self.ball_dadr, spawn, self._identity_quat)
 

@@ -103,6 +103,11 @@ class TaskEnv(LeggedRobot):
         joint = self.sim.mj_model.joint(name)
         return int(joint.qposadr[0]), int(joint.dofadr[0])
 
+    def _spawn_points(self, x_range, y_range, z: float) -> torch.Tensor:
+        """(n, 3) object positions: x and y uniform in their ranges, at height z."""
+        n, dev = self.num_envs, self.device
+        return torch.stack((uniform(x_range, n, dev), uniform(y_range, n, dev), torch.full((n,), z, device=dev)), 1)
+
     def _write_free_object(self, mask: torch.Tensor, qadr: int, dadr: int, pos: torch.Tensor, quat: torch.Tensor) -> None:
         """Place an object in the masked worlds, at rest."""
         s, m = self.sim, mask[:, None]
@@ -206,7 +211,7 @@ class BoxTaskEnv(TaskEnv):
     # --------------------------------------------------------------------------- resets
     def _reset_objects(self, mask: torch.Tensor) -> None:
         b, n, dev = self.cfg.box, self.num_envs, self.device
-        spawn = torch.stack((uniform(b.spawn_x, n, dev), uniform(b.spawn_y, n, dev), torch.full((n,), b.spawn_z, device=dev)), 1)
+        spawn = self._spawn_points(b.spawn_x, b.spawn_y, b.spawn_z)
         quat = yaw_quat(uniform(b.spawn_yaw, n, dev))
         self.box_spawn[:] = torch.where(mask[:, None], spawn, self.box_spawn)
         # orientation and velocity are restored too (the reference's BoxPush restored position only)
