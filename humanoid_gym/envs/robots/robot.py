@@ -28,10 +28,11 @@ class Robot:
     ppo_overrides: dict = field(default_factory=dict)  # the same for the PPO config
     # skill -> the subgoal clamp blended tasks give it on this robot (its scale, not the default's)
     subgoal_clamps: dict = field(default_factory=dict)
+    model: str = ""  # its MJCF; "" = resources/robots/<name>/<name>.xml
 
     @property
     def model_file(self) -> str:
-        return os.path.join(RESOURCES_DIR, "robots", self.name, f"{self.name}.xml")
+        return self.model or os.path.join(RESOURCES_DIR, "robots", self.name, f"{self.name}.xml")
 
     def bodies(self, names: list[str]) -> list[str]:
         """Skill/task body names as this robot's body-name substrings, in order."""
