@@ -7,6 +7,7 @@ when first imported; `humanoid_gym.utils.task_registry` is the legged_gym addres
 from __future__ import annotations
 
 import copy
+import difflib
 import random
 
 import numpy as np
@@ -55,7 +56,9 @@ class TaskRegistry:
 
     def _check(self, name: str) -> None:
         if name not in self.task_classes:
-            raise UserError(f"unknown task '{name}'; known tasks: {', '.join(self.task_names())}")
+            near = difflib.get_close_matches(name, self.task_names(), n=3)
+            hint = f"did you mean {', '.join(near)}? " if near else ""
+            raise UserError(f"unknown task '{name}'; {hint}known tasks: {', '.join(self.task_names())}")
 
     def get_task_class(self, name: str) -> type:
         self._check(name)
