@@ -8,11 +8,15 @@ from __future__ import annotations
 
 import torch
 
-from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
 from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
 
 
 class SquattingCfg(GoalSkillCfg):
+    class asset(GoalSkillCfg.asset):
+        # the legs fold (squatting) or lift (stepping) near the ground: a knee or hip that
+        # touches it is a fall
+        terminate_after_contacts_on = GoalSkillCfg.asset.terminate_after_contacts_on + ["hip", "knee"]
+
     class goals(GoalSkillCfg.goals):
         # target ~ N(height_mean, height_std) clipped to height_range. The reference's upper clip
         # (1.1 m) is above the pelvis height H1 can reach; the clip here is the standing pelvis height
@@ -21,25 +25,17 @@ class SquattingCfg(GoalSkillCfg):
         height_std = 0.2
         height_range = [0.2, 0.971]
 
-    class rewards(LeggedRobotCfg.rewards):
-        class scales:
+    class rewards(GoalSkillCfg.rewards):
+        class scales(GoalSkillCfg.rewards.scales):
             squatting = 5.0
             feet_distance = 0.5
             default_joint_pos = 0.5
             upper_body_pos = 1.0  # torso and arms
-            orientation = 1.0
-            torques = -1e-5
-            dof_vel = -5e-4
-            dof_acc = -1e-7
-
-
-class SquattingCfgPPO(LeggedRobotCfgPPO):
-    class runner(LeggedRobotCfgPPO.runner):
-        experiment_name = "squatting"
 
 
 class SquattingEnv(GoalSkillEnv):
     cfg: SquattingCfg
+    skill = "squatting"
 
     def _init_buffers(self) -> None:
         super()._init_buffers()
@@ -63,7 +59,7 @@ class SquattingEnv(GoalSkillEnv):
         return torch.cat((self.root_pos[:, 2:3], self.height_target[:, None], self._goal_phase()), dim=1)
 
     def _reward_squatting(self):
-        return torch.exp(-4.0 * self.height_error().abs())
+        return self.kernel(self.height_error()[:, None])
 
     def evaluation_error(self) -> torch.Tensor:
         """|root z − target z| [m]."""

@@ -11,7 +11,7 @@ import math
 import torch
 
 from humanoid_gym.envs.base.legged_robot import LeggedRobot
-from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
 from humanoid_gym.utils.math import wrap_to_pi
 
 
@@ -66,13 +66,9 @@ class WalkingCfg(LeggedRobotCfg):
         overrides = {"commands": {"fixed": [1.0, 0.0, 0.0], "heading_command": False}}
 
 
-class WalkingCfgPPO(LeggedRobotCfgPPO):
-    class runner(LeggedRobotCfgPPO.runner):
-        experiment_name = "walking"
-
-
 class WalkingEnv(LeggedRobot):
     cfg: WalkingCfg
+    skill = "walking"
 
     def _init_buffers(self) -> None:
         super()._init_buffers()

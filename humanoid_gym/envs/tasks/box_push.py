@@ -13,10 +13,14 @@ import math
 
 import torch
 
-from humanoid_gym.envs.tasks.task_env import BoxTaskCfg, BoxTaskEnv, TaskCfgPPO, skill_set, uniform
+from humanoid_gym.envs.skills.contract import skill_set
+from humanoid_gym.envs.tasks.task_env import BoxTaskCfg, BoxTaskEnv, TaskCfgPPO, uniform
 
 
 class BoxPushCfg(BoxTaskCfg):
+    class asset(BoxTaskCfg.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "shoulder"]
+
     class tables(BoxTaskCfg.tables):
         centres = [[1.0, 0.0, 0.975]]
 
@@ -35,7 +39,6 @@ class BoxPushCfg(BoxTaskCfg):
 
 class BoxPushCfgPPO(TaskCfgPPO):
     class runner(TaskCfgPPO.runner):
-        experiment_name = "boxpush"
         max_iterations = 30001
 
     class policy(TaskCfgPPO.policy):

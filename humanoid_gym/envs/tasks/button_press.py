@@ -10,10 +10,14 @@ from __future__ import annotations
 
 import torch
 
-from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, skill_set, uniform
+from humanoid_gym.envs.skills.contract import skill_set
+from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, uniform
 
 
 class ButtonPressCfg(TaskCfg):
+    class asset(TaskCfg.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "shoulder", "hip", "knee"]
+
     class wall:
         size = [0.05, 2.0, 3.0]  # full lengths x, y, z [m]
         centre = [1.5, 0.0, 1.5]
@@ -32,9 +36,6 @@ class ButtonPressCfg(TaskCfg):
 
 
 class ButtonPressCfgPPO(TaskCfgPPO):
-    class runner(TaskCfgPPO.runner):
-        experiment_name = "buttonpress"
-
     class policy(TaskCfgPPO.policy):
         skills = skill_set("walking", "reaching")
 

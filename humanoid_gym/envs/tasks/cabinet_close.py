@@ -17,13 +17,17 @@ import math
 import mujoco  # MjSpec building only
 import torch
 
-from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, skill_set
+from humanoid_gym.envs.skills.contract import skill_set
+from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv
 
 CARCASS = dict(contype=4, conaffinity=1)  # touches the robot (contype 1) but not the doors
 DOOR = dict(contype=2, conaffinity=1)  # touches the robot but not the carcass or the other door
 
 
 class CabinetCloseCfg(TaskCfg):
+    class asset(TaskCfg.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "shoulder", "hip", "knee"]
+
     class cabinet:
         centre = [1.5, 0.0, 1.0]  # carcass centre (the reference's root at scale 0.5)
         size = [0.4, 0.7, 0.6]  # carcass outer full lengths x (depth), y (width), z [m]
@@ -44,9 +48,6 @@ class CabinetCloseCfg(TaskCfg):
 
 
 class CabinetCloseCfgPPO(TaskCfgPPO):
-    class runner(TaskCfgPPO.runner):
-        experiment_name = "cabinetclose"
-
     class policy(TaskCfgPPO.policy):
         skills = skill_set("walking", "reaching")
 

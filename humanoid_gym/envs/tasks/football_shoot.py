@@ -13,10 +13,14 @@ from __future__ import annotations
 
 import torch
 
-from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, skill_set, uniform
+from humanoid_gym.envs.skills.contract import skill_set
+from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, uniform
 
 
 class FootballShootCfg(TaskCfg):
+    class asset(TaskCfg.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "shoulder", "elbow", "hip"]
+
     class ball:
         radius = 0.2
         mass_range = [0.3, 0.5]  # [kg] per world, drawn at creation
@@ -43,9 +47,6 @@ class FootballShootCfg(TaskCfg):
 
 
 class FootballShootCfgPPO(TaskCfgPPO):
-    class runner(TaskCfgPPO.runner):
-        experiment_name = "footballshoot"
-
     class policy(TaskCfgPPO.policy):
         skills = skill_set("walking", "stepping")
 
@@ -89,8 +90,8 @@ class FootballShootEnv(TaskEnv):
         return self.sim.qpos[:, self.ball_qadr : self.ball_qadr + 3]
 
     def _reset_objects(self, mask: torch.Tensor) -> None:
-        b, n, dev = self.cfg.ball, self.num_envs, self.device
-        spawn = torch.stack((uniform(b.spawn_x, n, dev), uniform(b.spawn_y, n, dev), torch.full((n,), b.radius, device=dev)), 1)
+        b = self.cfg.ball
+        spawn = self._spawn_points(b.spawn_x, b.spawn_y, b.radius)
         self.ball_spawn[:] = torch.where(mask[:, None], spawn, self.ball_spawn)
         self._write_free_object(mask, self.ball_qadr, self.ball_dadr, spawn, self._identity_quat)
 

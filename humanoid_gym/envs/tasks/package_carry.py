@@ -12,10 +12,14 @@ from __future__ import annotations
 import torch
 
 from humanoid_gym.envs.tasks.package_lift import PackageLiftCfg
-from humanoid_gym.envs.tasks.task_env import BoxTaskCfg, BoxTaskEnv, TaskCfgPPO, skill_set, uniform
+from humanoid_gym.envs.skills.contract import skill_set
+from humanoid_gym.envs.tasks.task_env import BoxTaskCfg, BoxTaskEnv, TaskCfgPPO, uniform
 
 
 class PackageCarryCfg(BoxTaskCfg):
+    class asset(BoxTaskCfg.asset):
+        terminate_after_contacts_on = ["pelvis", "torso", "hip", "knee"]
+
     box = PackageLiftCfg.box
 
     class goal:
@@ -29,7 +33,6 @@ class PackageCarryCfg(BoxTaskCfg):
 
 class PackageCarryCfgPPO(TaskCfgPPO):
     class runner(TaskCfgPPO.runner):
-        experiment_name = "packagecarry"
         max_iterations = 30001
 
     class policy(TaskCfgPPO.policy):

@@ -19,24 +19,7 @@ import torch
 
 from humanoid_gym.envs.base.legged_robot import LeggedRobot
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
-from humanoid_gym.utils.math import world_to_heading, yaw_quat
-
-# Subgoal ranges the blender clamps to (§9.3). Walking's subgoal is in scaled command units
-# (lin × 2, yaw × 1): ±2 = ±1 m/s (H1, H1-2; G1 ±1). Reaching's is wrist − target in metres: the
-# reference's ±1 m is four times the 0.25 m sphere reaching is trained on; ±0.5 m leaves the blender
-# twice the trained reach without asking the skill for goals it has never seen.
-DEFAULT_SUBGOAL_CLAMPS = {
-    "walking": [-2.0, 2.0],
-    "reaching": [-0.5, 0.5],
-    "squatting": [-1.0, 1.0],
-    "stepping": [-1.0, 1.0],
-}
-
-
-def skill_set(*names: str, **clamps) -> dict:
-    """`policy.skills` for these skills, from the default sources, with optional clamp overrides:
-    skill_set("walking", "reaching", walking=[-1.0, 1.0])."""
-    return {name: {"clamp": list(clamps.get(name, DEFAULT_SUBGOAL_CLAMPS[name]))} for name in names}
+from humanoid_gym.utils.math import yaw_quat
 
 
 def uniform(lo_hi, n: int, device) -> torch.Tensor:
@@ -70,7 +53,7 @@ class TaskCfgPPO(LeggedRobotCfgPPO):
 
     class policy(LeggedRobotCfgPPO.policy):
         actor_class_name = "humanoid_gym.rl.blend:BlendActorCritic"
-        skills = {}  # name -> {clamp, file | run (+ checkpoint)}: see skill_set and rl/skills.py
+        skills = {}  # name -> {clamp, file | run (+ checkpoint)}: see skills/contract.py and rl/skills.py
 
 
 class TaskEnv(LeggedRobot):
@@ -120,6 +103,11 @@ class TaskEnv(LeggedRobot):
         joint = self.sim.mj_model.joint(name)
         return int(joint.qposadr[0]), int(joint.dofadr[0])
 
+    def _spawn_points(self, x_range, y_range, z: float) -> torch.Tensor:
+        """(n, 3) object positions: x and y uniform in their ranges, at height z."""
+        n, dev = self.num_envs, self.device
+        return torch.stack((uniform(x_range, n, dev), uniform(y_range, n, dev), torch.full((n,), z, device=dev)), 1)
+
     def _write_free_object(self, mask: torch.Tensor, qadr: int, dadr: int, pos: torch.Tensor, quat: torch.Tensor) -> None:
         """Place an object in the masked worlds, at rest."""
         s, m = self.sim, mask[:, None]
@@ -137,21 +125,6 @@ class TaskEnv(LeggedRobot):
     def _randomize_objects(self) -> bool:
         """Per-world object masses etc., drawn once at creation; True if a mass changed."""
         return False
-
-    # ========================================================================== frames
-    def to_heading(self, v: torch.Tensor) -> torch.Tensor:
-        """World vectors (n, 3) or (n, k, 3) in each robot's heading frame."""
-        yaw = self.heading if v.dim() == 2 else self.heading[:, None]
-        return world_to_heading(yaw, v)
-
-    def heading_to_world(self, v: torch.Tensor) -> torch.Tensor:
-        yaw = self.heading if v.dim() == 2 else self.heading[:, None]
-        return world_to_heading(-yaw, v)
-
-    @staticmethod
-    def kernel(delta: torch.Tensor, k: float = 4.0) -> torch.Tensor:
-        """exp(−k · mean |Δ|) over every dimension but the first: the reference's goal kernel."""
-        return torch.exp(-k * delta.abs().flatten(1).mean(dim=1))
 
     # ====================================================================== evaluation
     def evaluation_error(self) -> torch.Tensor:
@@ -238,7 +211,7 @@ class BoxTaskEnv(TaskEnv):
     # --------------------------------------------------------------------------- resets
     def _reset_objects(self, mask: torch.Tensor) -> None:
         b, n, dev = self.cfg.box, self.num_envs, self.device
-        spawn = torch.stack((uniform(b.spawn_x, n, dev), uniform(b.spawn_y, n, dev), torch.full((n,), b.spawn_z, device=dev)), 1)
+        spawn = self._spawn_points(b.spawn_x, b.spawn_y, b.spawn_z)
         quat = yaw_quat(uniform(b.spawn_yaw, n, dev))
         self.box_spawn[:] = torch.where(mask[:, None], spawn, self.box_spawn)
         # orientation and velocity are restored too (the reference's BoxPush restored position only)
