@@ -1,4 +1,4 @@
-"""The worked examples of docs/adding.md (merged into the README) run as written."""
+"""The README's worked examples (changing one number, adding a robot, adding a task) run as written."""
 
 import os
 import re
@@ -7,13 +7,13 @@ import pytest
 
 from humanoid_gym import ROOT_DIR
 
-DOC = os.path.join(ROOT_DIR, "docs", "adding.md")
+DOC = os.path.join(ROOT_DIR, "README.md")
 
 
 def sections() -> dict[str, str]:
     text = open(DOC).read()
     out = {}
-    for part in re.split(r"^## ", text, flags=re.M)[1:]:
+    for part in re.split(r"^#{2,3} ", text, flags=re.M)[1:]:
         title, body = part.split("\n", 1)
         out[title.strip()] = "\n".join(re.findall(r"```python\n(.*?)```", body, flags=re.S))
     return out

@@ -6,7 +6,6 @@ from types import SimpleNamespace
 import torch
 
 sys.path.insert(0, ".")
-import humanoid_gym.envs  # noqa: E402,F401
 from humanoid_gym.utils.task_registry import task_registry  # noqa: E402
 
 

@@ -24,7 +24,6 @@ EXTRA = [{"name": "--seconds", "type": float, "default": 5.0, "help": "simulated
 def main() -> None:
     import warp as wp
 
-    import humanoid_gym.envs  # noqa: F401
     from humanoid_gym.utils.task_registry import task_registry
 
     args = get_args("Contacts and constraint rows per world under random actions.", EXTRA)

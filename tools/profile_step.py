@@ -36,7 +36,6 @@ def main() -> None:
     import torch
     import warp as wp
 
-    import humanoid_gym.envs  # noqa: F401
     from humanoid_gym.utils.task_registry import task_registry
 
     args = get_args("Per-part time of the env step and the PPO iteration.", EXTRA)

@@ -15,7 +15,6 @@ from humanoid_gym.utils.cli import get_args  # noqa: E402
 
 
 def main(task: str, seconds: float, out: str, device: str) -> None:
-    import humanoid_gym.envs  # noqa: F401
     from humanoid_gym.scripts.evaluate import EXTRA, evaluate
     from humanoid_gym.utils import runs
     from humanoid_gym.utils.task_registry import config_dicts, task_registry

@@ -55,7 +55,6 @@ def _rate(fn, steps: int, num_envs: int, device) -> float:
 def measure(args) -> dict:
     import torch
 
-    import humanoid_gym.envs  # noqa: F401
     from humanoid_gym.utils.task_registry import task_registry
 
     t0 = time.perf_counter()

@@ -61,7 +61,7 @@ def evaluate_run(args) -> tuple[str, dict]:
     """Evaluate --task/--load_run/--checkpoint; writes its tables, returns (label, summary)."""
     from humanoid_gym.utils import metrics
     from humanoid_gym.utils.errors import UserError
-    from humanoid_gym.utils.loading import load_run
+    from humanoid_gym.loading import load_run
 
     env, env_cfg, runner, _, run_dir, checkpoint = load_run(
         args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=apply_evaluation_overrides

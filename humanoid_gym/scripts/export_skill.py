@@ -22,7 +22,6 @@ EXTRA = [{"name": "--out", "type": str, "default": None, "help": "file to write 
 
 
 def export_skill(args) -> str:
-    import humanoid_gym.envs  # noqa: F401
     from humanoid_gym.rl.skills import write_skill_file
     from humanoid_gym.utils import runs
     from humanoid_gym.utils.task_registry import task_registry

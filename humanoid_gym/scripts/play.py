@@ -24,7 +24,7 @@ def play(args) -> dict:
     import torch
 
     from humanoid_gym.rl.export import export_policy
-    from humanoid_gym.utils.loading import load_run
+    from humanoid_gym.loading import load_run
 
     env, env_cfg, runner, _, run_dir, checkpoint = load_run(args, default_num_envs=1)
     policy = runner.get_inference_policy(device=str(env.device))

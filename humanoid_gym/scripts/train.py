@@ -16,7 +16,6 @@ EXAMPLE = ("python humanoid_gym/scripts/train.py --task=h1_walking --num_envs=40
 
 def train(args) -> str:
     """Returns the run folder."""
-    import humanoid_gym.envs  # noqa: F401  (registers the tasks)
     from humanoid_gym.rl.distributed import local_device_and_seed
     from humanoid_gym.utils import runs
     from humanoid_gym.utils.task_registry import apply_train_args, config_dicts, task_registry

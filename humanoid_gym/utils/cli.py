@@ -43,7 +43,6 @@ def default_device() -> str:
 
 
 def known_tasks() -> list[str]:
-    import humanoid_gym.envs  # noqa: F401  (registers the tasks)
     from humanoid_gym.utils.task_registry import task_registry
 
     return task_registry.task_names()

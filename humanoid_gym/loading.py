@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import os
+
+from humanoid_gym.registry import task_registry
 from humanoid_gym.utils import runs
+from humanoid_gym.utils.config_check import check_saved_types
 from humanoid_gym.utils.errors import UserError
 
 
@@ -15,11 +19,6 @@ def disable_training_randomisation(env_cfg) -> None:
 
 def saved_configs(task: str, saved: dict, run_dir: str):
     """The task's configs with a run's saved values written in, each value type-checked first."""
-    import os
-
-    from humanoid_gym.utils.config_check import check_saved_types
-    from humanoid_gym.utils.task_registry import task_registry
-
     env_cfg, train_cfg = task_registry.get_cfgs(task)
     where = os.path.join(run_dir, runs.CONFIG_FILE)
     check_saved_types(env_cfg, saved["env"], where, "env.")
@@ -31,9 +30,6 @@ def load_run(args, default_num_envs: int = 1, edit_env_cfg=None):
     """(env, env_cfg, runner, train_cfg, run_dir, checkpoint_path) for --task/--load_run/--checkpoint.
 
     `edit_env_cfg(env_cfg)`, if given, changes the rebuilt config before the env is made."""
-    import humanoid_gym.envs  # noqa: F401
-    from humanoid_gym.utils.task_registry import task_registry
-
     _, train_cfg = task_registry.get_cfgs(args.task)
     experiment = args.experiment_name or train_cfg.runner.experiment_name
     run_dir = runs.find_run(experiment, args.load_run if args.load_run is not None else -1)
