@@ -115,3 +115,15 @@ def test_a_saved_config_rebuilds_and_a_typo_in_it_is_refused():
     env["rewards"]["scales"]["wrist_poss"] = 1.0
     with pytest.raises(UserError, match=r"'rewards\.scales\.wrist_poss'.*wrist_pos"):
         task_registry.get_cfgs("g1_reaching", saved={"env": env, "train": train})
+
+
+@pytest.mark.parametrize("task, waist", [("h1_walking", "torso_joint"), ("g1_walking", "waist_yaw_joint"),
+                                         ("h1_2_reaching", "torso_joint")])
+def test_joint_groups_come_from_the_robot_data(skill_env, task, waist):
+    env = skill_env(task)
+    names = [env.dof_names[i] for i in env.joint_group("waist")]
+    assert names == [waist]
+    arms = [env.dof_names[i] for i in env.joint_group("arms")]
+    assert len(arms) == 8 and all("shoulder" in n or "elbow" in n for n in arms)
+    upper = [env.dof_names[i] for i in env._upper_body_joints()]
+    assert upper == ([waist] if task.endswith("reaching") else sorted([waist] + arms, key=env.dof_names.index))

@@ -471,7 +471,7 @@ class LeggedRobot(VecEnv):
     def _reward_default_joint_pos(self):
         """Keep hip yaw and roll near default (joints found by name, not index)."""
         if not hasattr(self, "_hip_yaw_roll_idx"):
-            idx = [i for i, n in enumerate(self.dof_names) if "hip_yaw" in n or "hip_roll" in n]
+            idx = self.joint_group("hip_yaw_roll")
             self._hip_yaw_roll_idx = torch.as_tensor(idx, device=self.device)
             self._left_mask = torch.as_tensor(["left" in self.dof_names[i] for i in idx], device=self.device)
         dq = self.dof_pos - self.default_dof_pos
@@ -485,8 +485,14 @@ class LeggedRobot(VecEnv):
         return self.kernel(self.dof_pos[:, self._upper_body_idx] - self.default_dof_pos[self._upper_body_idx])
 
     def _upper_body_joints(self) -> list[int]:
-        """Torso/waist and arm joints (the skill config may narrow this to the torso)."""
-        keys = ("torso", "waist", "shoulder", "elbow")
+        """The joint groups `rewards.upper_body_joint_groups` names (waist and arms; reaching: waist)."""
+        return sorted({i for g in self.cfg.rewards.upper_body_joint_groups for i in self.joint_group(g)})
+
+    def joint_group(self, group: str) -> list[int]:
+        """Indices (in dof order) of the joints of `asset.joint_groups[group]`."""
+        keys = self.cfg.asset.joint_groups.get(group)
+        if keys is None:
+            raise KeyError(f"no joint group '{group}' in asset.joint_groups ({', '.join(self.cfg.asset.joint_groups)})")
         return [i for i, n in enumerate(self.dof_names) if any(k in n for k in keys)]
 
     # ============================================================================== evaluation

@@ -33,6 +33,8 @@ class LeggedRobotCfg(BaseConfig):
         wrist_sites = ["left_wrist", "right_wrist"]
         torso_site = "torso"
         knee_body_substring = "knee"
+        # joint groups by joint-name substring, resolved once into indices; a robot names its own
+        joint_groups = {"waist": ["torso", "waist"], "arms": ["shoulder", "elbow"], "hip_yaw_roll": ["hip_yaw", "hip_roll"]}
         # body-name substrings, in the names skills and tasks use (a robot's body_aliases map them):
         # contact here ends the episode (a fall), or is penalised by `collision`
         terminate_after_contacts_on = ["pelvis", "torso", "shoulder", "elbow"]
@@ -60,6 +62,7 @@ class LeggedRobotCfg(BaseConfig):
         cycle_time = 0.64
         target_joint_pos_scale = 0.17
         target_feet_height = 0.06
+        upper_body_joint_groups = ["waist", "arms"]  # what `upper_body_pos` holds near default
 
         class scales:
             pass

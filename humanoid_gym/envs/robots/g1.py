@@ -15,6 +15,7 @@ PACKAGE = {"size": [0.5, 0.1, 0.7], "spawn_z": 0.35}  # 0.7 m tall (H1 1.0 m), s
 G1 = Robot(
     name="g1",
     root_height=0.75,  # standing pelvis height at the default pose is 0.742 m
+    joint_groups={"waist": ["waist"], "arms": ["shoulder", "elbow"], "hip_yaw_roll": ["hip_yaw", "hip_roll"]},
     default_joint_angles={"hip_pitch": -0.4, "knee": 0.8, "ankle_pitch": -0.4},
     # the merged torso body is waist_yaw_link
     body_aliases={"torso": ["torso", "waist"]},

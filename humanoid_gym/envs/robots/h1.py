@@ -7,6 +7,7 @@ H1 = Robot(
     # standing pelvis height at the default pose is 0.981 m; spawn 1 cm above it, not the
     # reference's 1.0 m drop
     root_height=0.99,
+    joint_groups={"waist": ["torso"], "arms": ["shoulder", "elbow"], "hip_yaw_roll": ["hip_yaw", "hip_roll"]},
     default_joint_angles={"hip_pitch": -0.4, "knee": 0.8, "ankle": -0.4},
     overrides={
         "walking": {"rewards": {"base_height_target": 0.89, "min_feet_dist": 0.2, "max_feet_dist": 0.5, "max_knee_dist": 0.5}},

@@ -7,6 +7,7 @@ UPPER_BODY_FALL = ["pelvis", "torso", "shoulder", "elbow"]
 H1_2 = Robot(
     name="h1_2",
     root_height=0.975,  # standing pelvis height at the default pose is 0.965 m
+    joint_groups={"waist": ["torso"], "arms": ["shoulder", "elbow"], "hip_yaw_roll": ["hip_yaw", "hip_roll"]},
     default_joint_angles={"hip_pitch": -0.4, "knee": 0.8, "ankle_pitch": -0.4},
     overrides={
         "*": {"asset": {"penalize_contacts_on": ["hip", "knee", "pelvis", "torso", "shoulder", "elbow"]}},

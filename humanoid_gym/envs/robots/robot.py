@@ -28,6 +28,8 @@ class Robot:
     ppo_overrides: dict = field(default_factory=dict)  # the same for the PPO config
     # skill -> the subgoal clamp blended tasks give it on this robot (its scale, not the default's)
     subgoal_clamps: dict = field(default_factory=dict)
+    # joint group ("waist", "arms", "hip_yaw_roll") -> this robot's joint-name substrings
+    joint_groups: dict = field(default_factory=dict)
     model: str = ""  # its MJCF; "" = resources/robots/<name>/<name>.xml
 
     @property
@@ -52,7 +54,8 @@ def merge(into: dict, values: dict) -> dict:
 def robot_configs(robot: Robot, key: str, env_base: type, ppo_base: type) -> tuple[type, type]:
     """(env config class, PPO config class) of `robot` doing skill/task `key`."""
     values = {
-        "asset": {"file": robot.model_file, "name": robot.name},
+        "asset": {"file": robot.model_file, "name": robot.name,
+                  "joint_groups": {**env_base.asset.joint_groups, **robot.joint_groups}},
         "init_state": {"pos": [0.0, 0.0, robot.root_height], "default_joint_angles": dict(robot.default_joint_angles)},
     }
     merge(values, robot.overrides.get("*", {}))

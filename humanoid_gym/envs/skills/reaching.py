@@ -39,11 +39,13 @@ class ReachingCfg(GoalSkillCfg):
         pool_size = 65536  # offsets per hand drawn once at construction; goals pick from them
 
     class rewards(GoalSkillCfg.rewards):
+        upper_body_joint_groups = ["waist"]  # the torso joint only: the arms are what reaches
+
         class scales(GoalSkillCfg.rewards.scales):
             wrist_pos = 5.0
             feet_distance = 0.5
             default_joint_pos = 0.5
-            upper_body_pos = 0.5  # torso joint only: the arms are what reaches
+            upper_body_pos = 0.5
 
 
 class WristGoals:
@@ -98,6 +100,3 @@ class ReachingEnv(WristGoals, GoalSkillEnv):
         wrists = self.to_heading(self.wrist_pos - root).reshape(self.num_envs, 6)
         targets = self.to_heading(self.wrist_targets - root).reshape(self.num_envs, 6)
         return torch.cat((wrists, targets, self._goal_phase()), dim=1)
-
-    def _upper_body_joints(self) -> list[int]:
-        return [i for i, n in enumerate(self.dof_names) if "torso" in n or "waist" in n]
