@@ -8,6 +8,8 @@ import subprocess
 import sys
 from types import SimpleNamespace
 
+import pytest
+
 import humanoid_gym.utils
 from humanoid_gym import ROOT_DIR
 
