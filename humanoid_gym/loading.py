@@ -19,7 +19,10 @@ def disable_training_randomisation(env_cfg) -> None:
 
 def saved_configs(task: str, saved: dict, run_dir: str):
     """The task's configs with a run's saved values written in, each value type-checked first."""
-    env_cfg, train_cfg = task_registry.get_cfgs(task)
+    from humanoid_gym.rl.methods import saved_method
+
+    method, _ = saved_method(saved)
+    env_cfg, train_cfg = task_registry.get_cfgs(task, method=method)
     where = os.path.join(run_dir, runs.CONFIG_FILE)
     check_saved_types(env_cfg, saved["env"], where, "env.")
     check_saved_types(train_cfg, saved["train"], where, "train.")

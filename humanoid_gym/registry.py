@@ -64,12 +64,20 @@ class TaskRegistry:
         self._check(name)
         return self.task_classes[name]
 
-    def get_cfgs(self, name: str, saved: dict | None = None):
-        """Fresh copies of a task's configs; `saved` (a run's config.yaml) overrides them, so an
-        old run is rebuilt as it was trained even if the repository's config changed since."""
+    def get_cfgs(self, name: str, saved: dict | None = None, method: str | None = None,
+                 skills: list[str] | None = None):
+        """Fresh copies of a task's configs, set up to train with `method` on `skills` (rl/methods.py;
+        default: the task's own); `saved` (a run's config.yaml) overrides them, method included, so
+        an old run is rebuilt as it was trained even if the repository's config changed since."""
+        from humanoid_gym.rl.methods import apply_method, saved_method
+
         self._check(name)
         env_cfg = copy.deepcopy(self.env_cfgs[name])
         train_cfg = copy.deepcopy(self.train_cfgs[name])
+        without = None
+        if saved is not None and method is None:
+            method, without = saved_method(saved)
+        apply_method(train_cfg, name, method, skills, without)
         if saved is not None:
             update_from_dict(env_cfg, _without_retired(saved["env"]))
             update_from_dict(train_cfg, saved["train"])

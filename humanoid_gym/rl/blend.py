@@ -9,6 +9,9 @@ PPO's Gaussian (learned std) is over the blended joint action. Skills are frozen
 they are saved inside the task checkpoint and exported with it; only MLP_H (and the std) learn.
 Only MLP_H's input is normalised: each skill sees the raw proprioception it was trained on (its own
 normaliser is part of the frozen skill).
+
+The baselines (rl/baselines.py) are the same pipeline with another `mix`: how the high level's
+weight outputs turn the K skill actions into the action distribution's input.
 """
 
 from __future__ import annotations
@@ -50,7 +53,7 @@ class SkillBlend(nn.Module):
         if obs_dim <= self.proprio_dim:
             raise UserError(f"task observation ({obs_dim}) must be [goal | proprio ({self.proprio_dim})]")
         self.normalizer = EmpiricalNormalization(obs_dim) if obs_normalization else nn.Identity()
-        self.high_level = MLP(obs_dim, self.num_subgoals + self.num_skills * num_actions, list(hidden_dims), activation)
+        self.high_level = MLP(obs_dim, self.num_subgoals + self.weight_outputs(), list(hidden_dims), activation)
         low, high = [], []
         for name, dim in zip(self.skill_names, self.goal_dims):
             lo, hi = _clamp_vectors(clamps[name], dim, name)
@@ -59,20 +62,27 @@ class SkillBlend(nn.Module):
         self.register_buffer("subgoal_low", torch.cat(low))
         self.register_buffer("subgoal_high", torch.cat(high))
 
+    def weight_outputs(self) -> int:
+        """How many numbers the high level outputs after the subgoals: K x d weight logits."""
+        return self.num_skills * self.num_actions
+
+    def mix(self, weight_out: torch.Tensor, skill_actions: torch.Tensor) -> Tuple[torch.Tensor, torch.Tensor]:
+        """(distribution input, blend weights (n, K, d)) from the weight outputs and skill actions (n, K, d)."""
+        blend_weights = torch.softmax(weight_out.reshape(-1, self.num_skills, self.num_actions), dim=1)
+        return (blend_weights * skill_actions).sum(dim=1), blend_weights
+
     def blend(self, obs: torch.Tensor) -> Tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """(action_mean (n, d), blend_weights (n, K, d), subgoals (n, sum goal_i))."""
         out = self.high_level(self.normalizer(obs))
         subgoals = torch.minimum(torch.maximum(out[:, : self.num_subgoals], self.subgoal_low), self.subgoal_high)
-        weight_logits = out[:, self.num_subgoals :].reshape(-1, self.num_skills, self.num_actions)
-        blend_weights = torch.softmax(weight_logits, dim=1)
         proprio = obs[:, obs.shape[1] - self.proprio_dim :]
-        action = torch.zeros_like(proprio[:, : self.num_actions])
+        actions = []
         start = 0
         for i, skill in enumerate(self.skills):
             goal_dim = self.goal_dims[i]
-            skill_obs = torch.cat((subgoals[:, start : start + goal_dim], proprio), dim=1)
-            action = action + blend_weights[:, i] * skill(skill_obs)
+            actions.append(skill(torch.cat((subgoals[:, start : start + goal_dim], proprio), dim=1)))
             start += goal_dim
+        action, blend_weights = self.mix(out[:, self.num_subgoals :], torch.stack(actions, dim=1))
         return action, blend_weights, subgoals
 
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
@@ -96,7 +106,11 @@ class BlendActorCritic(MLPModel):
     `weights` that rl/runner.py resolved). `self.mlp` is the SkillBlend, so the checkpoint holds
     `mlp.high_level.*`, `mlp.normalizer.*` and every frozen skill as `mlp.skills.<i>.*`.
     After each forward, `blend_weights` (n, K, d) and `subgoals` hold the last values (for plots).
+    A baseline subclasses it with another `pipeline` (a SkillBlend with its own `mix`) and passes its
+    own numbers to it as `pipeline_options`.
     """
+
+    pipeline = SkillBlend
 
     def __init__(
         self,
@@ -110,6 +124,7 @@ class BlendActorCritic(MLPModel):
         activation: str = "elu",
         obs_normalization: bool = False,
         distribution_cfg: dict | None = None,
+        pipeline_options: dict | None = None,
     ) -> None:
         if distribution_cfg is None:
             raise UserError("BlendActorCritic is an actor: it needs a distribution_cfg")
@@ -120,7 +135,7 @@ class BlendActorCritic(MLPModel):
             entries = resolve_skills(entries, robot, output_dim)
         frozen = {name: load_skill(name, e, robot, output_dim) for name, e in entries.items()}
         self.blend_obs_normalization = obs_normalization
-        self.mlp = SkillBlend(
+        self.mlp = self.pipeline(
             self.obs_dim,
             output_dim,
             frozen,
@@ -128,10 +143,15 @@ class BlendActorCritic(MLPModel):
             hidden_dims,
             activation,
             obs_normalization,
+            **self.pipeline_kwargs(entries, dict(pipeline_options or {})),
         )
         self.skill_names = self.mlp.skill_names
         self.blend_weights: torch.Tensor | None = None
         self.subgoals: torch.Tensor | None = None
+
+    def pipeline_kwargs(self, entries: dict, options: dict) -> dict:
+        """The pipeline's own keyword arguments (a baseline's numbers), from the resolved skill entries."""
+        return options
 
     def forward(self, obs: TensorDict, masks=None, hidden_state=None, stochastic_output: bool = False) -> torch.Tensor:
         latent = self.get_latent(obs, masks, hidden_state)  # raw: the parent's normaliser is an identity
@@ -158,7 +178,8 @@ class _ExportedBlend(nn.Module):
 
     def __init__(self, model: BlendActorCritic) -> None:
         super().__init__()
-        self.blend = copy.deepcopy(model.mlp)
+        # eval mode: a pipeline that samples while training (sequential's Gumbel pick) exports its mode
+        self.blend = copy.deepcopy(model.mlp).eval()
         self.deterministic_output = model.distribution.as_deterministic_output_module()
         self.input_size = model.obs_dim
 

@@ -38,6 +38,9 @@ def rsl_rl_config(train_cfg, env=None) -> dict:
             raise UserError("a blended task's PPO config needs its env to resolve policy.skills")
         actor["skills"] = resolve_skills(p.skills, env.cfg.asset.name, env.num_actions)
         actor["robot"] = env.cfg.asset.name
+    options = to_dict(train_cfg.method.options) if hasattr(train_cfg, "method") else {}
+    if options:  # a baseline's own numbers (rl/methods.py), for its pipeline (rl/baselines.py)
+        actor["pipeline_options"] = options
     return {
         "num_steps_per_env": r.num_steps_per_env,
         "save_interval": r.save_interval,

@@ -32,6 +32,9 @@ from humanoid_gym.utils.errors import UserError
 SKILL_FORMAT = "humanoid_gym.skill/1"
 
 SKILL_GOAL_DIMS = {name: goal.dim for name, goal in SKILL_GOALS.items()}
+# tasks whose policy observation is a skill's ([the same goal | proprio]), so a run of one can stand
+# in for the skill: the paper's HB baseline puts the PPO FarReach policy where reaching would be
+SAME_CONTRACT_TASKS = {"reaching": ("farreach",)}
 ARCH_KEYS = ("skill", "robot", "num_actions", "goal_dim", "obs_dim", "hidden_dims", "activation", "obs_normalization")
 
 
@@ -114,8 +117,10 @@ def _read_run_checkpoint(path: str, loaded: dict, skill: str) -> tuple[dict, dic
         raise UserError(f"skill '{skill}': {path} has actor {policy.get('actor_class_name')}, not a plain MLPModel")
     robot = saved["env"]["asset"]["name"]
     task = saved.get("task", "")
-    if task != f"{robot}_{skill}":
-        raise UserError(f"skill '{skill}': run {run_dir} trained task '{task}', not '{robot}_{skill}'")
+    allowed = [f"{robot}_{t}" for t in (skill, *SAME_CONTRACT_TASKS.get(skill, ()))]
+    if task not in allowed:
+        also = f" (or '{', '.join(allowed[1:])}')" if allowed[1:] else ""
+        raise UserError(f"skill '{skill}': run {run_dir} trained task '{task}', not '{allowed[0]}'{also}")
     actor = loaded["actor_state_dict"]
     state = {}
     for key, value in actor.items():
@@ -137,6 +142,22 @@ def _read_run_checkpoint(path: str, loaded: dict, skill: str) -> tuple[dict, dic
         "obs_normalization": bool(policy.get("actor_obs_normalization", False)),
     }
     return arch, state
+
+
+def read_action_std(path: str) -> torch.Tensor | None:
+    """The learned action std (d,) a skill file or run checkpoint stores, else None (MCP's Gaussians)."""
+    from humanoid_gym.utils import runs
+
+    loaded = runs.load_checkpoint(path, map_location="cpu")
+    if loaded.get("format") == SKILL_FORMAT:
+        std = loaded.get("action_std")
+        return None if std is None else torch.as_tensor(std, dtype=torch.float32)
+    actor = loaded.get("actor_state_dict", {})
+    if "distribution.std_param" in actor:
+        return actor["distribution.std_param"].detach().float().abs()
+    if "distribution.log_std_param" in actor:
+        return actor["distribution.log_std_param"].detach().float().exp()
+    return None
 
 
 def check_arch(arch: dict, skill: str, robot: str, num_actions: int, where: str) -> None:
@@ -208,14 +229,21 @@ def write_skill_file(run_dir: str, checkpoint: int = -1, out: str | None = None,
     check_arch(arch, skill, robot, arch["num_actions"], path)
     out = out or default_skill_file(robot, skill)
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-    torch.save({"format": SKILL_FORMAT, **arch, "state_dict": state, "source": path}, out)
+    record = {"format": SKILL_FORMAT, **arch, "state_dict": state, "source": path}
+    std = read_action_std(path)
+    if std is not None:
+        record["action_std"] = std
+    torch.save(record, out)
     return out
 
 
-def save_skill(skill: FrozenSkill, out: str, source: str = "") -> str:
+def save_skill(skill: FrozenSkill, out: str, source: str = "", action_std=None) -> str:
     """Write an in-memory FrozenSkill in the skill-file format (tests, conversions)."""
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-    torch.save({"format": SKILL_FORMAT, **skill.arch, "state_dict": skill.state_dict(), "source": source}, out)
+    record = {"format": SKILL_FORMAT, **skill.arch, "state_dict": skill.state_dict(), "source": source}
+    if action_std is not None:
+        record["action_std"] = torch.as_tensor(action_std, dtype=torch.float32)
+    torch.save(record, out)
     return out
 
 

@@ -11,7 +11,15 @@ from humanoid_gym.utils.cli import TRAIN_FLAGS, get_args, run_main  # noqa: E402
 from humanoid_gym.utils.errors import UserError  # noqa: E402
 
 EXAMPLE = ("python humanoid_gym/scripts/train.py --task=h1_walking --num_envs=4096\n"
-           "  python humanoid_gym/scripts/train.py --task=h1_walking --resume --load_run=-1 --max_iterations=500")
+           "  python humanoid_gym/scripts/train.py --task=h1_walking --resume --load_run=-1 --max_iterations=500\n"
+           "  python humanoid_gym/scripts/train.py --task=h1_buttonpress --method=mcp\n"
+           "  python humanoid_gym/scripts/train.py --task=h1_buttonpress --skills=reaching   # w/o Walking")
+EXTRA = [
+    {"name": "--method", "type": str, "default": None,
+     "help": "skillblender (a task's default), ppo, hb, sequential, mcp, no_softmax (see rl/methods.py)"},
+    {"name": "--skills", "type": str, "default": None,
+     "help": "a subset of the task's skills, e.g. walking,reaching (default: all of them)"},
+]
 
 
 def train(args) -> str:
@@ -23,14 +31,14 @@ def train(args) -> str:
     if not args.resume and (args.load_run is not None or args.checkpoint is not None):
         raise UserError("--load_run and --checkpoint choose what to continue: add --resume "
                         "(a new run always starts from scratch)")
-    env_cfg, train_cfg = task_registry.get_cfgs(args.task)  # fails fast on an unknown task
+    from humanoid_gym.rl.methods import parse_skills, run_tag, saved_method
+
+    method, skills = getattr(args, "method", None), parse_skills(getattr(args, "skills", None))
+    # fails fast on an unknown task, method or skill
+    env_cfg, train_cfg = task_registry.get_cfgs(args.task, method=method, skills=skills)
     apply_train_args(train_cfg, args)
     if train_cfg.runner.max_iterations < 1:
         raise UserError(f"max_iterations must be at least 1 (the config of {args.task} says {train_cfg.runner.max_iterations})")
-    if getattr(train_cfg.policy, "skills", None):  # a blended task: its skills must exist first
-        from humanoid_gym.rl.skills import check_skill_sources
-
-        check_skill_sources(train_cfg.policy.skills, env_cfg.asset.name)
     args.device, args.seed, is_main_rank = local_device_and_seed(args.device, train_cfg.seed)
     resume_path = None
     if train_cfg.runner.resume:
@@ -38,8 +46,20 @@ def train(args) -> str:
         run = runs.find_run(experiment, train_cfg.runner.load_run if train_cfg.runner.load_run is not None else -1)
         resume_path = runs.find_checkpoint(run, train_cfg.runner.checkpoint if train_cfg.runner.checkpoint is not None else -1)
         runs.load_checkpoint(resume_path)  # a broken checkpoint fails before the env is built
+        if method is None and skills is None:  # continue with the method and skills the run trained
+            method, without = saved_method(runs.load_config(run))
+            if method is not None:
+                task_skills = list(getattr(train_cfg.policy, "skills", None) or {})
+                skills = [s for s in task_skills if s not in without] if without else None
+                env_cfg, train_cfg = task_registry.get_cfgs(args.task, method=method, skills=skills)
+                apply_train_args(train_cfg, args)
+    if getattr(train_cfg.policy, "skills", None):  # a blended task: its skills must exist first
+        from humanoid_gym.rl.skills import check_skill_sources
 
-    run_dir = runs.new_run_dir(train_cfg.runner.experiment_name, train_cfg.runner.run_name) if is_main_rank else None
+        check_skill_sources(train_cfg.policy.skills, env_cfg.asset.name)
+
+    name = "_".join(filter(None, (run_tag(train_cfg), train_cfg.runner.run_name)))
+    run_dir = runs.new_run_dir(train_cfg.runner.experiment_name, name) if is_main_rank else None
     try:
         env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
         runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, train_cfg, log_dir=run_dir)
@@ -65,7 +85,7 @@ def train(args) -> str:
 
 
 def main() -> None:
-    train(get_args("Train a humanoid_gym skill or task with PPO.", flags=TRAIN_FLAGS, example=EXAMPLE))
+    train(get_args("Train a humanoid_gym skill or task with PPO.", EXTRA, flags=TRAIN_FLAGS, example=EXAMPLE))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,178 @@
+"""The methods a task can be trained with (`train.py --method=<name>`): SkillBlender, the paper's
+baselines and its ablations, each a config class, on the same env, reward and evaluation.
+
+A method config becomes the `method` group of a run's PPO config (so config.yaml records it and
+play.py / evaluate.py rebuild the same actor), and sets `policy.actor_class_name` and
+`policy.skills` (the frozen skills the actor loads). Change one number by subclassing, as every
+config here:
+
+    class MyMCPCfg(MCPCfg):
+        class options(MCPCfg.options):
+            skill_std = 0.2
+    register_method(MyMCPCfg)          # now --method=mcp trains with it
+
+or give a task's PPO config its own `class method(MCPCfg): ...`, used when --method names it.
+"""
+
+from __future__ import annotations
+
+import copy
+
+from humanoid_gym.envs.base.base_config import BaseConfig
+from humanoid_gym.envs.skills.contract import SKILL_GOALS
+from humanoid_gym.utils.errors import UserError
+
+
+class SkillBlenderCfg(BaseConfig):
+    """SkillBlender: per-joint softmax weights over the task's skills (rl/blend.py)."""
+
+    name = "skillblender"
+    actor_class_name = "humanoid_gym.rl.blend:BlendActorCritic"
+    composes_skills = True  # blends the task's `policy.skills`; --skills picks a subset
+    without = []  # the task's skills this run leaves out (--skills): the paper's "w/o Walking" ablations
+
+    class options:  # keyword arguments of the actor's pipeline (rl/baselines.py)
+        pass
+
+
+class PPOCfg(SkillBlenderCfg):
+    """PPO from scratch: rsl_rl's MLPModel on the task observation, joint targets out (policy's
+    actor_hidden_dims, activation and normalisation); no skills."""
+
+    name = "ppo"
+    actor_class_name = "MLPModel"
+    composes_skills = False
+
+
+class HBCfg(SkillBlenderCfg):
+    """HumanoidBench-style: a high-level net outputs the 6-D goal (wrists − targets) of one frozen
+    two-hand reaching policy. Not defined for FarReach, whose own policy is that low level."""
+
+    name = "hb"
+    actor_class_name = "humanoid_gym.rl.baselines:HBActorCritic"
+    composes_skills = False
+    # The frozen low level, a skill spec (rl/skills.py) with the reaching contract. {} = the robot's
+    # shipped reaching skill (resources/checkpoints/<robot>/reaching.pt), standing in for the paper's
+    # PPO FarReach policy; {"run": "h1_farreach/<run>"} = a FarReach run trained with --method=ppo (the
+    # paper's choice); {"file": PATH}. Its goal clamp, if not given: the task's reaching clamp, else
+    # the reaching contract's default.
+    low_level = {}
+
+
+class SequentialCfg(SkillBlenderCfg):
+    """Sequential HRL: the high level picks one skill per step (and gives subgoals); only it acts."""
+
+    name = "sequential"
+    actor_class_name = "humanoid_gym.rl.baselines:SequentialActorCritic"
+
+    class options(SkillBlenderCfg.options):
+        temperature = 1.0  # of the straight-through Gumbel-softmax's backward pass
+        gumbel_noise = True  # explore the pick while training (eval picks the argmax)
+
+
+class MCPCfg(SkillBlenderCfg):
+    """Multiplicative compositional policies: one non-negative scalar weight per skill, the action
+    distribution the weighted product of the skills' Gaussians."""
+
+    name = "mcp"
+    actor_class_name = "humanoid_gym.rl.baselines:MCPActorCritic"
+
+    class options(SkillBlenderCfg.options):
+        # a skill's Gaussian has its learned std when its file stores one (skill files written by
+        # export_skill.py do; runs' checkpoints do), else this: half of PPO's initial std
+        skill_std = 0.5
+        max_std = 1.0  # widest product (all weights near 0): PPO's initial exploration, no wider
+
+
+class NoSoftmaxCfg(SkillBlenderCfg):
+    """SkillBlender w/o Softmax: the raw weights as they come, a = Σ W̃ ⊙ π."""
+
+    name = "no_softmax"
+    actor_class_name = "humanoid_gym.rl.baselines:NoSoftmaxActorCritic"
+
+
+METHODS: dict[str, type] = {}
+
+
+def register_method(cfg: type) -> type:
+    METHODS[cfg.name] = cfg
+    return cfg
+
+
+for _cfg in (SkillBlenderCfg, PPOCfg, HBCfg, SequentialCfg, MCPCfg, NoSoftmaxCfg):
+    register_method(_cfg)
+
+
+def method_cfg(name: str) -> type:
+    if name not in METHODS:
+        raise UserError(f"unknown method '{name}'; known methods: {', '.join(METHODS)}")
+    return METHODS[name]
+
+
+def parse_skills(text: str | None) -> list[str] | None:
+    """'walking,reaching' -> ['walking', 'reaching']; None stays None."""
+    if text is None:
+        return None
+    names = [s.strip() for s in text.split(",") if s.strip()]
+    if not names:
+        raise UserError("--skills needs at least one skill name, e.g. --skills=walking,reaching")
+    return names
+
+
+def apply_method(train_cfg, task: str, method: str | None = None, skills: list[str] | None = None,
+                 without: list[str] | None = None) -> None:
+    """Make `train_cfg` (a fresh copy) train `task` with `method` on `skills` (a subset of the
+    task's, in the task's order; or the task's skills minus `without`). method None: the config's
+    own `method` group if it has one, else skillblender for a blended task and ppo for a skill."""
+    policy = train_cfg.policy
+    task_skills = dict(getattr(policy, "skills", None) or {})
+    own = getattr(train_cfg, "method", None)
+    if method is None:
+        method = own.name if own is not None else ("skillblender" if task_skills else "ppo")
+    cfg = own if own is not None and own.name == method else method_cfg(method)()
+    if not task_skills and method != "ppo":
+        raise UserError(f"task '{task}' is a skill, trained from scratch: it takes --method=ppo only "
+                        f"('{method}' composes the skills of a SkillBench task)")
+    if method == "hb" and task.endswith("_farreach"):
+        raise UserError("hb is not defined for farreach: its frozen low level is the FarReach policy itself")
+    if skills is not None or without:
+        if not cfg.composes_skills:
+            composers = [n for n, c in METHODS.items() if c.composes_skills]
+            raise UserError(f"--skills applies to the methods that compose skills ({', '.join(composers)}), not '{method}'")
+        unknown = [s for s in (skills or []) + list(without or []) if s not in task_skills]
+        if unknown:
+            raise UserError(f"task '{task}' has no skill {', '.join(map(repr, unknown))}; its skills: {', '.join(task_skills)}")
+        kept = [s for s in task_skills if (skills is None or s in skills) and s not in (without or [])]
+        if not kept:
+            raise UserError(f"--skills leaves no skill for '{task}'; its skills: {', '.join(task_skills)}")
+        cfg.without = [s for s in task_skills if s not in kept]
+        policy.skills = {s: task_skills[s] for s in kept}
+    if method == "ppo" and hasattr(policy, "skills"):
+        policy.skills = {}
+    elif method == "hb":
+        spec = copy.deepcopy(dict(cfg.low_level or {}))
+        spec.setdefault("clamp", list(task_skills.get("reaching", {}).get("clamp", SKILL_GOALS["reaching"].clamp)))
+        policy.skills = {"reaching": spec}
+    policy.actor_class_name = cfg.actor_class_name
+    train_cfg.method = cfg
+
+
+def saved_method(saved: dict) -> tuple[str | None, list[str]]:
+    """(method name, skills left out) a run's config.yaml records; (None, []) for runs made before
+    methods were recorded (they are the task's default)."""
+    record = saved.get("train", {}).get("method") or {}
+    return record.get("name"), list(record.get("without") or [])
+
+
+def method_label(train_cfg) -> str:
+    """'skillblender', 'mcp', 'skillblender w/o walking': a row of the comparison table."""
+    cfg = train_cfg.method
+    return cfg.name + (" w/o " + ", ".join(cfg.without) if cfg.without else "")
+
+
+def run_tag(train_cfg) -> str:
+    """The run folder's name part for the method: '' for a skill (always ppo), else the method and
+    its left-out skills ('skillblender_wo_walking')."""
+    if not hasattr(train_cfg.policy, "skills"):
+        return ""
+    return train_cfg.method.name + "".join(f"_wo_{s}" for s in train_cfg.method.without)
