@@ -73,7 +73,7 @@ class SequentialBlend(SkillBlend):
             logits = logits - torch.log(-torch.log(u))
         soft = torch.softmax(logits / self.temperature, dim=1)
         hard = torch.zeros_like(soft).scatter(1, soft.argmax(dim=1, keepdim=True), 1.0)
-        pick = hard + soft - soft.detach()  # forward: exactly the one-hot; backward: the softmax's gradient
+        pick = hard + (soft - soft.detach())  # forward: exactly the one-hot; backward: the softmax's gradient
         weights = pick.unsqueeze(2).expand(-1, -1, self.num_actions)
         return (weights * skill_actions).sum(dim=1), weights
 

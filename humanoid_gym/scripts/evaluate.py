@@ -7,7 +7,8 @@ Each run is rebuilt from its saved config with observation noise, pushes and fri
 off, plus the task's `evaluation.overrides` (walking: a fixed 1 m/s forward command, no heading
 command). --num_envs worlds run in parallel until --rollouts rollouts have ended across all of them
 (a rollout is one goal for reaching / squatting / stepping, one episode for walking and the tasks).
-Per run, markdown / CSV / LaTeX tables and the per-rollout CSV go to <run_dir>/evaluation/.
+Per run, markdown / CSV / LaTeX tables and the per-rollout CSV go to <run_dir>/evaluation/. Several
+runs also print the paper's Table 1 (methods as rows, tasks as columns; --out gets comparison.{md,csv,tex}).
 """
 
 from __future__ import annotations
@@ -63,7 +64,9 @@ def evaluate_run(args) -> tuple[str, dict]:
     from humanoid_gym.utils.errors import UserError
     from humanoid_gym.loading import load_run
 
-    env, env_cfg, runner, _, run_dir, checkpoint = load_run(
+    from humanoid_gym.rl.methods import method_label
+
+    env, env_cfg, runner, train_cfg, run_dir, checkpoint = load_run(
         args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=apply_evaluation_overrides
     )
     policy = runner.get_inference_policy(device=str(env.device))
@@ -78,6 +81,7 @@ def evaluate_run(args) -> tuple[str, dict]:
     if len(rollouts) < args.rollouts:
         print(f"warning: only {len(rollouts)} of {args.rollouts} rollouts ended within the step limit")
     summary = metrics.summarize(rollouts, env_cfg.evaluation.success_threshold)
+    summary.update(task=args.task, method=method_label(train_cfg), run=os.path.basename(run_dir))
     tag = os.path.splitext(os.path.basename(checkpoint))[0]
     label = f"{args.task} {os.path.basename(run_dir)} {tag}"
     out_dir = os.path.join(run_dir, "evaluation")
@@ -129,6 +133,15 @@ def evaluate(args) -> list[tuple[str, dict]]:
     print(metrics.markdown_table(rows), end="")
     if args.out:
         write_tables(args.out, "evaluation", rows)
+    if len(rows) > 1:  # the paper's Table 1: methods x tasks
+        from humanoid_gym.utils import comparison
+
+        print("\n" + comparison.markdown(rows), end="")
+        if args.out:
+            for ext, text in (("md", comparison.markdown(rows)), ("csv", comparison.csv_text(rows)),
+                              ("tex", comparison.latex(rows))):
+                with open(os.path.join(args.out, f"comparison.{ext}"), "w") as f:
+                    f.write(text)
     return rows
 
 
