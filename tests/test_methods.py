@@ -131,3 +131,40 @@ def test_method_configs_subclass_and_ablations_are_labelled():
         assert cfg.method.options.skill_std == 0.2 and cfg.method.options.max_std == 1.0
     finally:
         register_method(original)
+
+
+def test_resume_continues_with_the_method_the_run_trained(method_runs):
+    from humanoid_gym.scripts.train import EXTRA, train
+
+    mcp = os.path.basename(method_runs["mcp"])
+    run = train(get_args(argv=FAST + ["--resume", f"--load_run={mcp}", "--max_iterations=1"], extra=EXTRA))
+    assert os.path.basename(run).endswith("_mcp")
+    assert yaml.safe_load(open(os.path.join(run, "config.yaml")))["train"]["method"]["name"] == "mcp"
+    assert "model_2.pt" in os.listdir(run)
+
+
+def test_a_ppo_farreach_run_stands_in_as_hbs_low_level_with_its_learned_std(method_runs, tmp_path):
+    """The paper's HB low level is the PPO FarReach policy: a farreach run has reaching's
+    observation contract, so it loads as the reaching skill; its learned std travels along."""
+    from rsl_rl.models import MLPModel
+    from tensordict import TensorDict
+
+    from humanoid_gym.rl.skills import proprio_dim, read_action_std, resolve_skills, write_skill_file
+
+    logs = os.environ["HUMANOID_GYM_LOGS"]
+    obs = TensorDict({"policy": torch.randn(4, 6 + proprio_dim(19))}, batch_size=[4])
+    dist = {"class_name": "GaussianDistribution", "init_std": 0.7, "std_type": "scalar"}
+    model = MLPModel(obs, {"actor": ["policy"]}, "actor", 19, hidden_dims=[16], obs_normalization=True,
+                     distribution_cfg=dist)
+    run = os.path.join(logs, "h1_farreach", "2026-01-01_00-00-00_ppo")
+    os.makedirs(run)
+    torch.save({"actor_state_dict": model.state_dict(), "iter": 0}, os.path.join(run, "model_0.pt"))
+    config = {"task": "h1_farreach", "env": {"asset": {"name": "h1"}},
+              "train": {"policy": {"actor_class_name": "MLPModel", "activation": "elu", "actor_obs_normalization": True}}}
+    with open(os.path.join(run, "config.yaml"), "w") as f:
+        yaml.safe_dump(config, f)
+    entries = resolve_skills({"reaching": {"run": "h1_farreach/2026-01-01_00-00-00_ppo", "clamp": [-0.5, 0.5]}}, "h1", 19)
+    assert entries["reaching"]["arch"]["goal_dim"] == 6
+    torch.testing.assert_close(read_action_std(entries["reaching"]["weights"]), torch.full((19,), 0.7))
+    out = write_skill_file(run, out=str(tmp_path / "reaching.pt"), skill="reaching")
+    torch.testing.assert_close(read_action_std(out), torch.full((19,), 0.7))
