@@ -72,6 +72,9 @@ def test_walking_is_evaluated_at_a_fixed_one_metre_per_second_forward():
 
     env_cfg, _ = task_registry.get_cfgs("h1_walking")
     apply_evaluation_overrides(env_cfg)
+    assert env_cfg.commands.fixed == [1.0, 0.0, 0.0, 0.0] and env_cfg.commands.heading_command is True  # paper
+    env_cfg, _ = task_registry.get_cfgs("h1_walking")
+    apply_evaluation_overrides(env_cfg, "strict")
     assert env_cfg.commands.fixed == [1.0, 0.0, 0.0] and env_cfg.commands.heading_command is False
 
 
@@ -101,11 +104,11 @@ def test_reaching_and_squatting_train_and_evaluate_in_one_table(logs_root, tmp_p
     for (label, summary), run in zip(rows, runs.values()):
         assert summary["rollouts"] == 4 and summary["steps"] > 0
         files = set(os.listdir(os.path.join(run, "evaluation")))
-        assert files == {"model_1.md", "model_1.csv", "model_1.tex", "model_1_rollouts.csv"}
-        with open(os.path.join(run, "evaluation", "model_1_rollouts.csv")) as f:
+        assert files == {"model_1_paper.md", "model_1_paper.csv", "model_1_paper.tex", "model_1_paper_rollouts.csv"}
+        with open(os.path.join(run, "evaluation", "model_1_paper_rollouts.csv")) as f:
             assert len(list(csv.DictReader(f))) == 4
-    combined = (out / "evaluation.md").read_text().splitlines()
-    assert len(combined) == 4 and combined[2].startswith("| h1_reaching") and combined[3].startswith("| h1_squatting")
+    combined = (out / "evaluation_paper.md").read_text().splitlines()
+    assert len(combined) == 4 and combined[2].startswith("| h1_reaching ") and "model_1 | paper |" in combined[2] and combined[3].startswith("| h1_squatting")
 
 
 def test_stepping_trains_and_evaluates(logs_root):
@@ -115,4 +118,8 @@ def test_stepping_trains_and_evaluates(logs_root):
     (label, summary), = evaluate(get_args(argv=["--task=h1_stepping", "--load_run=-1", "--rollouts=2", *FAST],
                                           extra=EXTRA))
     assert label.startswith("h1_stepping") and summary["rollouts"] == 2
-    assert os.path.isfile(os.path.join(run, "evaluation", "model_1.tex"))
+    assert os.path.isfile(os.path.join(run, "evaluation", "model_1_paper.tex"))
+    (label, summary), = evaluate(get_args(argv=["--task=h1_stepping", "--rollouts=2", "--protocol=strict", *FAST],
+                                          extra=EXTRA))
+    assert summary["protocol"] == "strict" and not summary["falls_in_error"]
+    assert os.path.isfile(os.path.join(run, "evaluation", "model_1_strict.md"))

@@ -74,9 +74,9 @@ def test_tables_show_the_summary():
     rows = [("h1_reaching run_a", s), ("h1_stepping run_b", s)]
     md = markdown_table(rows).splitlines()
     assert len(md) == 4 and "Tilt" in md[0] and "P_ref" in md[0]
-    assert "| h1_reaching run_a | 0.057 ± 0.031 | 50% | 1/4 | 0.240 | 0.920 | 2.20 | 1.60 | 1.87 |" == md[2]
+    assert "| h1_reaching run_a | – | 0.057 ± 0.031 | 50% | 1/4 | 0.240 | 0.920 | 2.20 | 1.60 | 1.87 |" == md[2]
     tex = latex_table(rows)
-    assert r"h1\_reaching run\_a & 0.057 $\pm$ 0.031 & 50\% & 1/4" in tex and r"\bottomrule" in tex
+    assert r"h1\_reaching run\_a & -- & 0.057 $\pm$ 0.031 & 50\% & 1/4" in tex and r"\bottomrule" in tex
     parsed = list(csv.DictReader(io.StringIO(csv_table(rows))))
     assert [r["run"] for r in parsed] == ["h1_reaching run_a", "h1_stepping run_b"]
     assert float(parsed[0]["power_ref"]) == pytest.approx(s["power_ref"])

@@ -89,8 +89,8 @@ def test_a_task_run_evaluates_with_farreach_rollouts_per_target(farreach_run):
                                                        extra=evaluate_script.EXTRA))
     assert summary["rollouts"] == 4 and summary["success_threshold"] == 0.05
     out = os.path.join(run, "evaluation")
-    assert {"model_1.md", "model_1_rollouts.csv", "model_1_blend_weights.png"} <= set(os.listdir(out))
-    ends = [int(line.split(",")[1]) for line in open(os.path.join(out, "model_1_rollouts.csv")).read().splitlines()[1:]]
+    assert {"model_1_paper.md", "model_1_paper_rollouts.csv", "model_1_paper_blend_weights.png"} <= set(os.listdir(out))
+    ends = [int(line.split(",")[1]) for line in open(os.path.join(out, "model_1_paper_rollouts.csv")).read().splitlines()[1:]]
     assert all(end <= 99 for end in ends)  # each env's first target (or an earlier fall)
 
 

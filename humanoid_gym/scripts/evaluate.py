@@ -4,10 +4,19 @@
     python humanoid_gym/scripts/evaluate.py --runs=h1_reaching:-1,h1_squatting:-1,h1_walking:<run>
 
 Each run is rebuilt from its saved config with observation noise, pushes and friction randomisation
-off, plus the task's `evaluation.overrides` (walking: a fixed 1 m/s forward command, no heading
-command). --num_envs worlds run in parallel until --rollouts rollouts have ended across all of them
-(a rollout is one goal for reaching / squatting / stepping, one episode for walking and the tasks).
-Per run, markdown / CSV / LaTeX tables and the per-rollout CSV go to <run_dir>/evaluation/.
+off, plus the task's `evaluation.overrides` and those of the protocol (`evaluation.paper` /
+`evaluation.strict`). --num_envs worlds run in parallel until --rollouts rollouts have ended across
+all of them (a rollout is one goal for reaching / squatting / stepping, one episode for walking and
+the tasks).
+
+--protocol=paper (default) measures what the reference's evaluate.py measured: task episodes of
+2.5 s (FarReach: one long episode, a goal every 5 s, targets ahead-left as the reference drew them),
+Error over every rollout with falls included, FootballShoot's Error the mean |ball − goal| over
+xyz, walking at 1 m/s holding heading 0, the reference's skipped rollouts skipped.
+--protocol=strict: the episodes the policy was trained on, falls excluded from the Error (and
+failed), FootballShoot's ||ball − goal||, FarReach targets all around, walking with yaw rate 0.
+Per run, markdown / CSV / LaTeX tables and the per-rollout CSV go to <run_dir>/evaluation/, named
+after the checkpoint and the protocol; the protocol is a column of every table.
 """
 
 from __future__ import annotations
@@ -21,26 +30,33 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspa
 
 from humanoid_gym.utils.cli import RUN_FLAGS, check_task, get_args, run_main  # noqa: E402
 
+PROTOCOLS = ("paper", "strict")  # the config groups evaluation.paper / evaluation.strict
 EXTRA = [
     {"name": "--rollouts", "type": int, "default": 20, "min": 1, "help": "rollouts per run (default: 20, as the paper)"},
     {"name": "--runs", "type": str, "default": None,
      "help": "several runs in one table: task:run[:checkpoint],... (run -1 = the latest)"},
     {"name": "--out", "type": str, "default": None, "help": "folder for the combined table of all runs"},
+    {"name": "--protocol", "type": str, "default": "paper", "choices": PROTOCOLS,
+     "help": "paper: the reference's evaluation, for tables next to the paper's; strict: this project's (default: paper)"},
 ]
 DEFAULT_NUM_ENVS = 4
 EXAMPLE = ("python humanoid_gym/scripts/evaluate.py --task=h1_reaching --load_run=-1\n"
            "  python humanoid_gym/scripts/evaluate.py --runs=h1_reaching:-1,h1_walking:-1 --out=tables")
 
 
-def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None):
-    """Step `env` with `policy` until `rollouts` rollouts have ended; returns them (metrics.Rollout)."""
+def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_first_rollouts: int = 0,
+                 skip_first_steps: int = 0):
+    """Step `env` with `policy` until `rollouts` rollouts have ended (after the skipped ones, see
+    metrics.RolloutCollector); returns them (metrics.Rollout)."""
     import torch
 
     from humanoid_gym.utils.metrics import RolloutCollector, step_quantities
 
-    collector = RolloutCollector(env.num_envs, device=env.device)
+    collector = RolloutCollector(env.num_envs, device=env.device, skip_first_rollouts=skip_first_rollouts,
+                                 skip_first_steps=skip_first_steps)
     if max_steps is None:  # every env ends a rollout at least once an episode
-        max_steps = (math.ceil(rollouts / env.num_envs) + 1) * env.max_episode_length
+        per_env = math.ceil(rollouts / env.num_envs) + skip_first_rollouts + 1
+        max_steps = skip_first_steps + per_env * env.max_episode_length
     obs = env.get_observations()
     # no_grad, not inference_mode: buffers the env re-creates here must stay usable outside
     with torch.no_grad():
@@ -51,10 +67,12 @@ def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None):
     return collector.rollouts[:rollouts]
 
 
-def apply_evaluation_overrides(env_cfg) -> None:
+def apply_evaluation_overrides(env_cfg, protocol: str = "paper") -> None:
+    """The task's evaluation overrides, then the protocol's (`evaluation.paper` / `.strict`)."""
     from humanoid_gym.envs.base.base_config import update_from_dict
 
     update_from_dict(env_cfg, copy.deepcopy(env_cfg.evaluation.overrides or {}))
+    update_from_dict(env_cfg, copy.deepcopy(getattr(env_cfg.evaluation, protocol).overrides or {}))
 
 
 def evaluate_run(args) -> tuple[str, dict]:
@@ -63,23 +81,28 @@ def evaluate_run(args) -> tuple[str, dict]:
     from humanoid_gym.utils.errors import UserError
     from humanoid_gym.loading import load_run
 
+    protocol = getattr(args, "protocol", None) or "paper"
     env, env_cfg, runner, _, run_dir, checkpoint = load_run(
-        args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=apply_evaluation_overrides
+        args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=lambda cfg: apply_evaluation_overrides(cfg, protocol)
     )
+    rules = getattr(env_cfg.evaluation, protocol)
     policy = runner.get_inference_policy(device=str(env.device))
     from humanoid_gym.utils.plots import BlendWeightRecorder
 
     if BlendWeightRecorder.applies(policy):  # a blended task: keep env 0's per-joint skill weights
         policy = BlendWeightRecorder(policy)
     try:
-        rollouts = run_rollouts(env, policy, args.rollouts)
+        rollouts = run_rollouts(env, policy, args.rollouts, skip_first_rollouts=rules.skip_first_rollouts,
+                                skip_first_steps=rules.skip_first_steps)
     except NotImplementedError as e:
         raise UserError(f"task '{args.task}' cannot be evaluated: {e}") from None
     if len(rollouts) < args.rollouts:
         print(f"warning: only {len(rollouts)} of {args.rollouts} rollouts ended within the step limit")
-    summary = metrics.summarize(rollouts, env_cfg.evaluation.success_threshold)
+    summary = metrics.summarize(rollouts, env_cfg.evaluation.success_threshold, falls_in_error=rules.falls_in_error,
+                                protocol=protocol)
     tag = os.path.splitext(os.path.basename(checkpoint))[0]
     label = f"{args.task} {os.path.basename(run_dir)} {tag}"
+    tag += f"_{protocol}"  # file names: both protocols' tables can sit side by side
     out_dir = os.path.join(run_dir, "evaluation")
     write_tables(out_dir, tag, [(label, summary)])
     with open(os.path.join(out_dir, f"{tag}_rollouts.csv"), "w") as f:
@@ -87,7 +110,7 @@ def evaluate_run(args) -> tuple[str, dict]:
     if isinstance(policy, BlendWeightRecorder):  # the weights over env 0's first rollout
         first = next((r.end_step + 1 for r in rollouts if r.env == 0), None)
         policy.save(env.dof_names, env.dt, os.path.join(out_dir, f"{tag}_blend_weights.png"), first)
-    print(f"evaluated {checkpoint}: {summary['rollouts']} rollouts on {env.num_envs} envs -> {out_dir}")
+    print(f"evaluated {checkpoint} ({protocol} protocol): {summary['rollouts']} rollouts on {env.num_envs} envs -> {out_dir}")
     return label, summary
 
 
@@ -128,7 +151,7 @@ def evaluate(args) -> list[tuple[str, dict]]:
         rows.append(evaluate_run(one))
     print(metrics.markdown_table(rows), end="")
     if args.out:
-        write_tables(args.out, "evaluation", rows)
+        write_tables(args.out, f"evaluation_{getattr(args, 'protocol', None) or 'paper'}", rows)
     return rows
 
 

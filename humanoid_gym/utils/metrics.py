@@ -5,7 +5,9 @@ step; the tests feed it synthetic ones.
 
 - Error: the env's `evaluation_error()` on the last step of a rollout (`rollout_boundary()`),
   success = Error < the env's threshold. A reset that is not a time-out (a fall, or a broken world)
-  ends the rollout as a failure; its Error is left out of the Error statistics.
+  ends the rollout as a failure. Its Error (the last one before the reset) counts in the Error
+  statistics when `falls_in_error` (the paper's protocol: the reference's Error is the last value
+  before any reset) and is left out otherwise (the strict protocol); the fall count stands beside it.
 - Over every step of the collected rollouts: Tilt = mean (|roll| + |pitch|) / 2 [rad], h = mean root
   height [m], τ = mean |joint torque| [N·m], P = mean |τ · q̇| per joint [W] (true mean joint power),
   and P_ref = mean |q̇| · mean |τ|, the product of means the reference implementation reported as
@@ -50,8 +52,14 @@ class Rollout:
 class RolloutCollector:
     """Cuts each env's stream of steps into rollouts."""
 
-    def __init__(self, num_envs: int, device="cpu") -> None:
+    def __init__(self, num_envs: int, device="cpu", skip_first_rollouts: int = 0, skip_first_steps: int = 0) -> None:
+        """Each world's first `skip_first_rollouts` rollouts, and every rollout that ends within the
+        first `skip_first_steps` steps, are dropped (counted in `skipped`)."""
         self.num_envs = num_envs
+        self.skip_first_rollouts = skip_first_rollouts
+        self.skip_first_steps = skip_first_steps
+        self.ended = [0] * num_envs  # rollouts ended per world, kept or not
+        self.skipped = 0
         self.sums = {k: torch.zeros(num_envs, dtype=torch.float64, device=device) for k in STEP_QUANTITIES}
         self.steps = torch.zeros(num_envs, dtype=torch.long, device=device)
         self.prev_error = torch.zeros(num_envs, dtype=torch.float64, device=device)
@@ -80,16 +88,22 @@ class RolloutCollector:
     def _close(self, mask: torch.Tensor, error: torch.Tensor, fell: bool) -> None:
         for i in torch.nonzero(mask).flatten().tolist():
             sums = {k: float(self.sums[k][i]) for k in STEP_QUANTITIES}
-            self.rollouts.append(Rollout(i, self.step, float(error[i]), fell, int(self.steps[i]), sums))
+            self.ended[i] += 1
+            if self.ended[i] <= self.skip_first_rollouts or self.step < self.skip_first_steps:
+                self.skipped += 1
+            else:
+                self.rollouts.append(Rollout(i, self.step, float(error[i]), fell, int(self.steps[i]), sums))
             for k in STEP_QUANTITIES:
                 self.sums[k][i] = 0.0
             self.steps[i] = 0
 
 
-def summarize(rollouts: list[Rollout], success_threshold: float | None = None) -> dict:
-    """Error mean ± std (rollouts without a fall), success rate and falls (all rollouts), and the
-    feasibility means over every step of all rollouts."""
-    completed = np.array([r.error for r in rollouts if not r.fell], dtype=np.float64)
+def summarize(rollouts: list[Rollout], success_threshold: float | None = None, falls_in_error: bool = False,
+              protocol: str = "") -> dict:
+    """Error mean ± std (over every rollout if `falls_in_error`, else over those without a fall),
+    success rate and falls (all rollouts; a fall always fails), and the feasibility means over every
+    step of all rollouts. `mean_success`: mean Error < threshold, the paper's success of a run."""
+    completed = np.array([r.error for r in rollouts if falls_in_error or not r.fell], dtype=np.float64)
     falls = sum(r.fell for r in rollouts)
     steps = sum(r.steps for r in rollouts)
     mean = {k: (sum(r.sums[k] for r in rollouts) / steps if steps else math.nan) for k in STEP_QUANTITIES}
@@ -97,13 +111,17 @@ def summarize(rollouts: list[Rollout], success_threshold: float | None = None) -
         success = math.nan
     else:
         success = sum((not r.fell) and r.error < success_threshold for r in rollouts) / len(rollouts)
+    error_mean = float(completed.mean()) if completed.size else math.nan
     return {
+        "protocol": protocol,
+        "falls_in_error": falls_in_error,
         "rollouts": len(rollouts),
         "falls": falls,
-        "error_mean": float(completed.mean()) if completed.size else math.nan,
+        "error_mean": error_mean,
         "error_std": float(completed.std()) if completed.size else math.nan,
         "success_rate": success,
         "success_threshold": success_threshold,
+        "mean_success": (success_threshold is not None and not math.isnan(error_mean) and error_mean < success_threshold),
         "tilt": mean["tilt"],
         "height": mean["height"],
         "torque": mean["torque"],
@@ -114,11 +132,11 @@ def summarize(rollouts: list[Rollout], success_threshold: float | None = None) -
 
 
 # ------------------------------------------------------------------------------------- tables
-HEADERS = ("run", "Error", "success", "falls", "Tilt [rad]", "h [m]", "τ [N·m]", "P [W]", "P_ref [W]")
-LATEX_HEADERS = ("run", "Error", "success", "falls", r"Tilt [rad]", r"$h$ [m]", r"$\tau$ [N$\cdot$m]",
+HEADERS = ("run", "protocol", "Error", "success", "falls", "Tilt [rad]", "h [m]", "τ [N·m]", "P [W]", "P_ref [W]")
+LATEX_HEADERS = ("run", "protocol", "Error", "success", "falls", r"Tilt [rad]", r"$h$ [m]", r"$\tau$ [N$\cdot$m]",
                  r"$P$ [W]", r"$P_\mathrm{ref}$ [W]")
-CSV_FIELDS = ("run", "rollouts", "falls", "error_mean", "error_std", "success_rate", "success_threshold",
-              "tilt", "height", "torque", "power", "power_ref", "steps")
+CSV_FIELDS = ("run", "protocol", "rollouts", "falls", "falls_in_error", "error_mean", "error_std", "success_rate",
+              "success_threshold", "mean_success", "tilt", "height", "torque", "power", "power_ref", "steps")
 
 
 def _num(x: float, digits: int) -> str:
@@ -129,6 +147,7 @@ def _cells(label: str, s: dict, pm: str) -> list[str]:
     success = "–" if math.isnan(s["success_rate"]) else f"{100 * s['success_rate']:.0f}%"
     return [
         label,
+        s.get("protocol") or "–",
         f"{_num(s['error_mean'], 3)} {pm} {_num(s['error_std'], 3)}",
         success,
         f"{s['falls']}/{s['rollouts']}",

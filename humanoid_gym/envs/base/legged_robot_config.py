@@ -87,7 +87,22 @@ class LeggedRobotCfg(BaseConfig):
 
     class evaluation:
         success_threshold = None  # a rollout succeeds when its Error is below this (the env's units)
-        overrides = {}  # nested config values evaluate.py sets on top of the run's (e.g. a fixed command)
+        overrides = {}  # nested config values evaluate.py sets on top of the run's, under either protocol
+
+        # evaluate.py --protocol: `paper` measures what the reference's evaluate.py measured, so our
+        # numbers sit next to the paper's; `strict` is this project's stricter reading. Each sets
+        # its `overrides` on top of the ones above.
+        class paper:
+            overrides = {}
+            falls_in_error = True  # the reference's Error is the last value before any reset, a fall's too
+            skip_first_rollouts = 0  # per world: the reference dropped some first rollouts ("reset errors")
+            skip_first_steps = 0  # rollouts that end within the first n steps are dropped
+
+        class strict:
+            overrides = {}
+            falls_in_error = False  # a fall is a failure, and its Error says nothing about the goal
+            skip_first_rollouts = 0
+            skip_first_steps = 0
 
     class sim:
         dt = 0.005

@@ -43,7 +43,11 @@ G1 = Robot(
             "goals": {"max_center_distance": 1.25, "center_height": [0.0, 0.25], **WRIST_GOALS},
         },
         "buttonpress": {"goal": {"z": [0.4, 1.0]}},  # 0.7 + U(−0.3, 0.3)
-        "cabinetclose": {"cabinet": {"centre": [1.5, 0.0, 0.7]}},
+        "cabinetclose": {
+            "cabinet": {"centre": [1.5, 0.0, 0.7]},
+            # the reference's evaluation skipped G1's and H1-2's first 1000 steps here
+            "evaluation": {"paper": {"skip_first_steps": 1000}},
+        },
         "boxpush": {
             # as the reference's G1 BoxPush: hip and knee contacts end it too (not H1's)
             "asset": {"terminate_after_contacts_on": ["pelvis", "torso", "shoulder", "hip", "knee"]},

@@ -19,6 +19,8 @@ H1_2 = Robot(
         },
         "stepping": {"asset": {"terminate_after_contacts_on": UPPER_BODY_FALL}},
         "packagelift": {"rewards": {"scales": {"wrist_box_distance": 10.0}}},
+        # the reference's evaluation skipped G1's and H1-2's first 1000 steps here
+        "cabinetclose": {"evaluation": {"paper": {"skip_first_steps": 1000}}},
     },
     ppo_overrides={"boxtransfer": {"runner": {"max_iterations": 70001}}},
 )

@@ -41,6 +41,9 @@ class GoalSkillCfg(LeggedRobotCfg):
     class evaluation(LeggedRobotCfg.evaluation):
         success_threshold = 0.05  # [m], the paper's reaching threshold
 
+        class paper(LeggedRobotCfg.evaluation.paper):
+            overrides = {"env": {"episode_length_s": 8.0}}  # the reference's evaluation episode of a skill
+
 
 class TimedGoals:
     """The goal clock, mixed into a LeggedRobot env (a skill or a task) whose `cfg.goals` has a

@@ -45,6 +45,10 @@ class ReachingCfg(GoalSkillCfg):
             default_joint_pos = 0.5
             upper_body_pos = 0.5  # torso joint only: the arms are what reaches
 
+    class evaluation(GoalSkillCfg.evaluation):
+        class paper(GoalSkillCfg.evaluation.paper):
+            falls_in_error = False  # the reference skipped a goal that a reset cut short
+
 
 class WristGoals:
     """Both wrists to world targets: mixed into a TimedGoals env whose `cfg.goals` gives the

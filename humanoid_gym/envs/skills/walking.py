@@ -23,7 +23,9 @@ class WalkingCfg(LeggedRobotCfg):
         resampling_time = 8.0  # [s]
         heading_command = True  # yaw rate from a heading error
         min_norm_xy = 0.2  # smaller xy commands become 0 (standing still is a command too)
-        fixed = None  # e.g. [1.0, 0.0, 0.0]: the evaluation protocol's constant command
+        # the evaluation protocol's constant command: [v_x, v_y, yaw rate] or [v_x, v_y, yaw rate,
+        # heading]; with heading_command the heading controller overwrites the yaw rate
+        fixed = None
 
         class ranges:
             lin_vel_x = [-1.0, 2.0]
@@ -62,8 +64,14 @@ class WalkingCfg(LeggedRobotCfg):
 
     class evaluation(LeggedRobotCfg.evaluation):
         success_threshold = 0.2  # [m/s] mean |v_xy - command| over the episode
-        # the reference's protocol: a constant 1 m/s forward command
-        overrides = {"commands": {"fixed": [1.0, 0.0, 0.0], "heading_command": False}}
+
+        # both protocols: a constant 1 m/s forward command, as the reference's FIX_COMMAND
+        class paper(LeggedRobotCfg.evaluation.paper):
+            # heading 0 held by the heading controller, as the reference's (1, 0, 0, heading 0)
+            overrides = {"commands": {"fixed": [1.0, 0.0, 0.0, 0.0], "heading_command": True}}
+
+        class strict(LeggedRobotCfg.evaluation.strict):
+            overrides = {"commands": {"fixed": [1.0, 0.0, 0.0], "heading_command": False}}  # yaw rate 0
 
 
 class WalkingEnv(LeggedRobot):
@@ -120,20 +128,23 @@ class WalkingEnv(LeggedRobot):
         self.velocity_error_steps += 1
         interval = max(int(round(self.cfg.commands.resampling_time / self.dt)), 1)
         self._resample_commands((self.episode_length_buf % interval) == 0)
+        self._apply_fixed_command(torch.ones_like(self.reset_buf))
         if self.cfg.commands.heading_command:
             err = wrap_to_pi(self.commands[:, 3] - self.heading)
             lo, hi = self.cfg.commands.ranges.ang_vel_yaw
             self.commands[:, 2] = torch.clamp(0.5 * err, lo, hi)
-        self._apply_fixed_command()
         super()._post_physics_step_callback()
 
-    def _apply_fixed_command(self) -> None:
-        if self.cfg.commands.fixed is not None:
-            self.commands[:, :3] = torch.as_tensor(self.cfg.commands.fixed, device=self.device, dtype=torch.float)
+    def _apply_fixed_command(self, mask: torch.Tensor) -> None:
+        fixed = self.cfg.commands.fixed
+        if fixed is not None:
+            k = len(fixed)
+            value = torch.as_tensor(fixed, device=self.device, dtype=torch.float)
+            self.commands[:, :k] = torch.where(mask[:, None], value, self.commands[:, :k])
 
     def _reset_goals(self, mask: torch.Tensor) -> None:
         self._resample_commands(mask)
-        self._apply_fixed_command()
+        self._apply_fixed_command(mask)
         zero = torch.zeros((), device=self.device)
         m = mask[:, None]
         self.feet_air_time[:] = torch.where(m, zero, self.feet_air_time)

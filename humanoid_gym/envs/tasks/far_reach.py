@@ -15,6 +15,7 @@ from humanoid_gym.envs.skills.contract import skill_set
 from humanoid_gym.envs.skills.goal_skill import TimedGoals
 from humanoid_gym.envs.skills.reaching import WristGoals
 from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, uniform
+from humanoid_gym.utils.errors import UserError
 
 
 class FarReachCfg(TaskCfg):
@@ -23,10 +24,13 @@ class FarReachCfg(TaskCfg):
 
     class goals:
         resampling_time = 10.0  # [s] per env
-        # The reference drew rand(0, 1) * d, so its centres were only ahead and to the left; goals
-        # are heading-relative here, so they are drawn all around.
-        max_center_distance = 2.0  # centre x, y ~ U(−d, d) [m]
-        center_height = [0.0, 0.5]  # centre z ~ U(lo, hi) [m]
+        # "all_around": centre x, y ~ U(−d, d), z ~ U(center_height): goals are heading-relative,
+        # so they may lie anywhere around the robot. "reference": as the reference drew them,
+        # rand(0, 1) · d per axis, z clamped to center_height: only ahead and to the left, and the
+        # centre at the top of its height range 3/4 of the time (H1; G1 4/5).
+        centre_sampler = "all_around"
+        max_center_distance = 2.0  # d [m]
+        center_height = [0.0, 0.5]  # [m]
         wrist_max_radius = 0.25
         left_wrist_box = [[-0.10, 0.25], [-0.10, 0.25], [-0.25, 0.25]]
         right_wrist_box = [[-0.10, 0.25], [-0.25, 0.10], [-0.25, 0.25]]
@@ -40,6 +44,12 @@ class FarReachCfg(TaskCfg):
         success_threshold = 0.05
         overrides = {"goals": {"resampling_time": 5.0}}
 
+        class paper(TaskCfg.evaluation.paper):
+            # the reference: one 2000 s episode with a goal every 5 s, its targets drawn as in training
+            # there; a goal cut short by a reset is skipped, not counted
+            overrides = {"env": {"episode_length_s": 2000.0}, "goals": {"centre_sampler": "reference"}}
+            falls_in_error = False
+
 
 class FarReachCfgPPO(TaskCfgPPO):
     class policy(TaskCfgPPO.policy):
@@ -52,16 +62,29 @@ class FarReachEnv(WristGoals, TimedGoals, TaskEnv):
 
     cfg: FarReachCfg
 
+    def _init_buffers(self) -> None:
+        if self.cfg.goals.centre_sampler not in ("all_around", "reference"):
+            raise UserError(f"goals.centre_sampler is 'all_around' or 'reference', not {self.cfg.goals.centre_sampler!r}")
+        super()._init_buffers()
+
     def _resample_goals(self, mask: torch.Tensor) -> None:
         """World targets around each robot's current xy and heading, at standing height."""
-        g, n, dev = self.cfg.goals, self.num_envs, self.device
-        centre = torch.stack((uniform((-g.max_center_distance, g.max_center_distance), n, dev),
-                              uniform((-g.max_center_distance, g.max_center_distance), n, dev),
-                              uniform(g.center_height, n, dev)), 1)
+        n = self.num_envs
+        centre = self.sample_centres(n)
         base = self.root_pos.clone()
         base[:, 2] = self.cfg.init_state.pos[2]
         targets = base[:, None] + self.heading_to_world(self.wrist_home + centre[:, None] + self.sample_offsets(n))
         self.wrist_targets[:] = torch.where(mask[:, None, None], targets, self.wrist_targets)
+
+    def sample_centres(self, n: int) -> torch.Tensor:
+        """(n, 3) centre offsets shared by both hands, heading frame (see goals.centre_sampler)."""
+        g, dev = self.cfg.goals, self.device
+        d = g.max_center_distance
+        if g.centre_sampler == "reference":
+            centre = d * torch.rand(n, 3, device=dev)
+            centre[:, 2] = centre[:, 2].clamp(*g.center_height)
+            return centre
+        return torch.stack((uniform((-d, d), n, dev), uniform((-d, d), n, dev), uniform(g.center_height, n, dev)), 1)
 
     def _critic_extras(self) -> torch.Tensor:
         targets = self.to_heading(self.wrist_targets - self.root_pos[:, None]).reshape(self.num_envs, 6)

@@ -15,6 +15,7 @@ import torch
 
 from humanoid_gym.envs.skills.contract import skill_set
 from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, uniform
+from humanoid_gym.utils.errors import UserError
 
 
 class FootballShootCfg(TaskCfg):
@@ -43,7 +44,13 @@ class FootballShootCfg(TaskCfg):
             ball_pos = 5.0
 
     class evaluation(TaskCfg.evaluation):
-        success_threshold = 1.5  # [m], mean |ball − goal| over xyz
+        success_threshold = 1.5  # [m]
+        # "distance": ||ball − goal||, which a ball that never moved (over 3.7 m away) cannot pass;
+        # "mean_abs": mean |ball − goal| over x, y, z, the reference's, 1.3–1.9 m for an unmoved ball
+        error = "distance"
+
+        class paper(TaskCfg.evaluation.paper):
+            overrides = {**TaskCfg.evaluation.paper.overrides, "evaluation": {"error": "mean_abs"}}
 
 
 class FootballShootCfgPPO(TaskCfgPPO):
@@ -74,6 +81,8 @@ class FootballShootEnv(TaskEnv):
 
     def _init_buffers(self) -> None:
         super()._init_buffers()
+        if self.cfg.evaluation.error not in ("distance", "mean_abs"):
+            raise UserError(f"evaluation.error is 'distance' or 'mean_abs', not {self.cfg.evaluation.error!r}")
         n, dev = self.num_envs, self.device
         self.ball_goal = torch.zeros(n, 3, device=dev)
         self.ball_spawn = torch.zeros(n, 3, device=dev)
@@ -115,6 +124,8 @@ class FootballShootEnv(TaskEnv):
         return self.kernel(self.ball_pos - self.ball_goal, k=1.0)
 
     def evaluation_error(self) -> torch.Tensor:
-        """||ball − goal|| [m]. The reference's mean |Δ| over xyz is 1.3–1.9 m for a ball that never
-        moved, under the paper's 1.5 m threshold; the distance (over 4 m at spawn) is not."""
-        return torch.norm(self.ball_pos - self.ball_goal, dim=1)
+        """[m] ||ball − goal||, or the reference's mean |ball − goal| over xyz (`evaluation.error`)."""
+        delta = self.ball_pos - self.ball_goal
+        if self.cfg.evaluation.error == "mean_abs":
+            return delta.abs().mean(dim=1)
+        return torch.norm(delta, dim=1)

@@ -30,6 +30,9 @@ class PackageCarryCfg(BoxTaskCfg):
     class evaluation(BoxTaskCfg.evaluation):
         success_threshold = 0.1  # [m], mean |package − goal| over xyz
 
+        class paper(BoxTaskCfg.evaluation.paper):
+            skip_first_rollouts = 1  # the reference skipped its first rollout ("reset errors")
+
 
 class PackageCarryCfgPPO(TaskCfgPPO):
     class runner(TaskCfgPPO.runner):

@@ -37,6 +37,9 @@ class PackageLiftCfg(BoxTaskCfg):
     class evaluation(BoxTaskCfg.evaluation):
         success_threshold = 0.1  # [m], |package z − goal z|
 
+        class paper(BoxTaskCfg.evaluation.paper):
+            skip_first_rollouts = 1  # the reference skipped its first rollout ("reset errors")
+
 
 class PackageLiftCfgPPO(TaskCfgPPO):
     class runner(TaskCfgPPO.runner):

@@ -40,6 +40,10 @@ class TaskCfg(LeggedRobotCfg):
     class evaluation(LeggedRobotCfg.evaluation):
         success_threshold = 0.05  # a rollout succeeds when evaluation_error() is below this
 
+        class paper(LeggedRobotCfg.evaluation.paper):
+            # the reference evaluated every task but FarReach on 2.5 s episodes (trained on 8 s)
+            overrides = {"env": {"episode_length_s": 2.5}}
+
     class sim(LeggedRobotCfg.sim):
         # objects add contacts: a box resting on a table alone is up to 8 box-box contacts (32 rows)
         nconmax = 64
