@@ -101,8 +101,18 @@ class TaskRegistry:
         from humanoid_gym.utils.cli import is_verbose
 
         runner = Runner(env, rsl_rl_config(train_cfg, env), log_dir=log_dir, device=str(env.device),
-                        full_log_interval=train_cfg.runner.full_log_interval, verbose=is_verbose())
+                        full_log_interval=train_cfg.runner.full_log_interval, verbose=is_verbose(),
+                        stop_at_error=stop_level(train_cfg, env.cfg), stop_patience=train_cfg.runner.stop_patience)
         return runner, train_cfg
+
+
+def stop_level(train_cfg, env_cfg) -> float | None:
+    """The logged Task/error below which training may stop early (None: never)."""
+    r = train_cfg.runner
+    if r.stop_at_error is not None:
+        return float(r.stop_at_error)
+    threshold = env_cfg.evaluation.success_threshold
+    return float(threshold) if r.stop_at_threshold and threshold is not None else None
 
 
 def apply_train_args(train_cfg, args) -> None:

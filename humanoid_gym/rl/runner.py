@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import datetime
 import io
+import os
 import re
 import statistics
 import sys
@@ -69,18 +70,27 @@ def _shape_mismatches(expected: dict, found: dict) -> list[str]:
 _ESCAPES = re.compile(r"\x1b\[[0-9;]*m")
 
 
+class ThresholdReached(Exception):
+    """Raised out of rsl_rl's learning loop once the logged Error has stayed below the stop level."""
+
+
 class Runner(OnPolicyRunner):
     """OnPolicyRunner whose `load` checks shapes first and continues the iteration count, and whose
     console output is one line per iteration, with rsl_rl's full block every `full_log_interval`
     iterations (every iteration when verbose); no escape codes when stdout is not a terminal."""
 
     def __init__(self, env, train_cfg: dict, log_dir: str | None = None, device: str = "cpu",
-                 full_log_interval: int = 50, verbose: bool = False) -> None:
+                 full_log_interval: int = 50, verbose: bool = False, stop_at_error: float | None = None,
+                 stop_patience: int = 50) -> None:
         quiet = contextlib.nullcontext() if verbose else contextlib.redirect_stdout(io.StringIO())
         with quiet:  # rsl_rl prints both models' layer lists at construction
             super().__init__(env, train_cfg, log_dir=log_dir, device=device)
         self.full_log_interval = max(int(full_log_interval), 1)
         self.verbose = verbose
+        self.stop_at_error = stop_at_error
+        self.stop_patience = max(int(stop_patience), 1)
+        self.iterations_below = 0  # consecutive iterations whose logged Error was below stop_at_error
+        self.stopped_at: int | None = None  # the iteration after which a threshold stop ended learn()
         self._log_block = self.logger.log
         self.logger.log = self._log_iteration
         if not verbose:  # rsl_rl reports every repository it cannot find a git state for
@@ -99,11 +109,42 @@ class Runner(OnPolicyRunner):
         block = io.StringIO()
         with contextlib.redirect_stdout(block):  # rsl_rl also writes TensorBoard scalars here
             self._log_block(it, start_it, total_it, collect_time, learn_time, *args, **kwargs)
+        self._print_iteration(it, start_it, total_it, collect_time, learn_time, errors, block.getvalue())
+        self._check_stop(it, errors)
+
+    def _check_stop(self, it: int, errors: list[float]) -> None:
+        if self.stop_at_error is None:
+            return
+        # the logged Error is held between rollout ends and starts at 0: it means something only
+        # once an episode has ended
+        below = bool(errors) and bool(self.logger.rewbuffer) and statistics.mean(errors) < self.stop_at_error
+        if self.is_distributed:  # every rank must leave the loop at the same iteration
+            import torch
+
+            flag = torch.tensor([0.0 if below else 1.0], device=self.device)
+            torch.distributed.all_reduce(flag)
+            below = flag.item() == 0.0
+        self.iterations_below = self.iterations_below + 1 if below else 0
+        if self.iterations_below >= self.stop_patience:
+            self.stopped_at = it
+            raise ThresholdReached(f"Task/error below {self.stop_at_error:g} for {self.stop_patience} iterations")
+
+    def learn(self, num_learning_iterations: int, init_at_random_ep_len: bool = False) -> None:
+        """rsl_rl's loop, ended early (with a final checkpoint) once the stop level is reached."""
+        self.iterations_below, self.stopped_at = 0, None
+        try:
+            super().learn(num_learning_iterations, init_at_random_ep_len=init_at_random_ep_len)
+        except ThresholdReached as reached:
+            if self.logger.writer is not None:
+                self.save(os.path.join(self.logger.log_dir, f"model_{self.stopped_at}.pt"))
+            print(f"stopped after iteration {self.stopped_at + 1}: {reached}", flush=True)
+
+    def _print_iteration(self, it, start_it, total_it, collect_time, learn_time, errors, text) -> None:
+        logger = self.logger
         if logger.writer is None:
             return
         done = it + 1 - start_it
         if self.verbose or done == 1 or (it + 1) % self.full_log_interval == 0 or it + 1 == total_it:
-            text = block.getvalue()
             print(text if sys.stdout.isatty() else _ESCAPES.sub("", text), end="", flush=True)
             return
         steps = self.cfg["num_steps_per_env"] * self.env.num_envs * logger.gpu_world_size

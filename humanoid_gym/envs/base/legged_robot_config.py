@@ -124,7 +124,9 @@ class LeggedRobotCfgPPO(BaseConfig):
 
     class runner:
         num_steps_per_env = 24
-        max_iterations = 1500
+        # a cap (see stop_at_threshold): the reference's budget of a skill in env-steps,
+        # 15,001 iterations x 60 steps = 37,503 x 24 steps per env (3.69e9 transitions at 4096 envs)
+        max_iterations = 37503
         save_interval = 100
         experiment_name = ""  # "": the registered task name
         run_name = ""
@@ -133,6 +135,13 @@ class LeggedRobotCfgPPO(BaseConfig):
         checkpoint = -1
         logger = "tensorboard"
         full_log_interval = 50  # rsl_rl's full block every N iterations; one line per iteration between
+        # max_iterations is a cap: a run ends as soon as the logged Task/error (the env's Error at
+        # each rollout's end, falls included, with training noise and pushes on) has stayed below
+        # the stop level for stop_patience iterations in a row; the skill has then learned what the
+        # paper asks of it, and more iterations only spend the budget
+        stop_at_threshold = True  # stop level = the env's evaluation.success_threshold
+        stop_at_error = None  # a number: this stop level instead (the env's Error units)
+        stop_patience = 50  # [iterations]
 
     class algorithm:
         class_name = "PPO"
