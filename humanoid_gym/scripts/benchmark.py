@@ -28,6 +28,8 @@ EXTRA = [
     {"name": "--ppo_iterations", "type": int, "default": 3, "min": 1, "help": "timed PPO iterations (default: 3)"},
     {"name": "--eager", "action": "store_true", "help": "do not record the env step as a CUDA graph"},
     {"name": "--graph", "action": "store_true", "help": "record the env step as one CUDA graph"},
+    {"name": "--variant", "type": str, "default": "project", "choices": ("project", "reference"),
+     "help": "robot dynamics: the project's MJCF or the reference's (armature 0, its feet, 2 ms steps) (default: project)"},
     {"name": "--single", "action": "store_true", "help": "(internal) measure one env count, print JSON"},
 ]
 
@@ -59,6 +61,10 @@ def measure(args) -> dict:
 
     t0 = time.perf_counter()
     env_cfg, _ = task_registry.get_cfgs(args.task)
+    from humanoid_gym.envs.base.base_config import update_from_dict
+    from humanoid_gym.envs.robots.robot import DYNAMICS
+
+    update_from_dict(env_cfg, DYNAMICS[args.variant])
     if args.graph or args.eager:
         env_cfg.sim.capture_env_step = bool(args.graph)
     env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
@@ -93,6 +99,7 @@ def measure(args) -> dict:
     _sync(dev)
     per_iteration = (time.perf_counter() - start) / args.ppo_iterations
     result["ppo_iteration_s"] = per_iteration
+    result["variant"] = args.variant
     result["ppo"] = n * train_cfg.runner.num_steps_per_env / per_iteration
     if dev.type == "cuda":
         free, total = torch.cuda.mem_get_info(dev)
@@ -106,7 +113,7 @@ def measure(args) -> dict:
 
 def table(results: list[dict], task: str) -> str:
     mode = "env step as one CUDA graph" if results[0]["graph"] and results[0]["card"] != "cpu" else "eager env step"
-    head = f"{task} on {results[0]['card']} ({results[0]['device']}, {mode}); env-steps/s"
+    head = f"{task} ({results[0].get('variant', 'project')} dynamics) on {results[0]['card']} ({results[0]['device']}, {mode}); env-steps/s"
     lines = [
         head,
         "| envs | physics | env step | env + policy | PPO iteration | s / iteration | memory GB |",
@@ -141,7 +148,8 @@ def main() -> None:
     results = []
     for count in counts:
         cmd = [sys.executable, os.path.abspath(__file__), "--single", f"--task={args.task}", f"--num_envs={count}",
-               f"--device={args.device}", f"--steps={args.steps}", f"--ppo_iterations={args.ppo_iterations}"]
+               f"--device={args.device}", f"--steps={args.steps}", f"--ppo_iterations={args.ppo_iterations}",
+               f"--variant={args.variant}"]
         cmd += ["--eager"] if args.eager else []
         cmd += ["--graph"] if args.graph else []
         cmd += ["--verbose"] if args.verbose else []

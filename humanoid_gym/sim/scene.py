@@ -31,14 +31,22 @@ def build_scene(
     root_height: float | None = None,
     add_objects: Callable[[mujoco.MjSpec], None] | None = None,
     visuals: bool = True,
+    variant: str = "project",
+    reference_foot_box: list[float] | None = None,
 ) -> mujoco.MjModel:
     """Compile robot + flat ground (+ objects added by a task) into one MjModel.
 
     `root_height` moves the robot's root so that qpos0 is a standing pose: MuJoCo Warp's masked
     reset returns worlds to qpos0, which the env then perturbs. `visuals=False` leaves out what
     only the renderer uses (tests compare the two to show the physics is the same).
+    `variant="reference"` gives the robot the reference implementation's dynamics (see
+    `reference_dynamics`).
     """
     spec = mujoco.MjSpec.from_file(robot_file)
+    if variant == "reference":
+        reference_dynamics(spec, reference_foot_box)
+    elif variant != "project":
+        raise ValueError(f"robot variant is 'project' or 'reference', not {variant!r}")
     spec.option.timestep = timestep
     spec.option.integrator = INTEGRATORS[integrator]
     spec.option.cone = CONES[cone]
@@ -74,6 +82,25 @@ def build_scene(
     if add_objects is not None:
         add_objects(spec)
     return spec.compile()
+
+
+def reference_dynamics(spec: mujoco.MjSpec, foot_box: list[float] | None = None) -> None:
+    """The robot as the reference trained it: zero armature on every joint (its URDFs have no
+    <dynamics> and Isaac Gym's asset armature was 0), no collider on the pelvis (the URDFs' pelvis
+    collision elements are empty), and, where given, its foot collider as one box per foot
+    `foot_box` = [half x, half y, half z, centre x, y, z] in the foot body (H1's 3 cm keel)."""
+    for joint in spec.joints:
+        if joint.type != mujoco.mjtJoint.mjJNT_FREE:
+            joint.armature = 0.0
+    for geom in spec.body("pelvis").geoms:
+        if geom.contype or geom.conaffinity:
+            geom.contype, geom.conaffinity = 0, 0
+            geom.group = 2  # shown as a visual only
+    if foot_box is not None:
+        for geom in spec.geoms:
+            if geom.classname.name == "foot":
+                geom.type = mujoco.mjtGeom.mjGEOM_BOX
+                geom.size, geom.pos = list(foot_box[:3]), list(foot_box[3:])
 
 
 def _up(forward: list[float]) -> list[float]:

@@ -37,6 +37,8 @@ class LeggedRobot(VecEnv):
         robot_file = project_path(cfg.asset.file)
         if not os.path.isfile(robot_file):
             raise UserError(f"robot model not found: {cfg.asset.file} (asset.file of the config)")
+        if cfg.asset.variant not in ("project", "reference"):
+            raise UserError(f"asset.variant is 'project' or 'reference', not {cfg.asset.variant!r}")
         mj_model = build_scene(
             robot_file,
             timestep=cfg.sim.dt,
@@ -47,6 +49,8 @@ class LeggedRobot(VecEnv):
             ground_friction=cfg.terrain.friction,
             root_height=cfg.init_state.pos[2],
             add_objects=self._add_scene_objects,
+            variant=cfg.asset.variant,
+            reference_foot_box=cfg.asset.reference_foot_box,
         )
         self.sim = Simulator(
             mj_model,

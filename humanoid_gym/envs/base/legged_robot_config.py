@@ -29,6 +29,12 @@ class LeggedRobotCfg(BaseConfig):
     class asset:
         file = ""
         name = ""
+        # "project": the robot's MJCF as written (armature, 8 cm H1 soles, pelvis collider);
+        # "reference": the reference implementation's dynamics (armature 0, no pelvis collider,
+        # `reference_foot_box` as the foot); it needs a shorter physics step, see REFERENCE_DYNAMICS
+        # in envs/robots/robot.py
+        variant = "project"
+        reference_foot_box = None  # [half x, y, z, centre x, y, z] in the foot body; None: the MJCF's foot
         foot_sites = ["left_foot", "right_foot"]
         wrist_sites = ["left_wrist", "right_wrist"]
         torso_site = "torso"

@@ -39,6 +39,14 @@ class Robot:
         return [b for n in names for b in self.body_aliases.get(n, [n])]
 
 
+# The reference's dynamics (asset.variant "reference"): armature 0 makes the light distal joints
+# stiff for a 5 ms step (random targets blow up H1 and H1-2 worlds there), so it runs at the
+# largest step that stays stable under random actions at full gains for every robot,
+# 2 ms x 5 = the same 100 Hz policy (tests/test_robot_variants.py)
+REFERENCE_DYNAMICS = {"asset": {"variant": "reference"}, "sim": {"dt": 0.002}, "control": {"decimation": 5}}
+DYNAMICS = {"project": {}, "reference": REFERENCE_DYNAMICS}  # variant -> nested env config values
+
+
 def merge(into: dict, values: dict) -> dict:
     """Nested dict update (later values win, groups merge)."""
     for key, value in values.items():
