@@ -29,6 +29,12 @@ class LeggedRobotCfg(BaseConfig):
     class asset:
         file = ""
         name = ""
+        # "project": the robot's MJCF as written (armature, 8 cm H1 soles, pelvis collider);
+        # "reference": the reference implementation's dynamics (armature 0, no pelvis collider,
+        # `reference_foot_box` as the foot); it needs a shorter physics step, see REFERENCE_DYNAMICS
+        # in envs/robots/robot.py
+        variant = "project"
+        reference_foot_box = None  # [half x, y, z, centre x, y, z] in the foot body; None: the MJCF's foot
         foot_sites = ["left_foot", "right_foot"]
         wrist_sites = ["left_wrist", "right_wrist"]
         torso_site = "torso"
@@ -90,7 +96,22 @@ class LeggedRobotCfg(BaseConfig):
 
     class evaluation:
         success_threshold = None  # a rollout succeeds when its Error is below this (the env's units)
-        overrides = {}  # nested config values evaluate.py sets on top of the run's (e.g. a fixed command)
+        overrides = {}  # nested config values evaluate.py sets on top of the run's, under either protocol
+
+        # evaluate.py --protocol: `paper` measures what the reference's evaluate.py measured, so our
+        # numbers sit next to the paper's; `strict` is this project's stricter reading. Each sets
+        # its `overrides` on top of the ones above.
+        class paper:
+            overrides = {}
+            falls_in_error = True  # the reference's Error is the last value before any reset, a fall's too
+            skip_first_rollouts = 0  # per world: the reference dropped some first rollouts ("reset errors")
+            skip_first_steps = 0  # rollouts that end within the first n steps are dropped
+
+        class strict:
+            overrides = {}
+            falls_in_error = False  # a fall is a failure, and its Error says nothing about the goal
+            skip_first_rollouts = 0
+            skip_first_steps = 0
 
     class sim:
         dt = 0.005
@@ -112,7 +133,9 @@ class LeggedRobotCfgPPO(BaseConfig):
 
     class runner:
         num_steps_per_env = 24
-        max_iterations = 1500
+        # a cap (see stop_at_threshold): the reference's budget of a skill in env-steps,
+        # 15,001 iterations x 60 steps = 37,503 x 24 steps per env (3.69e9 transitions at 4096 envs)
+        max_iterations = 37503
         save_interval = 100
         experiment_name = ""  # "": the registered task name
         run_name = ""
@@ -121,6 +144,13 @@ class LeggedRobotCfgPPO(BaseConfig):
         checkpoint = -1
         logger = "tensorboard"
         full_log_interval = 50  # rsl_rl's full block every N iterations; one line per iteration between
+        # max_iterations is a cap: a run ends as soon as the logged Task/error (the env's Error at
+        # each rollout's end, falls included, with training noise and pushes on) has stayed below
+        # the stop level for stop_patience iterations in a row; the skill has then learned what the
+        # paper asks of it, and more iterations only spend the budget
+        stop_at_threshold = True  # stop level = the env's evaluation.success_threshold
+        stop_at_error = None  # a number: this stop level instead (the env's Error units)
+        stop_patience = 50  # [iterations]
 
     class algorithm:
         class_name = "PPO"
