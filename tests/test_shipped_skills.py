@@ -1,0 +1,71 @@
+"""The trained skills shipped in resources/checkpoints/<robot>/ still do what they were trained for,
+run for a few seconds in their own env on the CPU: a change that breaks a skill turns this red.
+
+A skill that is not shipped yet is skipped, naming the command that makes it; `HUMANOID_GYM_SKILLS`
+points the test at another folder of skill files (an untrained stand-in must fail it).
+"""
+
+import os
+from types import SimpleNamespace
+
+import pytest
+import torch
+
+from humanoid_gym.rl.skills import default_skill_file, load_skill, resolve_skills
+from humanoid_gym.utils.task_registry import task_registry
+
+ROBOT, NUM_ENVS, SECONDS = "h1", 4, 3.0
+
+
+def skill_env(skill: str):
+    """(env, frozen skill) for `skill`, evaluation settings (no noise, pushes or friction randomisation)."""
+    path = default_skill_file(ROBOT, skill)
+    if not os.path.isfile(path):
+        pytest.skip(f"no shipped {skill} skill ({path}): train it with "
+                    f"`train.py --task={ROBOT}_{skill}` and write it with `export_skill.py --task={ROBOT}_{skill}`")
+    from humanoid_gym.loading import disable_training_randomisation
+    from humanoid_gym.scripts.evaluate import apply_evaluation_overrides
+
+    env_cfg, _ = task_registry.get_cfgs(f"{ROBOT}_{skill}")
+    disable_training_randomisation(env_cfg)
+    apply_evaluation_overrides(env_cfg, "strict")
+    env, _ = task_registry.make_env(f"{ROBOT}_{skill}", SimpleNamespace(num_envs=NUM_ENVS, device="cpu", seed=1), env_cfg)
+    entry = resolve_skills({skill: {"file": path, "clamp": [-1.0, 1.0]}}, ROBOT, env.num_actions)[skill]
+    return env, load_skill(skill, entry, ROBOT, env.num_actions)
+
+
+def run(env, skill, seconds=SECONDS, each_step=None):
+    """Steps the env with the skill; returns whether any env ended an episode early (a fall)."""
+    obs = env.get_observations()
+    fell = torch.zeros(env.num_envs, dtype=torch.bool)
+    with torch.no_grad():
+        for _ in range(int(seconds / env.dt)):
+            obs, _, dones, extras = env.step(skill(obs["policy"]))
+            fell |= dones.bool() & ~extras["time_outs"].bool()
+            if each_step is not None:
+                each_step()
+    return fell
+
+
+def test_walking_follows_a_forward_command_without_falling():
+    env, skill = skill_env("walking")
+    start = env.root_pos[:, :2].clone()
+    velocities = []
+    fell = run(env, skill, each_step=lambda: velocities.append(env.base_lin_vel[:, 0].clone()))
+    assert not fell.any()
+    forward = torch.stack(velocities[len(velocities) // 3 :]).mean()  # after the first second
+    assert 0.7 < forward < 1.3, f"mean forward speed {forward:.2f} m/s at a 1 m/s command"
+    assert (env.root_pos[:, :2] - start).norm(dim=1).min() > 1.5
+
+
+@pytest.mark.parametrize("skill, error", [("reaching", "wrist_error"), ("squatting", "height_error"),
+                                          ("stepping", "foot_error")])
+def test_a_goal_skill_closes_on_its_goal(skill, error):
+    env, policy = skill_env(skill)
+    interval = env.goal_interval  # one goal per interval: compare its start with its end
+    first = getattr(env, error)().abs().reshape(env.num_envs, -1).mean(dim=1).clone()
+    fell = run(env, policy, seconds=(interval - 2) * env.dt)
+    last = getattr(env, error)().abs().reshape(env.num_envs, -1).mean(dim=1)
+    assert not fell.any()
+    assert (last < 0.5 * first).all(), f"{skill}: error {first.tolist()} -> {last.tolist()}"
+    assert last.mean() < 0.05
