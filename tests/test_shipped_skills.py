@@ -67,5 +67,6 @@ def test_a_goal_skill_closes_on_its_goal(skill, error):
     fell = run(env, policy, seconds=(interval - 2) * env.dt)
     last = getattr(env, error)().abs().reshape(env.num_envs, -1).mean(dim=1)
     assert not fell.any()
-    assert (last < 0.5 * first).all(), f"{skill}: error {first.tolist()} -> {last.tolist()}"
+    # halved, or already inside the threshold where a goal happened to start close
+    assert ((last < 0.5 * first) | (last < 0.02)).all(), f"{skill}: error {first.tolist()} -> {last.tolist()}"
     assert last.mean() < 0.05
