@@ -29,10 +29,11 @@ def saved_configs(task: str, saved: dict, run_dir: str):
     return task_registry.get_cfgs(task, saved=saved)
 
 
-def load_run(args, default_num_envs: int = 1, edit_env_cfg=None):
-    """(env, env_cfg, runner, train_cfg, run_dir, checkpoint_path) for --task/--load_run/--checkpoint.
+def resolve_run(args, default_num_envs: int = 1, edit_env_cfg=None):
+    """(env_cfg, train_cfg, run_dir, checkpoint_path) of --task/--load_run/--checkpoint, the env
+    config as play/evaluate use it, without building anything (sim2sim needs only the config).
 
-    `edit_env_cfg(env_cfg)`, if given, changes the rebuilt config before the env is made."""
+    `edit_env_cfg(env_cfg)`, if given, changes the rebuilt config."""
     _, train_cfg = task_registry.get_cfgs(args.task)
     experiment = args.experiment_name or train_cfg.runner.experiment_name
     run_dir = runs.find_run(experiment, args.load_run if args.load_run is not None else -1)
@@ -45,6 +46,14 @@ def load_run(args, default_num_envs: int = 1, edit_env_cfg=None):
     disable_training_randomisation(env_cfg)
     if edit_env_cfg is not None:
         edit_env_cfg(env_cfg)
+    return env_cfg, train_cfg, run_dir, checkpoint
+
+
+def load_run(args, default_num_envs: int = 1, edit_env_cfg=None):
+    """(env, env_cfg, runner, train_cfg, run_dir, checkpoint_path) for --task/--load_run/--checkpoint.
+
+    `edit_env_cfg(env_cfg)`, if given, changes the rebuilt config before the env is made."""
+    env_cfg, train_cfg, run_dir, checkpoint = resolve_run(args, default_num_envs, edit_env_cfg)
     args.num_envs = env_cfg.env.num_envs
     env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
     runner, train_cfg = task_registry.make_alg_runner(env, train_cfg=train_cfg, log_dir=None)

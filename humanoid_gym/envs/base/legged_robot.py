@@ -17,6 +17,7 @@ from tensordict import TensorDict
 from humanoid_gym import project_path
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
+from humanoid_gym.envs import observations as obs_fn
 from humanoid_gym.envs.skills.contract import SKILL_GOALS
 from humanoid_gym.sim import CapturedStep, Simulator, build_scene
 from humanoid_gym.utils.errors import UserError
@@ -100,11 +101,7 @@ class LeggedRobot(VecEnv):
             device=dev,
         )
 
-        self.default_dof_pos = torch.zeros(self.num_dofs, device=dev)
-        for key, angle in self.cfg.init_state.default_joint_angles.items():
-            for i, name in enumerate(self.dof_names):
-                if key in name:
-                    self.default_dof_pos[i] = angle
+        self.default_dof_pos = obs_fn.default_dof_pos(self.dof_names, self.cfg.init_state.default_joint_angles, dev)
 
     def _init_buffers(self) -> None:
         n, d, dev = self.num_envs, self.num_dofs, self.device
@@ -125,7 +122,7 @@ class LeggedRobot(VecEnv):
         self._ended_means: dict[str, torch.Tensor] = {}
         self._in_step = False
         self.extras = {"time_outs": self.time_out_buf, "log": {}}
-        self._gravity_dir = torch.tensor([0.0, 0.0, -1.0], device=dev).expand(n, 3)
+        self._gravity_dir = obs_fn.gravity_direction(n, dev)
         self._update_state()
         self.critic_history = None  # sized on first observation
 
@@ -230,8 +227,8 @@ class LeggedRobot(VecEnv):
         self.dof_pos = s.qpos[:, self.dof_qpos_idx]
         self.dof_vel = s.qvel[:, self.dof_qvel_idx]
         self.base_lin_vel = quat_rotate_inverse(self.root_quat, s.qvel[:, 0:3])
-        self.base_ang_vel = s.qvel[:, 3:6]
-        self.projected_gravity = quat_rotate_inverse(self.root_quat, self._gravity_dir)
+        self.base_ang_vel = obs_fn.base_angular_velocity(self.root_vel)
+        self.projected_gravity = obs_fn.projected_gravity(self.root_quat, self._gravity_dir)
         self.base_euler = quat_to_euler_xyz(self.root_quat)
         self.heading = heading_yaw(self.root_quat)
         self.torques = s.actuator_force
@@ -320,18 +317,10 @@ class LeggedRobot(VecEnv):
 
     # ============================================================================ observations
     def proprioception(self) -> torch.Tensor:
-        """[q - q_default, dq * 0.05, last action, base angular velocity, projected gravity]: 3d + 6."""
-        sc = self.cfg.normalization.obs_scales
-        return torch.cat(
-            (
-                (self.dof_pos - self.default_dof_pos) * sc.dof_pos,
-                self.dof_vel * sc.dof_vel,
-                self.actions,
-                self.base_ang_vel * sc.ang_vel,
-                self.projected_gravity * sc.gravity,
-            ),
-            dim=-1,
-        )
+        """[q - q_default, dq * 0.05, last action, base angular velocity, projected gravity]: 3d + 6
+        (envs/observations.py, which the sim-to-sim runner calls too)."""
+        return obs_fn.proprioception(self.dof_pos, self.dof_vel, self.default_dof_pos, self.actions,
+                                     self.base_ang_vel, self.projected_gravity, self.cfg.normalization.obs_scales)
 
     def _proprio_noise_std(self) -> torch.Tensor:
         ns, sc, level = self.cfg.noise.noise_scales, self.cfg.normalization.obs_scales, self.cfg.noise.noise_level
@@ -366,7 +355,7 @@ class LeggedRobot(VecEnv):
             if not hasattr(self, "_noise_std"):
                 self._noise_std = self._proprio_noise_std()
             proprio = proprio + torch.randn_like(proprio) * self._noise_std
-        self.policy_obs = torch.cat((goal, proprio), dim=-1)
+        self.policy_obs = obs_fn.policy_observation(goal, proprio)
 
         k = self.cfg.env.critic_frame_stack
         if self.critic_history is None:

@@ -24,6 +24,12 @@ from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
 from humanoid_gym.utils.math import world_to_heading
 
 
+def place_in_heading_frame(anchor_pos: torch.Tensor, anchor_yaw: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
+    """World positions (n, k, 3) of `points` (n, k, 3) given in the heading frame of a robot whose
+    root was at `anchor_pos` (n, 3) with heading `anchor_yaw` (n,); sim2sim places its targets so too."""
+    return anchor_pos[:, None] + world_to_heading(-anchor_yaw[:, None], points)
+
+
 class GoalSkillCfg(LeggedRobotCfg):
     class env(LeggedRobotCfg.env):
         episode_length_s = 24.0
@@ -89,4 +95,4 @@ class GoalSkillEnv(TimedGoals, LeggedRobot):
 
     def _place(self, home: torch.Tensor, offset: torch.Tensor) -> torch.Tensor:
         """World positions (n, k, 3) of points given in the heading frame of the reset robot."""
-        return self.anchor_pos[:, None] + world_to_heading(-self.anchor_yaw[:, None], home + offset)
+        return place_in_heading_frame(self.anchor_pos, self.anchor_yaw, home + offset)

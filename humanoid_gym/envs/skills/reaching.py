@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import torch
 
+from humanoid_gym.envs import observations as obs_fn
 from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
 
 
@@ -68,10 +69,10 @@ class WristGoals:
 
     def wrist_error(self) -> torch.Tensor:
         """(n, 2, 3) wrist − target in the heading frame."""
-        return self.to_heading(self.wrist_pos - self.wrist_targets)
+        return obs_fn.relative_goal(self.wrist_pos, self.wrist_targets, self.heading)
 
     def _goal_obs(self) -> torch.Tensor:
-        return self.wrist_error().reshape(self.num_envs, 6)
+        return obs_fn.wrist_goal(self.wrist_pos, self.wrist_targets, self.heading)
 
     def _reward_wrist_pos(self):
         return self.kernel(self.wrist_error())

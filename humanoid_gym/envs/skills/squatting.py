@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import torch
 
+from humanoid_gym.envs import observations as obs_fn
 from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
 
 
@@ -53,7 +54,7 @@ class SquattingEnv(GoalSkillEnv):
         return self.root_pos[:, 2] - self.height_target
 
     def _goal_obs(self) -> torch.Tensor:
-        return self.height_error()[:, None]
+        return obs_fn.height_goal(self.root_pos[:, 2], self.height_target)
 
     def _critic_extras(self) -> torch.Tensor:
         return torch.cat((self.root_pos[:, 2:3], self.height_target[:, None], self._goal_phase()), dim=1)

@@ -12,7 +12,17 @@ import math
 
 import torch
 
+from humanoid_gym.envs import observations as obs_fn
 from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
+
+
+def sample_step_offsets(radius: float, count: int, device="cpu") -> torch.Tensor:
+    """(count, 2 feet, 2): one foot 0, the other on the circle; which one is a fair coin."""
+    angle = 2 * math.pi * torch.rand(count, device=device)
+    moving = radius * torch.stack((torch.cos(angle), torch.sin(angle)), dim=1)
+    left_moves = (torch.rand(count, device=device) < 0.5)[:, None]
+    zero = torch.zeros_like(moving)
+    return torch.stack((torch.where(left_moves, moving, zero), torch.where(left_moves, zero, moving)), dim=1)
 
 
 class SteppingCfg(GoalSkillCfg):
@@ -39,12 +49,7 @@ class SteppingEnv(GoalSkillEnv):
         self.foot_targets = torch.zeros(self.num_envs, 2, 3, device=self.device)  # world frame; z is not used
 
     def sample_offsets(self, count: int) -> torch.Tensor:
-        """(count, 2 feet, 2): one foot 0, the other on the circle; which one is a fair coin."""
-        angle = 2 * math.pi * torch.rand(count, device=self.device)
-        moving = self.cfg.goals.feet_max_radius * torch.stack((torch.cos(angle), torch.sin(angle)), dim=1)
-        left_moves = (torch.rand(count, device=self.device) < 0.5)[:, None]
-        zero = torch.zeros_like(moving)
-        return torch.stack((torch.where(left_moves, moving, zero), torch.where(left_moves, zero, moving)), dim=1)
+        return sample_step_offsets(self.cfg.goals.feet_max_radius, count, self.device)
 
     def _resample_goals(self, mask: torch.Tensor) -> None:
         offsets = self.sample_offsets(self.num_envs)
@@ -54,10 +59,10 @@ class SteppingEnv(GoalSkillEnv):
 
     def foot_error(self) -> torch.Tensor:
         """(n, 2, 2) foot xy − target xy in the heading frame."""
-        return self.to_heading(self.foot_pos - self.foot_targets)[..., :2]
+        return obs_fn.relative_goal(self.foot_pos, self.foot_targets, self.heading)[..., :2]
 
     def _goal_obs(self) -> torch.Tensor:
-        return self.foot_error().reshape(self.num_envs, 4)
+        return obs_fn.foot_goal(self.foot_pos, self.foot_targets, self.heading)
 
     def _critic_extras(self) -> torch.Tensor:
         root = self.root_pos[:, None]

@@ -12,6 +12,7 @@ import torch
 
 from humanoid_gym.envs.base.legged_robot import LeggedRobot
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
+from humanoid_gym.envs import observations as obs_fn
 from humanoid_gym.utils.math import wrap_to_pi
 
 
@@ -99,8 +100,7 @@ class WalkingEnv(LeggedRobot):
         self.gait_idx = torch.as_tensor(legs, device=self.device)  # (2 legs, 3 joints)
         sign = torch.sign(self.default_dof_pos[self.gait_idx])
         self.gait_gain = sign * torch.tensor([1.0, 2.0, 1.0], device=self.device)  # hip : knee : ankle = 1 : 2 : 1
-        sc = self.cfg.normalization.obs_scales
-        self._command_scale = torch.tensor([sc.lin_vel, sc.lin_vel, sc.ang_vel], device=self.device)
+        self._command_scale = obs_fn.command_scale(self.cfg.normalization.obs_scales, self.device)
 
     # ------------------------------------------------------------------------------- commands
     def _resample_commands(self, mask: torch.Tensor) -> None:
@@ -168,7 +168,7 @@ class WalkingEnv(LeggedRobot):
 
     # ---------------------------------------------------------------------------- observations
     def _goal_obs(self) -> torch.Tensor:
-        return self.commands[:, :3] * self._command_scale
+        return obs_fn.walking_goal(self.commands, self._command_scale)
 
     def _critic_extras(self) -> torch.Tensor:
         phase = 2 * math.pi * self._gait_phase()

@@ -1,0 +1,98 @@
+"""Check a trained policy in another simulator: its ONNX export in plain MuJoCo on the CPU (one
+world, 1 ms physics, elliptic cones, more solver iterations by default), beside the same policy's
+numbers in the training simulator.
+
+    python humanoid_gym/scripts/sim2sim.py --task=h1_walking --load_run=-1 [--rollouts=10] [--video]
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+
+from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main  # noqa: E402
+
+EXTRA = [
+    {"name": "--rollouts", "type": int, "default": 10, "min": 1, "help": "rollouts in each simulator (default: %(default)s)"},
+    {"name": "--dt", "type": float, "default": None, "help": "plain MuJoCo's physics step [s] (default: 0.001)"},
+    {"name": "--integrator", "choices": ["euler", "implicitfast", "implicit"], "default": None,
+     "help": "plain MuJoCo's integrator (default: implicitfast)"},
+    {"name": "--cone", "choices": ["pyramidal", "elliptic"], "default": None, "help": "friction cone (default: elliptic)"},
+    {"name": "--iterations", "type": int, "default": None, "min": 1, "help": "solver iterations (default: 50)"},
+    {"name": "--video", "action": "store_true", "help": "write an mp4 of the plain-MuJoCo rollouts"},
+    {"name": "--video_steps", "type": int, "default": 500, "min": 1, "help": "policy steps in the mp4 (default: %(default)s)"},
+]
+EXAMPLE = "python humanoid_gym/scripts/sim2sim.py --task=h1_walking --load_run=-1 --rollouts=10"
+DEFAULT_NUM_ENVS = 4
+
+
+def sim_config(args):
+    from humanoid_gym.sim2sim import Sim2SimCfg
+
+    cfg = Sim2SimCfg()
+    for flag in ("dt", "integrator", "cone", "iterations"):
+        if getattr(args, flag) is not None:
+            setattr(cfg.sim, flag, getattr(args, flag))
+    return cfg
+
+
+def sim2sim(args) -> dict:
+    from humanoid_gym import sim2sim as s2s
+    from humanoid_gym.loading import load_run
+    from humanoid_gym.registry import task_registry
+    from humanoid_gym.rl.export import export_onnx
+    from humanoid_gym.scripts.evaluate import apply_evaluation_overrides, run_rollouts, write_tables
+    from humanoid_gym.utils import metrics
+
+    skill = s2s.check_supported(args.task, task_registry.get_task_class(args.task))
+    cfg = sim_config(args)
+    env, env_cfg, runner, _, run_dir, checkpoint = load_run(
+        args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=apply_evaluation_overrides)
+    tag = os.path.splitext(os.path.basename(checkpoint))[0]
+    out_dir = os.path.join(run_dir, "exported")
+    onnx_path = os.path.join(out_dir, f"{tag}_policy.onnx")
+    if not os.path.isfile(onnx_path):  # play.py writes it; a run that was never played is exported here
+        export_onnx(runner.alg.get_policy(), onnx_path)
+
+    warp = run_rollouts(env, runner.get_inference_policy(device=str(env.device)), args.rollouts)
+    robot = s2s.PlainRobot(env_cfg, cfg)
+    video = None
+    if args.video:
+        from humanoid_gym.sim.render import WorldVideo
+
+        video = WorldVideo(robot.world)
+    plain = s2s.run_plain_rollouts(robot, s2s.make_goals(robot, skill), onnx_path, args.rollouts, video, args.video_steps)
+
+    threshold = env_cfg.evaluation.success_threshold
+    train, check = env_cfg.sim, cfg.sim
+    rows = [
+        (f"MuJoCo Warp (training): dt {train.dt * 1000:g} ms, {train.cone}, {train.iterations} it",
+         metrics.summarize(warp, threshold)),
+        (f"MuJoCo (CPU, ONNX): dt {check.dt * 1000:g} ms, {check.cone}, {check.iterations} it",
+         metrics.summarize(plain, threshold)),
+    ]
+    written = {}
+    eval_dir = os.path.join(run_dir, "sim2sim")
+    write_tables(eval_dir, tag, rows)
+    written["tables"] = os.path.join(eval_dir, f"{tag}.md")
+    if video is not None:
+        written["video"] = os.path.join(out_dir, f"{tag}_sim2sim.mp4")
+        video.save(written["video"], fps=1.0 / robot.dt)
+    print(f"{args.task} {os.path.basename(run_dir)} {tag}: {args.rollouts} rollouts in each simulator "
+          f"(Warp: {env.num_envs} envs on {env.device}; plain MuJoCo: one world on the CPU)")
+    print(metrics.markdown_table(rows), end="")
+    for kind, path in written.items():
+        print(f"  {kind}: {path}")
+    return {"warp": rows[0][1], "plain": rows[1][1], **written}
+
+
+def main() -> None:
+    sim2sim(get_args("Run a policy's ONNX export in plain MuJoCo at other physics settings, beside the training "
+                     "simulator's numbers.", EXTRA, flags=RUN_FLAGS, example=EXAMPLE,
+                     defaults={"num_envs": DEFAULT_NUM_ENVS, "load_run": -1}))
+
+
+if __name__ == "__main__":
+    run_main(main)
