@@ -25,5 +25,7 @@ setup(
         "video": ["imageio>=2.30,<3", "imageio-ffmpeg>=0.5,<0.9"],
         "plots": ["matplotlib>=3.8,<3.12"],
         "onnx": ["onnxruntime>=1.18,<1.33", "onnx>=1.16,<1.24"],
+        # view.py (viser; it pins websockets < 17) and its browser test (playwright drives the system Chromium)
+        "viewer": ["viser==1.1.1", "playwright==1.65.2", "pillow>=10"],
     },
 )

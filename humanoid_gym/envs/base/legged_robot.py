@@ -369,6 +369,16 @@ class LeggedRobot(VecEnv):
                 self._critic_history_reset = None
         self.critic_obs = self.critic_history.reshape(self.num_envs, -1)
 
+    def reset_envs(self, mask: torch.Tensor) -> None:
+        """Reset the masked envs from outside the step (viewers), observations included."""
+        self.reset_idx(mask)
+        self._compute_observations()
+
+    def redraw_goals(self, mask: torch.Tensor) -> None:
+        """New goals (or commands) for the masked envs now, as at a reset (viewers)."""
+        self._reset_goals(mask)
+        self._compute_observations()
+
     def get_observations(self) -> TensorDict:
         return TensorDict(
             {"policy": self.policy_obs.clone(), "critic": self.critic_obs.clone()},

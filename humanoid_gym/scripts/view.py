@@ -1,0 +1,54 @@
+"""Watch a trained policy live in the browser: a 3-D view of one env, with pause, step, reset, the
+walking command or a new goal, and the blend weights per joint of a blended task.
+
+    python humanoid_gym/scripts/view.py --task=h1_walking --load_run=-1   # then open the printed address
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+
+from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main  # noqa: E402
+
+EXTRA = [
+    {"name": "--env", "type": int, "default": 0, "min": 0, "help": "which env to show (default: %(default)s)"},
+    {"name": "--host", "type": str, "default": "0.0.0.0", "help": "address to serve on (default: %(default)s)"},
+    {"name": "--port", "type": int, "default": 8080, "min": 1, "help": "port; the next free one if taken (default: %(default)s)"},
+    {"name": "--steps", "type": int, "default": None, "min": 1, "help": "stop after this many policy steps (default: run until Ctrl-C)"},
+]
+EXAMPLE = "python humanoid_gym/scripts/view.py --task=h1_walking --load_run=-1 --device=cpu"
+
+
+def open_viewer(args):
+    from humanoid_gym.loading import load_run
+    from humanoid_gym.scripts.evaluate import apply_evaluation_overrides
+    from humanoid_gym.utils.errors import UserError
+    from humanoid_gym.viewer import PolicyViewer
+
+    env, _, runner, _, run_dir, checkpoint = load_run(args, default_num_envs=1, edit_env_cfg=apply_evaluation_overrides)
+    if args.env >= env.num_envs:
+        raise UserError(f"--env={args.env}, but there are {env.num_envs} envs (--num_envs)")
+    policy = runner.get_inference_policy(device=str(env.device))
+    viewer = PolicyViewer(env, policy, args.env, args.host, args.port)
+    host = "localhost" if args.host in ("0.0.0.0", "") else args.host
+    print(f"viewing env {args.env} of {args.task} from {checkpoint}: http://{host}:{viewer.port}", flush=True)
+    return viewer
+
+
+def main() -> None:
+    args = get_args("Watch a trained policy live in the browser (viser).", EXTRA, flags=RUN_FLAGS, example=EXAMPLE,
+                    defaults={"num_envs": 1, "load_run": -1})
+    viewer = open_viewer(args)
+    try:
+        viewer.run(args.steps)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        viewer.close()
+
+
+if __name__ == "__main__":
+    run_main(main)
