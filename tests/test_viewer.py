@@ -60,8 +60,9 @@ def screenshot_of_viewer(task: str, path: str | None = None, steps: int = 30, si
             finally:
                 browser.close()
     finally:
+        viewer.stop()
+        loop.join(timeout=10)  # the loop's last frame goes out before the server closes
         viewer.close()
-        loop.join(timeout=10)
     image = Image.open(io.BytesIO(png)).convert("RGB")
     if path is not None:
         image.save(path, optimize=True)
