@@ -13,6 +13,14 @@ bench() {  # name, seconds, then benchmark.py flags
   timeout "$seconds" python3 humanoid_gym/scripts/benchmark.py --steps=${STEPS:-100} --ppo_iterations=${PPO:-2} "$@" 2>&1 \
     | tail -9 | tee "$OUT/bench_$name.txt"
 }
+if [ "$part" = slim ]; then  # the essentials in ~6 min: graph check, the 4096 table, contacts, a blended task
+  timeout 110 python3 tools/check_step_graph.py 2>&1 | tail -5 | tee "$OUT/graph_check.txt"
+  STEPS=50 PPO=1 bench h1_graph 130 --task=h1_walking --num_envs_list=4096,16384 --graph
+  timeout 45 python3 tools/contact_budget.py --task=h1_walking --num_envs=4096 --seconds=2 2>&1 | tail -4 | tee "$OUT/contacts_h1.txt"
+  STEPS=50 PPO=1 bench h1_eager 45 --task=h1_walking --num_envs_list=4096 --eager
+  python3 tools/stand_in_skills.py h1 /tmp/stand_in > /dev/null
+  STEPS=50 PPO=1 HUMANOID_GYM_SKILLS=/tmp/stand_in bench farreach_graph 45 --task=h1_farreach --num_envs_list=4096 --graph
+fi
 if [ "$part" = a ] || [ "$part" = all ]; then
   timeout 120 python3 tools/check_step_graph.py 2>&1 | tail -5 | tee "$OUT/graph_check.txt"
   bench h1_graph 300 --task=h1_walking --num_envs_list=1024,4096,8192,16384 --graph
