@@ -11,6 +11,7 @@ import math
 from typing import Callable
 
 import mujoco
+import numpy as np
 
 INTEGRATORS = {
     "euler": mujoco.mjtIntegrator.mjINT_EULER,
@@ -33,6 +34,7 @@ def build_scene(
     visuals: bool = True,
     variant: str = "project",
     reference_foot_box: list[float] | None = None,
+    head_camera: dict | None = None,
 ) -> mujoco.MjModel:
     """Compile robot + flat ground (+ objects added by a task) into one MjModel.
 
@@ -40,7 +42,7 @@ def build_scene(
     reset returns worlds to qpos0, which the env then perturbs. `visuals=False` leaves out what
     only the renderer uses (tests compare the two to show the physics is the same).
     `variant="reference"` gives the robot the reference implementation's dynamics (see
-    `reference_dynamics`).
+    `reference_dynamics`). `head_camera` ({body, pos, quat, fovy}) mounts the ego camera "head".
     """
     spec = mujoco.MjSpec.from_file(robot_file)
     if variant == "reference":
@@ -77,11 +79,32 @@ def build_scene(
         pos=[-distance * f for f in forward],
         xyaxes=[forward[1], -forward[0], 0, *_up(forward)],
     )
+    if head_camera:
+        add_head_camera(spec, **head_camera)
     if visuals:
         _dress(spec, root)  # before the task's objects: it recolours every geom there is, the robot's
     if add_objects is not None:
         add_objects(spec)
     return spec.compile()
+
+
+HEAD_CAMERA = "head"
+
+
+def add_head_camera(spec: mujoco.MjSpec, body: str, pos, quat, fovy: float) -> None:
+    """The camera "head" at a URDF-style frame (x forward, z up) of `body`.
+
+    A MuJoCo camera looks along its -z with y up, so its axes in the frame are x = -y_frame,
+    y = z_frame; robot files can then copy the published camera link as it is.
+    """
+    mount = spec.body(body)
+    if mount is None:
+        raise ValueError(f"head camera: the robot has no body '{body}'")
+    right, up = np.zeros(3), np.zeros(3)
+    q = np.asarray(quat, dtype=float)
+    mujoco.mju_rotVecQuat(right, np.array([0.0, -1.0, 0.0]), q / np.linalg.norm(q))
+    mujoco.mju_rotVecQuat(up, np.array([0.0, 0.0, 1.0]), q / np.linalg.norm(q))
+    mount.add_camera(name=HEAD_CAMERA, pos=list(pos), xyaxes=[*right, *up], fovy=float(fovy))
 
 
 def reference_dynamics(spec: mujoco.MjSpec, foot_box: list[float] | None = None) -> None:

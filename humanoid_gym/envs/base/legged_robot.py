@@ -51,6 +51,7 @@ class LeggedRobot(VecEnv):
             add_objects=self._add_scene_objects,
             variant=cfg.asset.variant,
             reference_foot_box=cfg.asset.reference_foot_box,
+            head_camera=cfg.asset.head_camera,
         )
         self.sim = Simulator(
             mj_model,

@@ -35,6 +35,7 @@ class LeggedRobotCfg(BaseConfig):
         # in envs/robots/robot.py
         variant = "project"
         reference_foot_box = None  # [half x, y, z, centre x, y, z] in the foot body; None: the MJCF's foot
+        head_camera = {}  # {body, pos, quat, fovy}: the robot's ego camera (envs/robots/robot.py); {}: none
         foot_sites = ["left_foot", "right_foot"]
         wrist_sites = ["left_wrist", "right_wrist"]
         torso_site = "torso"

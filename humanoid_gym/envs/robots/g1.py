@@ -14,6 +14,10 @@ PACKAGE = {"size": [0.5, 0.1, 0.7], "spawn_z": 0.35}  # 0.7 m tall (H1 1.0 m), s
 
 G1 = Robot(
     name="g1",
+    # the published d435_link frame (URDF: rpy (0, 0.8308, 0) from the torso, 47.6 deg down); 58 deg is
+    # the D435's vertical depth field of view (Intel datasheet: 87 x 58 deg)
+    head_camera={"body": "waist_yaw_link", "pos": [0.05366, 0.01753, 0.47387],
+                 "quat": [0.91496, 0.0, 0.403545, 0.0], "fovy": 58.0},
     root_height=0.75,  # standing pelvis height at the default pose is 0.742 m
     joint_groups={"waist": ["waist"], "arms": ["shoulder", "elbow"], "hip_yaw_roll": ["hip_yaw", "hip_roll"]},
     default_joint_angles={"hip_pitch": -0.4, "knee": 0.8, "ankle_pitch": -0.4},

@@ -4,6 +4,11 @@ from humanoid_gym.envs.robots.robot import Robot
 
 H1 = Robot(
     name="h1",
+    # H1's head camera frame is not published (its URDF has no camera link): assumed a D435 like
+    # G1's, at the front of the 7.3 cm head sphere (centre (0.045, 0, 0.68)), pitched as G1's 47.6 deg
+    # down so that hands and tables ahead are in view; 58 deg vertical field of view (D435 depth)
+    head_camera={"body": "torso_link", "pos": [0.125, 0.0, 0.68],
+                 "quat": [0.91496, 0.0, 0.403545, 0.0], "fovy": 58.0},
     # standing pelvis height at the default pose is 0.981 m; spawn 1 cm above it, not the
     # reference's 1.0 m drop
     root_height=0.99,

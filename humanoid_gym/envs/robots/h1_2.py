@@ -6,6 +6,9 @@ UPPER_BODY_FALL = ["pelvis", "torso", "shoulder", "elbow"]
 
 H1_2 = Robot(
     name="h1_2",
+    # not published either: H1's assumed mount (the same 7.3 cm head sphere at (0.045, 0, 0.68))
+    head_camera={"body": "torso_link", "pos": [0.125, 0.0, 0.68],
+                 "quat": [0.91496, 0.0, 0.403545, 0.0], "fovy": 58.0},
     root_height=0.975,  # standing pelvis height at the default pose is 0.965 m
     joint_groups={"waist": ["torso"], "arms": ["shoulder", "elbow"], "hip_yaw_roll": ["hip_yaw", "hip_roll"]},
     default_joint_angles={"hip_pitch": -0.4, "knee": 0.8, "ankle_pitch": -0.4},

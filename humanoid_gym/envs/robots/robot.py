@@ -31,6 +31,10 @@ class Robot:
     # joint group ("waist", "arms", "hip_yaw_roll") -> this robot's joint-name substrings
     joint_groups: dict = field(default_factory=dict)
     model: str = ""  # its MJCF; "" = resources/robots/<name>/<name>.xml
+    # the ego-centric camera (`asset.head_camera`): the body it is mounted on, its position and
+    # orientation there as a URDF frame (x forward, z up; quat w, x, y, z) and its vertical field of view
+    # [deg]; build_scene adds it as the camera "head"
+    head_camera: dict = field(default_factory=dict)
 
     @property
     def model_file(self) -> str:
@@ -62,7 +66,7 @@ def merge(into: dict, values: dict) -> dict:
 def robot_configs(robot: Robot, key: str, env_base: type, ppo_base: type) -> tuple[type, type]:
     """(env config class, PPO config class) of `robot` doing skill/task `key`."""
     values = {
-        "asset": {"file": robot.model_file, "name": robot.name,
+        "asset": {"file": robot.model_file, "name": robot.name, "head_camera": copy.deepcopy(robot.head_camera),
                   "joint_groups": {**env_base.asset.joint_groups, **robot.joint_groups}},
         "init_state": {"pos": [0.0, 0.0, robot.root_height], "default_joint_angles": dict(robot.default_joint_angles)},
     }
