@@ -108,6 +108,7 @@ class Simulator:
         self.use_graphs = use_graphs
         self._graphs: dict[str, object] = {}
         self._torch_capture_stream = None
+        self._stages: dict[str, object] = {}  # add_stage's, recaptured with the others
         if use_graphs:
             self._capture_all()
 
@@ -135,18 +136,23 @@ class Simulator:
                 ("kinematics", self._kinematics),
                 ("reset", self._reset_masked),
             )
-            for name, fn in stages:
-                fn()
-                try:
-                    with _gc_paused(), wp.ScopedCapture() as capture:
-                        fn()
-                    self._graphs[name] = capture.graph
-                except Exception:  # capture unsupported here: run the kernels directly
-                    self._graphs.clear()
-                    self.use_graphs = False
+            for name, fn in (*stages, *self._stages.items()):
+                if not self._capture(name, fn):
                     break
             self.reset_mask.zero_()
             self._reset_masked_all()
+
+    def _capture(self, name: str, fn) -> bool:
+        fn()
+        try:
+            with _gc_paused(), wp.ScopedCapture() as capture:
+                fn()
+            self._graphs[name] = capture.graph
+            return True
+        except Exception:  # capture unsupported here: run the kernels directly
+            self._graphs.clear()
+            self.use_graphs = False
+            return False
 
     def _run(self, name: str, fn) -> None:
         graph = self._graphs.get(name)
@@ -178,6 +184,19 @@ class Simulator:
         self._run("reset", self._reset_masked)
         self._run("forward", self._forward)
         self.reset_mask.zero_()
+
+    def add_stage(self, name: str, fn) -> None:
+        """`run_stage(name)` runs `fn` (warp work on this simulator's model and data, e.g. the
+        cameras' render) as a captured graph, as `step` is, and inside a recorded env step."""
+        self._stages[name] = fn
+        with wp.ScopedDevice(self.wp_device):
+            if self.use_graphs:
+                self._capture(name, fn)
+            else:
+                fn()  # compiles its kernels now, not in the first env step
+
+    def run_stage(self, name: str) -> None:
+        self._run(name, self._stages[name])
 
     # ------------------------------------------------------------------------------------- API
     def step(self) -> None:

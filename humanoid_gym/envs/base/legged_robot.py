@@ -17,6 +17,7 @@ from tensordict import TensorDict
 from humanoid_gym import project_path
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
+from humanoid_gym.envs.base.vision import VisionObservations, check_vision_cfg
 from humanoid_gym.envs.skills.contract import SKILL_GOALS
 from humanoid_gym.sim import CapturedStep, Simulator, build_scene
 from humanoid_gym.utils.errors import UserError
@@ -25,6 +26,7 @@ from humanoid_gym.utils.math import heading_yaw, quat_rotate_inverse, quat_to_eu
 
 class LeggedRobot(VecEnv):
     skill: str | None = None  # a skill env names its entry of the skill contract (skills/contract.py)
+    vision: VisionObservations | None = None  # the head camera's groups, when cfg.vision names any
 
     def __init__(self, cfg: LeggedRobotCfg, device: str = "cpu") -> None:
         self.cfg = cfg
@@ -37,6 +39,7 @@ class LeggedRobot(VecEnv):
         robot_file = project_path(cfg.asset.file)
         if not os.path.isfile(robot_file):
             raise UserError(f"robot model not found: {cfg.asset.file} (asset.file of the config)")
+        vision_groups = check_vision_cfg(cfg)
         if cfg.asset.variant not in ("project", "reference"):
             raise UserError(f"asset.variant is 'project' or 'reference', not {cfg.asset.variant!r}")
         mj_model = build_scene(
@@ -72,6 +75,9 @@ class LeggedRobot(VecEnv):
         self._prepare_rewards()
         self.reset_idx(torch.ones(self.num_envs, dtype=torch.bool, device=self.device))
         self._compute_observations()
+        if vision_groups:
+            self.vision = VisionObservations(self, vision_groups)
+            self.vision.update()
         if self.skill is not None and self.goal_dim != SKILL_GOALS[self.skill].dim:
             raise ValueError(f"{type(self).__name__}: goal of {self.goal_dim}, the {self.skill} contract says {SKILL_GOALS[self.skill].dim}")
 
@@ -220,6 +226,8 @@ class LeggedRobot(VecEnv):
         self._log_episode_sums(self.reset_buf)
         self.reset_idx(self.reset_buf)
         self._compute_observations()
+        if self.vision is not None:
+            self.vision.update()
         self.last_last_actions[:] = self.last_actions
         self.last_actions[:] = self.actions
         self.last_dof_vel[:] = self.dof_vel
@@ -387,10 +395,14 @@ class LeggedRobot(VecEnv):
 
     def get_observations(self) -> TensorDict:
         return TensorDict(
-            {"policy": self.policy_obs.clone(), "critic": self.critic_obs.clone()},
+            {"policy": self.policy_obs.clone(), "critic": self.critic_obs.clone(), **self._vision_groups()},
             batch_size=[self.num_envs],
             device=self.device,
         )
+
+    def _vision_groups(self) -> dict:
+        """cfg.vision's groups, rendered in the last step (envs/base/vision.py)."""
+        return {} if self.vision is None else self.vision.groups()
 
     @property
     def goal_dim(self) -> int:

@@ -74,6 +74,16 @@ class LeggedRobotCfg(BaseConfig):
         class scales:
             pass
 
+    class vision:
+        # extra observation groups from the head camera (envs/base/vision.py): any of "rgb",
+        # "depth", "segmentation", "points"; [] renders nothing
+        groups = []
+        width = 64  # pixels, as the paper
+        height = 48
+        max_depth = 6.0  # [m]: depth and points saturate here (a D435 reads to about 6 m indoors)
+        num_points = 256  # size of the points group's cloud (pixels on a fixed grid)
+        textures = True  # the floor's checker shows motion; False draws plain colours
+
     class normalization:
         class obs_scales:
             lin_vel = 2.0
