@@ -13,6 +13,7 @@ import sys
 from rsl_rl.runners import OnPolicyRunner
 
 from humanoid_gym.envs.base.base_config import to_dict
+from humanoid_gym.envs.base.vision import IMAGE_GROUPS
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
 
@@ -42,21 +43,37 @@ def rsl_rl_config(train_cfg, env=None) -> dict:
     options = to_dict(train_cfg.method.options) if hasattr(train_cfg, "method") else {}
     if options:  # a baseline's own numbers (rl/methods.py), for its pipeline (rl/baselines.py)
         actor["pipeline_options"] = options
+    critic = {
+        "class_name": "MLPModel",
+        "hidden_dims": list(p.critic_hidden_dims),
+        "activation": p.activation,
+        "obs_normalization": p.critic_obs_normalization,
+    }
+    vision = list(env.cfg.vision.groups) if env is not None else []
+    obs_groups = {"actor": ["policy", *vision], "critic": ["critic", *(vision if p.critic_vision else [])]}
+    for name, model in (("actor", actor), ("critic", critic)):
+        _take_images(name, model, [g for g in obs_groups[name] if g in IMAGE_GROUPS], p.cnn)
     return {
         "num_steps_per_env": r.num_steps_per_env,
         "save_interval": r.save_interval,
         "run_name": r.run_name,
         "logger": r.logger,
-        "obs_groups": {"actor": ["policy"], "critic": ["critic"]},
+        "obs_groups": obs_groups,
         "algorithm": to_dict(train_cfg.algorithm),
         "actor": actor,
-        "critic": {
-            "class_name": "MLPModel",
-            "hidden_dims": list(p.critic_hidden_dims),
-            "activation": p.activation,
-            "obs_normalization": p.critic_obs_normalization,
-        },
+        "critic": critic,
     }
+
+
+def _take_images(name: str, model: dict, images: list[str], cnn: dict) -> None:
+    """An MLP that is given image groups becomes rsl_rl's CNNModel (an encoder for each)."""
+    if not images:
+        return
+    if model["class_name"] not in ("MLPModel", "CNNModel"):
+        raise UserError(f"the {name} {model['class_name']} takes no images (vision groups {images}); "
+                        "train this task with --method=ppo, or without image groups")
+    model["class_name"] = "CNNModel"
+    model["cnn_cfg"] = dict(cnn)
 
 
 def _shape_mismatches(expected: dict, found: dict) -> list[str]:

@@ -13,13 +13,29 @@ from humanoid_gym.utils.errors import UserError  # noqa: E402
 EXAMPLE = ("python humanoid_gym/scripts/train.py --task=h1_walking --num_envs=4096\n"
            "  python humanoid_gym/scripts/train.py --task=h1_walking --resume --load_run=-1 --max_iterations=500\n"
            "  python humanoid_gym/scripts/train.py --task=h1_buttonpress --method=mcp\n"
-           "  python humanoid_gym/scripts/train.py --task=h1_buttonpress --skills=reaching   # w/o Walking")
+           "  python humanoid_gym/scripts/train.py --task=h1_buttonpress --skills=reaching   # w/o Walking\n"
+           "  python humanoid_gym/scripts/train.py --task=h1_walking --vision=rgb,depth   # head camera images")
 EXTRA = [
     {"name": "--method", "type": str, "default": None,
      "help": "skillblender (a task's default), ppo, hb, sequential, mcp, no_softmax (see rl/methods.py)"},
     {"name": "--skills", "type": str, "default": None,
      "help": "a subset of the task's skills, e.g. walking,reaching (default: all of them)"},
+    {"name": "--vision", "type": str, "default": None,
+     "help": "head camera groups to observe: rgb, depth, segmentation, points, comma-separated, or none "
+             "(default: the task's config; a resumed run keeps its own)"},
 ]
+
+
+def parse_vision(flag: str | None) -> list[str] | None:
+    if flag is None:
+        return None
+    from humanoid_gym.envs.base.vision import VISION_GROUPS
+
+    groups = [g.strip() for g in flag.split(",") if g.strip() and g.strip() != "none"]
+    unknown = [g for g in groups if g not in VISION_GROUPS]
+    if unknown:
+        raise UserError(f"--vision: unknown group(s) {', '.join(unknown)}; known: {', '.join(VISION_GROUPS)}, none")
+    return groups
 
 
 def train(args) -> str:
@@ -53,12 +69,18 @@ def train(args) -> str:
                 skills = [s for s in task_skills if s not in without] if without else None
                 env_cfg, train_cfg = task_registry.get_cfgs(args.task, method=method, skills=skills)
                 apply_train_args(train_cfg, args)
+    vision = parse_vision(getattr(args, "vision", None))
+    if vision is None and resume_path is not None:  # continue with what the run saw
+        vision = runs.load_config(os.path.dirname(resume_path)).get("env", {}).get("vision", {}).get("groups")
+    if vision is not None:
+        env_cfg.vision.groups = list(vision)
     if getattr(train_cfg.policy, "skills", None):  # a blended task: its skills must exist first
         from humanoid_gym.rl.skills import check_skill_sources
 
         check_skill_sources(train_cfg.policy.skills, env_cfg.asset.name)
 
-    name = "_".join(filter(None, (run_tag(train_cfg), train_cfg.runner.run_name)))
+    vision_tag = "-".join(env_cfg.vision.groups)
+    name = "_".join(filter(None, (run_tag(train_cfg), vision_tag, train_cfg.runner.run_name)))
     run_dir = runs.new_run_dir(train_cfg.runner.experiment_name, name) if is_main_rank else None
     try:
         env, env_cfg = task_registry.make_env(args.task, args, env_cfg)

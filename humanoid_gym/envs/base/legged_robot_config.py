@@ -187,3 +187,9 @@ class LeggedRobotCfgPPO(BaseConfig):
         init_noise_std = 1.0
         actor_obs_normalization = True
         critic_obs_normalization = True
+        # with image groups on (env vision.groups rgb, depth, segmentation), an MLPModel actor or
+        # critic becomes rsl_rl's CNNModel: one encoder a group (these rsl_rl CNN arguments), its
+        # flattened latent beside the 1-D groups (points among them) into the MLP
+        cnn = {"output_channels": [16, 32, 32], "kernel_size": [5, 3, 3], "stride": [2, 2, 2],
+               "padding": "zeros", "activation": "elu", "flatten": True}
+        critic_vision = True  # the critic sees the vision groups too
