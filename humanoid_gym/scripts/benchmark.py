@@ -5,7 +5,9 @@
 Columns (env-steps/s; one env step = `decimation` physics steps): physics alone (the captured
 step graph), the full env step (actions -> physics -> observations, rewards, resets), env +
 policy inference, and a whole PPO iteration (rollout + update), plus device memory in use.
-Each env count runs in a fresh process so memory figures do not mix.
+Each env count runs in a fresh process so memory figures do not mix. `--vision=rgb` (depth,
+segmentation, points; comma-separated) turns the head camera's groups on at the config's resolution
+and adds world-renders/s of the render alone (refit + trace + read-out, every world).
 """
 
 from __future__ import annotations
@@ -30,6 +32,8 @@ EXTRA = [
     {"name": "--graph", "action": "store_true", "help": "record the env step as one CUDA graph"},
     {"name": "--variant", "type": str, "default": "project", "choices": ("project", "reference"),
      "help": "robot dynamics: the project's MJCF or the reference's (armature 0, its feet, 2 ms steps) (default: project)"},
+    {"name": "--vision", "type": str, "default": None,
+     "help": "head camera groups to render, e.g. rgb or rgb,depth (default: none)"},
     {"name": "--single", "action": "store_true", "help": "(internal) measure one env count, print JSON"},
 ]
 
@@ -65,6 +69,10 @@ def measure(args) -> dict:
     from humanoid_gym.envs.robots.robot import DYNAMICS
 
     update_from_dict(env_cfg, DYNAMICS[args.variant])
+    if args.vision:
+        from humanoid_gym.scripts.train import parse_vision
+
+        env_cfg.vision.groups = parse_vision(args.vision)
     if args.graph or args.eager:
         env_cfg.sim.capture_env_step = bool(args.graph)
     env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
@@ -88,6 +96,8 @@ def measure(args) -> dict:
         "device": str(dev),
         "setup_s": setup_s,
         "physics": _rate(env.sim.step, args.steps, n, dev),
+        "vision": ",".join(env_cfg.vision.groups),
+        "renders": _rate(env.vision.cameras.render, args.steps, n, dev) if env.vision is not None else None,
         "env_step": _rate(env_step, args.steps, n, dev),
         "env_policy": _rate(env_and_policy, args.steps, n, dev),
     }
@@ -114,14 +124,18 @@ def measure(args) -> dict:
 def table(results: list[dict], task: str) -> str:
     mode = "env step as one CUDA graph" if results[0]["graph"] and results[0]["card"] != "cpu" else "eager env step"
     head = f"{task} ({results[0].get('variant', 'project')} dynamics) on {results[0]['card']} ({results[0]['device']}, {mode}); env-steps/s"
+    vision = results[0].get("vision")
+    if vision:
+        head += f"; head camera {vision}, renders = world-renders/s of the render alone"
     lines = [
         head,
-        "| envs | physics | env step | env + policy | PPO iteration | s / iteration | memory GB |",
-        "|---:|---:|---:|---:|---:|---:|---:|",
+        "| envs | physics |" + (" renders |" if vision else "") + " env step | env + policy | PPO iteration | s / iteration | memory GB |",
+        "|---:|---:|" + ("---:|" if vision else "") + "---:|---:|---:|---:|---:|",
     ]
     for r in results:
+        renders = f" {r['renders']:,.0f} |" if vision else ""
         lines.append(
-            f"| {r['num_envs']} | {r['physics']:,.0f} | {r['env_step']:,.0f} | {r['env_policy']:,.0f} "
+            f"| {r['num_envs']} | {r['physics']:,.0f} |{renders} {r['env_step']:,.0f} | {r['env_policy']:,.0f} "
             f"| {r['ppo']:,.0f} | {r['ppo_iteration_s']:.2f} | {r['memory_gb']:.2f} |"
         )
     return "\n".join(lines)
@@ -153,6 +167,7 @@ def main() -> None:
         cmd += ["--eager"] if args.eager else []
         cmd += ["--graph"] if args.graph else []
         cmd += ["--verbose"] if args.verbose else []
+        cmd += [f"--vision={args.vision}"] if args.vision else []
         proc = subprocess.run(cmd, capture_output=True, text=True)
         line = [ln for ln in proc.stdout.splitlines() if ln.startswith("BENCHMARK_JSON ")]
         if proc.returncode != 0 or not line:
