@@ -35,6 +35,7 @@ class LeggedRobotCfg(BaseConfig):
         # in envs/robots/robot.py
         variant = "project"
         reference_foot_box = None  # [half x, y, z, centre x, y, z] in the foot body; None: the MJCF's foot
+        head_camera = {}  # {body, pos, quat, fovy}: the robot's ego camera (envs/robots/robot.py); {}: none
         foot_sites = ["left_foot", "right_foot"]
         wrist_sites = ["left_wrist", "right_wrist"]
         torso_site = "torso"
@@ -72,6 +73,16 @@ class LeggedRobotCfg(BaseConfig):
 
         class scales:
             pass
+
+    class vision:
+        # extra observation groups from the head camera (envs/base/vision.py): any of "rgb",
+        # "depth", "segmentation", "points"; [] renders nothing
+        groups = []
+        width = 64  # pixels, as the paper
+        height = 48
+        max_depth = 6.0  # [m]: depth and points saturate here (a D435 reads to about 6 m indoors)
+        num_points = 256  # size of the points group's cloud (pixels on a fixed grid)
+        textures = True  # the floor's checker shows motion; False draws plain colours
 
     class normalization:
         class obs_scales:
@@ -176,3 +187,9 @@ class LeggedRobotCfgPPO(BaseConfig):
         init_noise_std = 1.0
         actor_obs_normalization = True
         critic_obs_normalization = True
+        # with image groups on (env vision.groups rgb, depth, segmentation), an MLPModel actor or
+        # critic becomes rsl_rl's CNNModel: one encoder a group (these rsl_rl CNN arguments), its
+        # flattened latent beside the 1-D groups (points among them) into the MLP
+        cnn = {"output_channels": [16, 32, 32], "kernel_size": [5, 3, 3], "stride": [2, 2, 2],
+               "padding": "zeros", "activation": "elu", "flatten": True}
+        critic_vision = True  # the critic sees the vision groups too
