@@ -55,8 +55,8 @@ class NoSoftmaxActorCritic(BlendActorCritic):
 class SequentialBlend(SkillBlend):
     """One skill per env and step: straight-through Gumbel-softmax over K selection logits."""
 
-    def __init__(self, *args, temperature: float = 1.0, gumbel_noise: bool = True) -> None:
-        super().__init__(*args)
+    def __init__(self, *args, temperature: float = 1.0, gumbel_noise: bool = True, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
         if temperature <= 0:
             raise UserError(f"sequential: temperature must be positive (got {temperature})")
         self.temperature = float(temperature)
@@ -90,8 +90,8 @@ class ProductOfGaussiansBlend(SkillBlend):
     """MCP: the weighted product of the K skills' Gaussians, as (mean, std) for rsl_rl's
     HeteroscedasticGaussianDistribution (output (n, 2, d))."""
 
-    def __init__(self, *args, skill_std: torch.Tensor, max_std: float = 1.0) -> None:
-        super().__init__(*args)
+    def __init__(self, *args, skill_std: torch.Tensor, max_std: float = 1.0, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
         if skill_std.shape != (self.num_skills, self.num_actions) or bool((skill_std <= 0).any()):
             raise UserError(f"mcp: skill std must be positive, one per skill and joint "
                             f"({self.num_skills} x {self.num_actions}), got {tuple(skill_std.shape)}")

@@ -5,6 +5,10 @@
     W            = softmax over skills of out[weight logits].reshape(K, d)     (per joint)
     action_mean  = sum_i W_i * pi_i([subgoals_i | proprio])                    proprio = task_obs[-(3d+6):]
 
+With image groups (env vision rgb / depth / segmentation), one rsl_rl CNN a group (`policy.cnn`)
+encodes them and MLP_H sees [normalise(1-D groups) | image features]; the skills' proprio is the tail of
+the first 1-D group (the task observation), so images and points reach the high level only.
+
 PPO's Gaussian (learned std) is over the blended joint action. Skills are frozen child modules, so
 they are saved inside the task checkpoint and exported with it; only MLP_H (and the std) learn.
 Only MLP_H's input is normalised: each skill sees the raw proprioception it was trained on (its own
@@ -17,11 +21,11 @@ weight outputs turn the K skill actions into the action distribution's input.
 from __future__ import annotations
 
 import copy
-from typing import Tuple
+from typing import List, Optional, Tuple
 
 import torch
 from rsl_rl.models import MLPModel
-from rsl_rl.modules import MLP, EmpiricalNormalization
+from rsl_rl.modules import CNN, MLP, EmpiricalNormalization
 from tensordict import TensorDict
 from torch import nn
 
@@ -41,6 +45,8 @@ class SkillBlend(nn.Module):
         hidden_dims,
         activation: str,
         obs_normalization: bool,
+        task_obs_dim: int | None = None,
+        encoders: list[nn.Module] | None = None,
     ) -> None:
         super().__init__()
         self.skill_names = list(skills)
@@ -50,10 +56,14 @@ class SkillBlend(nn.Module):
         self.num_actions = num_actions
         self.num_subgoals = sum(self.goal_dims)
         self.proprio_dim = proprio_dim(num_actions)
-        if obs_dim <= self.proprio_dim:
-            raise UserError(f"task observation ({obs_dim}) must be [goal | proprio ({self.proprio_dim})]")
+        # extra 1-D groups (points) follow the task observation, so the proprio is not obs's tail
+        self.proprio_end = int(task_obs_dim if task_obs_dim is not None else obs_dim)
+        if self.proprio_end <= self.proprio_dim or self.proprio_end > obs_dim:
+            raise UserError(f"task observation ({self.proprio_end}) must be [goal | proprio ({self.proprio_dim})]")
         self.normalizer = EmpiricalNormalization(obs_dim) if obs_normalization else nn.Identity()
-        self.high_level = MLP(obs_dim, self.num_subgoals + self.weight_outputs(), list(hidden_dims), activation)
+        self.encoders = nn.ModuleList(encoders or [])
+        features = sum(int(e.output_dim) for e in self.encoders)
+        self.high_level = MLP(obs_dim + features, self.num_subgoals + self.weight_outputs(), list(hidden_dims), activation)
         low, high = [], []
         for name, dim in zip(self.skill_names, self.goal_dims):
             lo, hi = _clamp_vectors(clamps[name], dim, name)
@@ -71,11 +81,19 @@ class SkillBlend(nn.Module):
         blend_weights = torch.softmax(weight_out.reshape(-1, self.num_skills, self.num_actions), dim=1)
         return (blend_weights * skill_actions).sum(dim=1), blend_weights
 
-    def blend(self, obs: torch.Tensor) -> Tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """(action_mean (n, d), blend_weights (n, K, d), subgoals (n, sum goal_i))."""
-        out = self.high_level(self.normalizer(obs))
+    def blend(self, obs: torch.Tensor, images: Optional[List[torch.Tensor]] = None
+              ) -> Tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """(action_mean (n, d), blend_weights (n, K, d), subgoals (n, sum goal_i)); `images` one
+        (n, c, h, w) tensor per encoder, in the order of the actor's image groups."""
+        high_in = self.normalizer(obs)
+        if images is not None and len(self.encoders) > 0:
+            features = [high_in]
+            for i, encoder in enumerate(self.encoders):
+                features.append(encoder(images[i]))
+            high_in = torch.cat(features, dim=1)
+        out = self.high_level(high_in)
         subgoals = torch.minimum(torch.maximum(out[:, : self.num_subgoals], self.subgoal_low), self.subgoal_high)
-        proprio = obs[:, obs.shape[1] - self.proprio_dim :]
+        proprio = obs[:, self.proprio_end - self.proprio_dim : self.proprio_end]
         actions = []
         start = 0
         for i, skill in enumerate(self.skills):
@@ -85,8 +103,8 @@ class SkillBlend(nn.Module):
         action, blend_weights = self.mix(out[:, self.num_subgoals :], torch.stack(actions, dim=1))
         return action, blend_weights, subgoals
 
-    def forward(self, obs: torch.Tensor) -> torch.Tensor:
-        return self.blend(obs)[0]
+    def forward(self, obs: torch.Tensor, images: Optional[List[torch.Tensor]] = None) -> torch.Tensor:
+        return self.blend(obs, images)[0]
 
 
 def _clamp_vectors(clamp, dim: int, name: str) -> tuple[torch.Tensor, torch.Tensor]:
@@ -111,6 +129,7 @@ class BlendActorCritic(MLPModel):
     """
 
     pipeline = SkillBlend
+    takes_images = True  # rl/runner.py hands it `cnn_cfg` when the actor's groups hold images
 
     def __init__(
         self,
@@ -125,6 +144,7 @@ class BlendActorCritic(MLPModel):
         obs_normalization: bool = False,
         distribution_cfg: dict | None = None,
         pipeline_options: dict | None = None,
+        cnn_cfg: dict | None = None,
     ) -> None:
         if distribution_cfg is None:
             raise UserError("BlendActorCritic is an actor: it needs a distribution_cfg")
@@ -135,6 +155,7 @@ class BlendActorCritic(MLPModel):
             entries = resolve_skills(entries, robot, output_dim)
         frozen = {name: load_skill(name, e, robot, output_dim) for name, e in entries.items()}
         self.blend_obs_normalization = obs_normalization
+        encoders = self._image_encoders(cnn_cfg)
         self.mlp = self.pipeline(
             self.obs_dim,
             output_dim,
@@ -143,6 +164,8 @@ class BlendActorCritic(MLPModel):
             hidden_dims,
             activation,
             obs_normalization,
+            task_obs_dim=self.task_obs_dim,
+            encoders=encoders,
             **self.pipeline_kwargs(entries, dict(pipeline_options or {})),
         )
         self.skill_names = self.mlp.skill_names
@@ -153,9 +176,44 @@ class BlendActorCritic(MLPModel):
         """The pipeline's own keyword arguments (a baseline's numbers), from the resolved skill entries."""
         return options
 
+    def _get_obs_dim(self, obs: TensorDict, obs_groups: dict[str, list[str]], obs_set: str) -> tuple[list[str], int]:
+        """1-D groups (the task observation first) for the normaliser; (n, c, h, w) ones for the encoders."""
+        flat, self.image_groups, self.image_shapes = [], [], []
+        for group in obs_groups[obs_set]:
+            shape = tuple(obs[group].shape[1:])
+            if len(shape) == 3:
+                self.image_groups.append(group)
+                self.image_shapes.append(shape)
+            elif len(shape) == 1:
+                flat.append(group)
+            else:
+                raise UserError(f"observation group '{group}' of shape {shape}: the blending actor takes "
+                                "flat groups and (channels, height, width) images")
+        if not flat:
+            raise UserError("the blending actor needs the task observation [goal | proprio] among its groups")
+        self.task_obs_dim = int(obs[flat[0]].shape[-1])
+        return flat, sum(int(obs[g].shape[-1]) for g in flat)
+
+    def _image_encoders(self, cnn_cfg: dict | None) -> list[nn.Module]:
+        if not self.image_groups:
+            return []
+        if not cnn_cfg:
+            raise UserError(f"the blending actor gets image groups {self.image_groups} but no cnn_cfg (policy.cnn)")
+        if not cnn_cfg.get("flatten", True):
+            raise UserError(f"policy.cnn must flatten its output for the high-level net (got {cnn_cfg})")
+        encoders = []
+        for group, (channels, height, width) in zip(self.image_groups, self.image_shapes):
+            encoder = CNN(input_dim=(height, width), input_channels=channels, **cnn_cfg)
+            if int(encoder.output_dim) <= 0:
+                raise UserError(f"policy.cnn shrinks the {width} x {height} '{group}' image to nothing: "
+                                "fewer or smaller-stride layers, or a larger vision.width / height")
+            encoders.append(encoder)
+        return encoders
+
     def forward(self, obs: TensorDict, masks=None, hidden_state=None, stochastic_output: bool = False) -> torch.Tensor:
         latent = self.get_latent(obs, masks, hidden_state)  # raw: the parent's normaliser is an identity
-        action_mean, weights, subgoals = self.mlp.blend(latent)
+        images = [obs[g] for g in self.image_groups]
+        action_mean, weights, subgoals = self.mlp.blend(latent, images)
         self.blend_weights, self.subgoals = weights.detach(), subgoals.detach()
         if stochastic_output:
             self.distribution.update(action_mean)
@@ -182,13 +240,16 @@ class _ExportedBlend(nn.Module):
         self.blend = copy.deepcopy(model.mlp).eval()
         self.deterministic_output = model.distribution.as_deterministic_output_module()
         self.input_size = model.obs_dim
+        self.image_groups = list(model.image_groups)
+        self.image_shapes = list(model.image_shapes)
 
-    def forward(self, x: torch.Tensor) -> torch.Tensor:
-        return self.deterministic_output(self.blend.blend(x)[0])
+    # images as rsl_rl's CNNModel export takes them: one tensor a group, in the actor's group order
+    def forward(self, x: torch.Tensor, images: Optional[List[torch.Tensor]] = None) -> torch.Tensor:
+        return self.deterministic_output(self.blend.blend(x, images)[0])
 
     @torch.jit.export
-    def blend_weights(self, x: torch.Tensor) -> torch.Tensor:
-        return self.blend.blend(x)[1]
+    def blend_weights(self, x: torch.Tensor, images: Optional[List[torch.Tensor]] = None) -> torch.Tensor:
+        return self.blend.blend(x, images)[1]
 
     @torch.jit.export
     def reset(self) -> None:
@@ -198,12 +259,15 @@ class _ExportedBlend(nn.Module):
 class _OnnxExportedBlend(_ExportedBlend):
     is_recurrent: bool = False
 
-    def get_dummy_inputs(self) -> tuple[torch.Tensor]:
-        return (torch.zeros(1, self.input_size),)
+    def forward(self, x: torch.Tensor, *images: torch.Tensor) -> torch.Tensor:  # one ONNX input a group
+        return self.deterministic_output(self.blend.blend(x, list(images))[0])
+
+    def get_dummy_inputs(self) -> tuple[torch.Tensor, ...]:
+        return (torch.zeros(1, self.input_size), *(torch.zeros(1, *shape) for shape in self.image_shapes))
 
     @property
     def input_names(self) -> list[str]:
-        return ["obs"]
+        return ["obs", *self.image_groups]
 
     @property
     def output_names(self) -> list[str]:

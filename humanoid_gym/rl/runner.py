@@ -11,6 +11,7 @@ import statistics
 import sys
 
 from rsl_rl.runners import OnPolicyRunner
+from rsl_rl.utils.utils import resolve_callable
 
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.vision import IMAGE_GROUPS
@@ -70,6 +71,9 @@ def _take_images(name: str, model: dict, images: list[str], cnn: dict) -> None:
     if not images:
         return
     if model["class_name"] not in ("MLPModel", "CNNModel"):
+        if getattr(resolve_callable(model["class_name"]), "takes_images", False):  # encodes them itself
+            model["cnn_cfg"] = dict(cnn)
+            return
         raise UserError(f"the {name} {model['class_name']} takes no images (vision groups {images}); "
                         "train this task with --method=ppo, or without image groups")
     model["class_name"] = "CNNModel"
