@@ -141,14 +141,3 @@ def test_two_iterations_with_rgb_train_play_and_export(logs_root, monkeypatch):
     session = onnxruntime.InferenceSession(written["onnx"])
     inputs = {i.name: i.shape for i in session.get_inputs()}
     assert set(inputs) == {"obs", "rgb"} and list(inputs["rgb"][1:]) == [3, 12, 16]
-
-
-def test_a_blended_actor_refuses_images_clearly():
-    from humanoid_gym.rl.runner import rsl_rl_config
-
-    env_cfg, train_cfg = task_registry.get_cfgs("h1_farreach")
-    env_cfg.vision.groups = ["rgb"]
-    fake_env = SimpleNamespace(cfg=env_cfg, num_actions=19)
-    train_cfg.policy.skills = {}
-    with pytest.raises(UserError, match="takes no images"):
-        rsl_rl_config(train_cfg, fake_env)

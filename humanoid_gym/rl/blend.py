@@ -204,7 +204,14 @@ class BlendActorCritic(MLPModel):
         encoders = []
         for group, (channels, height, width) in zip(self.image_groups, self.image_shapes):
             encoder = CNN(input_dim=(height, width), input_channels=channels, **cnn_cfg)
-            if int(encoder.output_dim) <= 0:
+            try:  # a layer that gets less than its kernel fails only here, not at construction
+                with torch.no_grad():  # eval: a batch norm's statistics must not see the probe
+                    encoder.eval()(torch.zeros(1, channels, height, width))
+                fits = int(encoder.output_dim) > 0
+            except RuntimeError:
+                fits = False
+            encoder.train()
+            if not fits:
                 raise UserError(f"policy.cnn shrinks the {width} x {height} '{group}' image to nothing: "
                                 "fewer or smaller-stride layers, or a larger vision.width / height")
             encoders.append(encoder)

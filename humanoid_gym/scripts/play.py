@@ -49,7 +49,7 @@ def play(args) -> dict:
             if getattr(policy, "blend_weights", None) is not None:
                 blend_weights.append(policy.blend_weights[0].cpu())
             if video is not None:
-                video.capture()
+                video.capture(env.vision.view(0) if env.vision is not None else None)
     if blend_weights:
         from humanoid_gym.utils.plots import plot_blend_weights
 

@@ -166,10 +166,24 @@ class WorldVideo:
                 lamp.pos[:] = com + np.linalg.norm(lamp.pos - com) * towards_lamp
             lamp.dir[:] = -towards_lamp
 
-    def capture(self) -> None:
-        self.frames.append(self.render(self.sim.host_state(self.world)))
+    def capture(self, beside: np.ndarray | None = None) -> None:
+        """One frame; `beside` (h, w, 3 uint8, e.g. the head camera's view) is drawn right of the scene."""
+        frame = self.render(self.sim.host_state(self.world))
+        if beside is not None:
+            frame = np.concatenate([frame, upscale(beside, frame.shape[0])], axis=1)
+        self.frames.append(frame)
 
     def save(self, path: str, fps: float) -> None:
         import imageio
 
         imageio.mimsave(path, self.frames, fps=fps, macro_block_size=1)
+
+
+def upscale(image: np.ndarray, height: int) -> np.ndarray:
+    """Nearest-neighbour resize to `height` rows (aspect kept): a 64 x 48 camera's pixels stay visible."""
+    h, w = image.shape[:2]
+    # an even width: H.264's 4:2:0 chroma needs it, and the scene's own width is even
+    width = max(2, 2 * round(w * height / (2 * h)))
+    rows = np.arange(height) * h // height
+    cols = np.arange(width) * w // width
+    return image[rows[:, None], cols[None, :]]

@@ -14,6 +14,7 @@ renders too, and a step's images show the state its other observations describe.
 
 from __future__ import annotations
 
+import numpy as np
 import torch
 
 from humanoid_gym.sim.cameras import BatchCameras, segment_classes
@@ -106,3 +107,14 @@ class VisionObservations:
     def groups(self) -> dict[str, torch.Tensor]:
         """Copies: a replayed step graph overwrites the buffers."""
         return {name: buf.clone() for name, buf in self.buffers.items()}
+
+    def view(self, world: int = 0) -> np.ndarray | None:
+        """World `world`'s camera image for a video, (h, w, 3) uint8: rgb, else depth as grey
+        (near = dark); None when neither group is on."""
+        if "rgb" in self.buffers:
+            image = self.buffers["rgb"][world]
+        elif "depth" in self.buffers:
+            image = self.buffers["depth"][world].expand(3, -1, -1)
+        else:
+            return None
+        return (image.permute(1, 2, 0).clamp(0, 1) * 255).round().to(torch.uint8).cpu().numpy()
