@@ -122,7 +122,8 @@ class BlendActorCritic(MLPModel):
 
     `skills` maps a skill name to a spec (see rl/skills.py: clamp + file/run, or the `arch` and
     `weights` that rl/runner.py resolved). `self.mlp` is the SkillBlend, so the checkpoint holds
-    `mlp.high_level.*`, `mlp.normalizer.*` and every frozen skill as `mlp.skills.<i>.*`.
+    `mlp.high_level.*`, `mlp.normalizer.*`, an image group's encoder as `mlp.encoders.<i>.*` and every
+    frozen skill as `mlp.skills.<i>.*`.
     After each forward, `blend_weights` (n, K, d) and `subgoals` hold the last values (for plots).
     A baseline subclasses it with another `pipeline` (a SkillBlend with its own `mix`) and passes its
     own numbers to it as `pipeline_options`.
