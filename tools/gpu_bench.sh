@@ -13,6 +13,11 @@ bench() {  # name, seconds, then benchmark.py flags
   timeout "$seconds" python3 humanoid_gym/scripts/benchmark.py --steps=${STEPS:-100} --ppo_iterations=${PPO:-2} "$@" 2>&1 \
     | tail -9 | tee "$OUT/bench_$name.txt"
 }
+if [ "$part" = essential ]; then  # ~4 min: is the captured step right, and what does 4096 give
+  timeout 100 python3 tools/check_step_graph.py 2>&1 | tail -5 | tee "$OUT/graph_check.txt"
+  STEPS=40 PPO=1 bench h1_graph 90 --task=h1_walking --num_envs_list=4096 --graph
+  STEPS=40 PPO=1 bench h1_eager 60 --task=h1_walking --num_envs_list=4096 --eager
+fi
 if [ "$part" = slim ]; then  # the essentials in ~6 min: graph check, the 4096 table, contacts, a blended task
   timeout 110 python3 tools/check_step_graph.py 2>&1 | tail -5 | tee "$OUT/graph_check.txt"
   STEPS=50 PPO=1 bench h1_graph 130 --task=h1_walking --num_envs_list=4096,16384 --graph
