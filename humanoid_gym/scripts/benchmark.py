@@ -34,6 +34,10 @@ EXTRA = [
      "help": "robot dynamics: the project's MJCF or the reference's (armature 0, its feet, 2 ms steps) (default: project)"},
     {"name": "--vision", "type": str, "default": None,
      "help": "head camera groups to render, e.g. rgb or rgb,depth (default: none)"},
+    {"name": "--terrain", "type": str, "default": None, "choices": ("plane", "heightfield", "boxes"),
+     "help": "ground: flat, or the rough tile grid as a heightfield or as boxes (default: the task's)"},
+    {"name": "--terrain_tiles", "type": str, "default": None,
+     "help": "rough grid ROWSxCOLS, e.g. 4x10 (default: the task's; boxes need a small grid)"},
     {"name": "--single", "action": "store_true", "help": "(internal) measure one env count, print JSON"},
 ]
 
@@ -73,6 +77,10 @@ def measure(args) -> dict:
         from humanoid_gym.scripts.train import parse_vision
 
         env_cfg.vision.groups = parse_vision(args.vision)
+    if args.terrain:
+        env_cfg.terrain.mesh_type = args.terrain
+    if args.terrain_tiles:
+        env_cfg.terrain.num_rows, env_cfg.terrain.num_cols = parse_tiles(args.terrain_tiles)
     if args.graph or args.eager:
         env_cfg.sim.capture_env_step = bool(args.graph)
     env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
@@ -97,6 +105,8 @@ def measure(args) -> dict:
         "setup_s": setup_s,
         "physics": _rate(env.sim.step, args.steps, n, dev),
         "vision": ",".join(env_cfg.vision.groups),
+        "terrain": env_cfg.terrain.mesh_type if env_cfg.terrain.mesh_type == "plane" else
+        f"{env_cfg.terrain.mesh_type} {env_cfg.terrain.num_rows}x{env_cfg.terrain.num_cols} tiles, {env.sim.mj_model.ngeom} geoms",
         "renders": _rate(env.vision.cameras.render, args.steps, n, dev) if env.vision is not None else None,
         "env_step": _rate(env_step, args.steps, n, dev),
         "env_policy": _rate(env_and_policy, args.steps, n, dev),
@@ -123,7 +133,7 @@ def measure(args) -> dict:
 
 def table(results: list[dict], task: str) -> str:
     mode = "env step as one CUDA graph" if results[0]["graph"] and results[0]["card"] != "cpu" else "eager env step"
-    head = f"{task} ({results[0].get('variant', 'project')} dynamics) on {results[0]['card']} ({results[0]['device']}, {mode}); env-steps/s"
+    head = f"{task} ({results[0].get('variant', 'project')} dynamics, {results[0].get('terrain', 'plane')}) on {results[0]['card']} ({results[0]['device']}, {mode}); env-steps/s"
     vision = results[0].get("vision")
     if vision:
         head += f"; head camera {vision}, renders = world-renders/s of the render alone"
@@ -139,6 +149,15 @@ def table(results: list[dict], task: str) -> str:
             f"| {r['ppo']:,.0f} | {r['ppo_iteration_s']:.2f} | {r['memory_gb']:.2f} |"
         )
     return "\n".join(lines)
+
+
+def parse_tiles(text: str) -> tuple[int, int]:
+    from humanoid_gym.utils.errors import UserError
+
+    parts = text.lower().split("x")
+    if len(parts) != 2 or not all(p.strip().isdigit() and int(p) > 0 for p in parts):
+        raise UserError(f"--terrain_tiles is ROWSxCOLS with positive integers, like 4x10 (got '{text}')")
+    return int(parts[0]), int(parts[1])
 
 
 def parse_counts(text: str) -> list[int]:
@@ -159,6 +178,8 @@ def main() -> None:
         print("BENCHMARK_JSON " + json.dumps(measure(args)))
         return
     counts = parse_counts(args.num_envs_list) if args.num_envs_list else [args.num_envs or 16]
+    if args.terrain_tiles:
+        parse_tiles(args.terrain_tiles)
     results = []
     for count in counts:
         cmd = [sys.executable, os.path.abspath(__file__), "--single", f"--task={args.task}", f"--num_envs={count}",
@@ -168,6 +189,8 @@ def main() -> None:
         cmd += ["--graph"] if args.graph else []
         cmd += ["--verbose"] if args.verbose else []
         cmd += [f"--vision={args.vision}"] if args.vision else []
+        cmd += [f"--terrain={args.terrain}"] if args.terrain else []
+        cmd += [f"--terrain_tiles={args.terrain_tiles}"] if args.terrain_tiles else []
         proc = subprocess.run(cmd, capture_output=True, text=True)
         line = [ln for ln in proc.stdout.splitlines() if ln.startswith("BENCHMARK_JSON ")]
         if proc.returncode != 0 or not line:

@@ -13,6 +13,8 @@ from typing import Callable
 import mujoco
 import numpy as np
 
+from humanoid_gym.sim.terrain import add_terrain
+
 INTEGRATORS = {
     "euler": mujoco.mjtIntegrator.mjINT_EULER,
     "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
@@ -35,6 +37,7 @@ def build_scene(
     variant: str = "project",
     reference_foot_box: list[float] | None = None,
     head_camera: dict | None = None,
+    terrain: tuple | None = None,
 ) -> mujoco.MjModel:
     """Compile robot + flat ground (+ objects added by a task) into one MjModel.
 
@@ -43,6 +46,7 @@ def build_scene(
     only the renderer uses (tests compare the two to show the physics is the same).
     `variant="reference"` gives the robot the reference implementation's dynamics (see
     `reference_dynamics`). `head_camera` ({body, pos, quat, fovy}) mounts the ego camera "head".
+    `terrain` = (sim.terrain.TerrainGrid, mesh_type, boxes_cell) replaces the flat ground.
     """
     spec = mujoco.MjSpec.from_file(robot_file)
     if variant == "reference":
@@ -56,14 +60,18 @@ def build_scene(
     spec.option.ls_iterations = ls_iterations
 
     world = spec.worldbody
-    world.add_geom(
-        name="ground",
-        type=mujoco.mjtGeom.mjGEOM_PLANE,
-        size=[0, 0, 0.05],
-        friction=[ground_friction, 0.005, 0.0001],
-        rgba=[0.35, 0.4, 0.45, 1],
-        condim=3,
-    )
+    if terrain is not None and terrain[1] != "plane":
+        grid, mesh_type, boxes_cell = terrain
+        add_terrain(spec, grid, mesh_type, [ground_friction, 0.005, 0.0001], boxes_cell)
+    else:
+        world.add_geom(
+            name="ground",
+            type=mujoco.mjtGeom.mjGEOM_PLANE,
+            size=[0, 0, 0.05],
+            friction=[ground_friction, 0.005, 0.0001],
+            rgba=[0.35, 0.4, 0.45, 1],
+            condim=3,
+        )
     root = world.first_body()
     if root_height is not None:
         root.pos = [root.pos[0], root.pos[1], root_height]

@@ -18,9 +18,11 @@ from humanoid_gym import project_path
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
 from humanoid_gym.envs import observations as obs_fn
+from humanoid_gym.envs.base.terrain import TerrainLevels
 from humanoid_gym.envs.base.vision import VisionObservations, check_vision_cfg
 from humanoid_gym.envs.skills.contract import SKILL_GOALS
 from humanoid_gym.sim import CapturedStep, Simulator, build_scene
+from humanoid_gym.sim import terrain as terrain_grid
 from humanoid_gym.utils.errors import UserError
 from humanoid_gym.utils.math import heading_yaw, quat_rotate_inverse, quat_to_euler_xyz, world_to_heading, yaw_quat
 
@@ -28,6 +30,7 @@ from humanoid_gym.utils.math import heading_yaw, quat_rotate_inverse, quat_to_eu
 class LeggedRobot(VecEnv):
     skill: str | None = None  # a skill env names its entry of the skill contract (skills/contract.py)
     vision: VisionObservations | None = None  # the head camera's groups, when cfg.vision names any
+    terrain: TerrainLevels | None = None  # each env's tile, on rough terrain (cfg.terrain.mesh_type)
 
     def __init__(self, cfg: LeggedRobotCfg, device: str = "cpu") -> None:
         self.cfg = cfg
@@ -43,6 +46,7 @@ class LeggedRobot(VecEnv):
         vision_groups = check_vision_cfg(cfg)
         if cfg.asset.variant not in ("project", "reference"):
             raise UserError(f"asset.variant is 'project' or 'reference', not {cfg.asset.variant!r}")
+        grid = self._make_terrain_grid()
         mj_model = build_scene(
             robot_file,
             timestep=cfg.sim.dt,
@@ -56,6 +60,7 @@ class LeggedRobot(VecEnv):
             variant=cfg.asset.variant,
             reference_foot_box=cfg.asset.reference_foot_box,
             head_camera=cfg.asset.head_camera,
+            terrain=None if grid is None else (grid, cfg.terrain.mesh_type, cfg.terrain.boxes_cell),
         )
         self.sim = Simulator(
             mj_model,
@@ -71,10 +76,13 @@ class LeggedRobot(VecEnv):
         # step changes state the graph does not know, so it drops the graph
         self.step_graph = CapturedStep(self.sim, self._step_once, enabled=cfg.sim.capture_env_step)
         self._find_indices()
+        if grid is not None:
+            self.terrain = TerrainLevels(grid.origins, cfg.terrain, self.num_envs, self.device)
         self._init_buffers()
         self._randomize_model()
         self._prepare_rewards()
         self.reset_idx(torch.ones(self.num_envs, dtype=torch.bool, device=self.device))
+        self._curricula_on = True  # from now on a reset ends an episode that the curricula judge
         self._compute_observations()
         if vision_groups:
             self.vision = VisionObservations(self, vision_groups)
@@ -83,6 +91,19 @@ class LeggedRobot(VecEnv):
             raise ValueError(f"{type(self).__name__}: goal of {self.goal_dim}, the {self.skill} contract says {SKILL_GOALS[self.skill].dim}")
 
     # =================================================================================== setup
+    def _make_terrain_grid(self):
+        t = self.cfg.terrain
+        if t.mesh_type not in terrain_grid.MESH_TYPES:
+            raise UserError(f"terrain.mesh_type is one of {', '.join(terrain_grid.MESH_TYPES)}, not {t.mesh_type!r}")
+        if t.mesh_type == "plane":
+            return None
+        if len(t.proportions) != len(terrain_grid.TILE_TYPES) or min(t.proportions) < 0 or sum(t.proportions) <= 0:
+            raise UserError(f"terrain.proportions needs {len(terrain_grid.TILE_TYPES)} non-negative shares "
+                            f"({', '.join(terrain_grid.TILE_TYPES)}), got {t.proportions}")
+        if int(t.num_rows) < 1 or int(t.num_cols) < 1:
+            raise UserError(f"terrain.num_rows and num_cols must be at least 1 (got {t.num_rows} x {t.num_cols})")
+        return terrain_grid.generate(t)
+
     def _find_indices(self) -> None:
         """Joints, bodies and sites by name, once; index tensors from here on."""
         sim, dev = self.sim, self.device
@@ -130,6 +151,8 @@ class LeggedRobot(VecEnv):
         self.friction_coeffs = torch.ones(n, 1, device=dev)
         self.added_mass = torch.zeros(n, 1, device=dev)
         self.bad_world_count = torch.zeros((), device=dev)
+        self._curricula_on = False
+        self.spawn_pos = torch.zeros(n, 3, device=dev)
         self._ended_means: dict[str, torch.Tensor] = {}
         self._in_step = False
         self.extras = {"time_outs": self.time_out_buf, "log": {}}
@@ -278,11 +301,18 @@ class LeggedRobot(VecEnv):
         if not self._in_step:
             self.step_graph.drop()
         s, dev, n = self.sim, self.device, self.num_envs
+        if self._curricula_on:
+            self._update_curricula(mask)
         s.reset_worlds(mask)
         qpos = s.qpos.clone()
         noise = self.cfg.init_state.joint_pos_noise
         qpos[:, self.dof_qpos_idx] = self.default_dof_pos + noise * (2 * torch.rand(n, self.num_dofs, device=dev) - 1)
         qpos[:, 0:3] = torch.tensor(self.cfg.init_state.pos, device=dev)
+        if self.terrain is not None:
+            xy = self.cfg.terrain.spawn_xy_noise * (2 * torch.rand(n, 2, device=dev) - 1)
+            qpos[:, 0:3] += self.terrain.env_origins
+            qpos[:, 0:2] += xy
+        self.spawn_pos[:] = torch.where(mask[:, None], qpos[:, 0:3], self.spawn_pos)
         quat = torch.tensor(self.cfg.init_state.rot, device=dev).expand(n, 4)
         if self.cfg.init_state.random_yaw:
             quat = yaw_quat((2 * torch.rand(n, device=dev) - 1) * math.pi)
@@ -521,6 +551,21 @@ class LeggedRobot(VecEnv):
         """(num_envs,) True on the step after which a rollout ends: by default the last step of an
         episode (the next step times out)."""
         return self.episode_length_buf >= self.max_episode_length - 1
+
+    # ============================================================================== curricula
+    def _update_curricula(self, mask: torch.Tensor) -> None:
+        """Called with the envs about to reset, before their state is cleared: the terrain
+        curriculum moves them to their next tile (skills add their own curricula)."""
+        if self.terrain is None:
+            return
+        walked = torch.norm(self.root_pos[:, :2] - self.spawn_pos[:, :2], dim=1)
+        self.terrain.update(mask, walked, self._expected_travel())
+        self.extras["log"]["Curriculum/terrain_level"] = self.terrain.mean_level()
+
+    def _expected_travel(self) -> torch.Tensor:
+        """(num_envs,) distance [m] under which an ended episode moves its env a terrain row down;
+        nothing is asked of an env without a velocity command."""
+        return torch.zeros(self.num_envs, device=self.device)
 
     # =================================================================================== hooks
     def _add_scene_objects(self, spec) -> None:

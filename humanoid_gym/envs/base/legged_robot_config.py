@@ -12,8 +12,40 @@ class LeggedRobotCfg(BaseConfig):
         episode_length_s = 24.0
         critic_frame_stack = 3  # privileged frames stacked for the critic, oldest first
 
-    class terrain:  # flat ground only
+    class terrain:
+        # "plane": flat ground (the tasks); "heightfield" or "boxes": the reference's rough tile grid
+        # (sim/terrain.py) as one MuJoCo heightfield or as boxes; the heightfield collides faster
+        # (README, Benchmark), boxes are for comparison on small grids
+        mesh_type = "plane"
         friction = 1.0  # robot geoms' friction is randomised; feet have contact priority over the ground
+        num_rows = 20  # difficulty levels: row i has difficulty i / num_rows
+        num_cols = 20  # tile types, laid out by `proportions` over the columns
+        tile_size = 8.0  # [m], square
+        border_size = 25.0  # [m] of flat ground around the grid
+        horizontal_scale = 0.1  # [m] height-map resolution
+        vertical_scale = 0.005  # [m] heights are multiples of it
+        # plane, obstacles, uniform noise, slope up, slope down, stairs up, stairs down (an extra)
+        proportions = [0.2, 0.2, 0.4, 0.1, 0.1, 0.0, 0.0]
+        # at difficulty 1 (the last row reaches (rows - 1) / rows of these)
+        max_obstacle_height = 0.04  # [m] obstacles are +-h and +-h/2 high
+        max_noise = 0.07  # [m] uniform noise in +-this
+        max_slope = 0.15  # rise per metre
+        max_stair_height = 0.15  # [m]
+        min_stair_height = 0.05  # [m] at difficulty 0
+        stair_width = 0.3  # [m]
+        num_obstacles = 20  # rectangles per obstacle tile
+        obstacle_size = [0.5, 2.0]  # [m] side lengths
+        obstacle_platform = 3.0  # [m] flat square at an obstacle tile's centre
+        slope_platform = 1.0  # [m] flat square at a slope's or stairs' top or bottom
+        noise_cell = 0.2  # [m] uniform noise is drawn on this grid and interpolated
+        boxes_cell = 0.2  # [m] box resolution of mesh_type "boxes"
+        seed = 0  # the terrain is the same in every run with the same seed
+        # move up a row after walking more than half a tile in an episode, down after less than
+        # half the commanded distance; past the last row, a random row. Off: tiles drawn at random
+        # (type by proportions, difficulty 0.5 / 0.75 / 0.9) and every reset spawns on a random one
+        curriculum = True
+        max_init_terrain_level = 10  # envs start on rows 0..this
+        spawn_xy_noise = 1.0  # [m] spawn U(-this, this) from the tile centre in x and y
 
     class init_state:
         pos = [0.0, 0.0, 1.0]  # root position at reset; robots set it to the standing height
@@ -108,6 +140,9 @@ class LeggedRobotCfg(BaseConfig):
     class evaluation:
         success_threshold = None  # a rollout succeeds when its Error is below this (the env's units)
         overrides = {}  # nested config values evaluate.py sets on top of the run's, under either protocol
+        # the reference's evaluation terrain (walking's under both protocols, any env's with
+        # evaluate.py --terrain=rough): 5 x 5 tiles drawn at random, no curriculum
+        rough_terrain = {"mesh_type": "heightfield", "num_rows": 5, "num_cols": 5, "curriculum": False}
 
         # evaluate.py --protocol: `paper` measures what the reference's evaluate.py measured, so our
         # numbers sit next to the paper's; `strict` is this project's stricter reading. Each sets
