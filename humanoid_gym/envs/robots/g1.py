@@ -26,7 +26,9 @@ G1 = Robot(
     overrides={
         "walking": {
             "asset": {"terminate_after_contacts_on": ["pelvis", "torso", "shoulder", "elbow", "wrist"]},
-            "commands": {"ranges": {"lin_vel_x": [-0.5, 1.0], "lin_vel_y": [-0.5, 0.5], "ang_vel_yaw": [-0.5, 0.5]}},
+            # the reference's heading controller clips G1's yaw rate at +-1, not at its +-0.5 range
+            "commands": {"ranges": {"lin_vel_x": [-0.5, 1.0], "lin_vel_y": [-0.5, 0.5], "ang_vel_yaw": [-0.5, 0.5]},
+                         "heading_yaw_clip": [-1.0, 1.0]},
             "rewards": {"base_height_target": 0.728, **NARROW_FEET, "max_knee_dist": 0.25, "scales": {"upper_body_pos": 2.0}},
         },
         "reaching": {

@@ -27,6 +27,20 @@ class WalkingCfg(LeggedRobotCfg):
         # the evaluation protocol's constant command: [v_x, v_y, yaw rate] or [v_x, v_y, yaw rate,
         # heading]; with heading_command the heading controller overwrites the yaw rate
         fixed = None
+        # clip of the heading controller's yaw rate [lo, hi]; None: ranges.ang_vel_yaw (the
+        # reference clipped at +-1 on every robot, also where its yaw range was narrower)
+        heading_yaw_clip = None
+
+        # the reference's command curriculum: every episode length (of global steps), if the ended
+        # episodes tracked v_xy at more than `curriculum_threshold` of tracking_lin_vel's maximum on
+        # average, v_x's range grows by `curriculum_step` at both ends, up to +-max_curriculum. A
+        # start range already past the limit stays (the reference clipped it, shrinking H1's 2 m/s
+        # to 1, its defect 3); `curriculum_clips = True` clips as it did
+        curriculum = True
+        curriculum_threshold = 0.8
+        curriculum_step = 0.5  # [m/s]
+        max_curriculum = 1.0  # [m/s]
+        curriculum_clips = False
 
         class ranges:
             lin_vel_x = [-1.0, 2.0]
@@ -65,6 +79,8 @@ class WalkingCfg(LeggedRobotCfg):
 
     class evaluation(LeggedRobotCfg.evaluation):
         success_threshold = 0.2  # [m/s] mean |v_xy - command| over the episode
+        # on the reference's rough evaluation tiles, as the paper (evaluate.py --terrain=flat: a plane)
+        overrides = {"terrain": dict(LeggedRobotCfg.evaluation.rough_terrain)}
 
         # both protocols: a constant 1 m/s forward command, as the reference's FIX_COMMAND
         class paper(LeggedRobotCfg.evaluation.paper):
@@ -88,6 +104,11 @@ class WalkingEnv(LeggedRobot):
         self.feet_air_time = torch.zeros(n, 2, device=dev)
         self.feet_height = torch.zeros(n, 2, device=dev)
         self.last_contacts = torch.zeros(n, 2, dtype=torch.bool, device=dev)
+        # v_x's range as a tensor: the curriculum widens it inside a captured step
+        self.lin_vel_x_range = torch.tensor(self.cfg.commands.ranges.lin_vel_x, dtype=torch.float, device=dev)
+        self.global_steps = torch.zeros((), dtype=torch.long, device=dev)
+        self._tracking_sum = torch.zeros((), device=dev)  # mean tracking of the episodes ended since the last check
+        self._tracking_count = torch.zeros((), device=dev)
         self._init_gait_joints()
 
     def _init_gait_joints(self) -> None:
@@ -117,7 +138,7 @@ class WalkingEnv(LeggedRobot):
         def uniform(lo_hi):
             return lo_hi[0] + (lo_hi[1] - lo_hi[0]) * torch.rand(n, device=dev)
 
-        new = torch.stack((uniform(r.lin_vel_x), uniform(r.lin_vel_y), uniform(r.ang_vel_yaw), uniform(r.heading)), 1)
+        new = torch.stack((uniform(self.lin_vel_x_range), uniform(r.lin_vel_y), uniform(r.ang_vel_yaw), uniform(r.heading)), 1)
         small = torch.norm(new[:, :2], dim=1) <= self.cfg.commands.min_norm_xy
         new[:, :2] *= (~small)[:, None]
         self.commands[:] = torch.where(mask[:, None], new, self.commands)
@@ -131,8 +152,9 @@ class WalkingEnv(LeggedRobot):
         self._apply_fixed_command(torch.ones_like(self.reset_buf))
         if self.cfg.commands.heading_command:
             err = wrap_to_pi(self.commands[:, 3] - self.heading)
-            lo, hi = self.cfg.commands.ranges.ang_vel_yaw
+            lo, hi = self.cfg.commands.heading_yaw_clip or self.cfg.commands.ranges.ang_vel_yaw
             self.commands[:, 2] = torch.clamp(0.5 * err, lo, hi)
+        self.global_steps += 1
         super()._post_physics_step_callback()
 
     def _apply_fixed_command(self, mask: torch.Tensor) -> None:
@@ -152,6 +174,33 @@ class WalkingEnv(LeggedRobot):
         self.last_contacts[:] = torch.where(m, False, self.last_contacts)
         self.velocity_error_sum[:] = torch.where(mask, zero, self.velocity_error_sum)
         self.velocity_error_steps[:] = torch.where(mask, zero, self.velocity_error_steps)
+
+    # ------------------------------------------------------------------------------ curricula
+    def _update_curricula(self, mask: torch.Tensor) -> None:
+        super()._update_curricula(mask)
+        c = self.cfg.commands
+        if not c.curriculum or "tracking_lin_vel" not in self.episode_sums or c.fixed is not None:
+            return
+        # per-step tracking over the whole episode length: a fall counts as its missing steps
+        tracking = self.episode_sums["tracking_lin_vel"] / (self.max_episode_length * self.reward_scales["tracking_lin_vel"])
+        self._tracking_sum += (tracking * mask).sum()
+        self._tracking_count += mask.sum()
+        check = (self.global_steps % self.max_episode_length == 0) & (self._tracking_count > 0)
+        good = check & (self._tracking_sum / self._tracking_count.clamp(min=1) > c.curriculum_threshold)
+        lo, hi = self.lin_vel_x_range[0], self.lin_vel_x_range[1]
+        new_lo = torch.clamp(lo - c.curriculum_step, -c.max_curriculum, 0.0)
+        new_hi = torch.clamp(hi + c.curriculum_step, 0.0, c.max_curriculum)
+        if not c.curriculum_clips:
+            new_lo, new_hi = torch.minimum(new_lo, lo), torch.maximum(new_hi, hi)
+        self.lin_vel_x_range[0] = torch.where(good, new_lo, lo)
+        self.lin_vel_x_range[1] = torch.where(good, new_hi, hi)
+        self._tracking_sum.copy_(torch.where(check, 0.0, self._tracking_sum))
+        self._tracking_count.copy_(torch.where(check, 0.0, self._tracking_count))
+        self.extras["log"]["Curriculum/max_command_x"] = self.lin_vel_x_range[1].clone()
+
+    def _expected_travel(self) -> torch.Tensor:
+        """Half the distance the last command asked for over an episode (the reference's rule)."""
+        return torch.norm(self.commands[:, :2], dim=1) * self.cfg.env.episode_length_s * 0.5
 
     def evaluation_error(self) -> torch.Tensor:
         """Mean |v_xy − command_xy| (base frame, m/s) over the episode so far."""
