@@ -18,7 +18,9 @@ def h1_walking_env():
 
     from humanoid_gym.utils.task_registry import task_registry
 
-    env, _ = task_registry.make_env("h1_walking", SimpleNamespace(num_envs=4, device="cpu", seed=0))
+    cfg, _ = task_registry.get_cfgs("h1_walking")
+    cfg.terrain.mesh_type = "plane"  # its tests read positions and frames against a flat floor at 0
+    env, _ = task_registry.make_env("h1_walking", SimpleNamespace(num_envs=4, device="cpu", seed=0), cfg)
     return env
 
 

@@ -16,6 +16,7 @@ def _env(task, variant_values, num_envs=8):
 
     cfg, _ = task_registry.get_cfgs(task)
     update_from_dict(cfg, variant_values)
+    cfg.terrain.mesh_type = "plane"  # the physics step's stability, on the ground the variants were sized on
     env, _ = task_registry.make_env(task, SimpleNamespace(num_envs=num_envs, device="cpu", seed=0), cfg)
     return env
 

@@ -19,6 +19,7 @@ RENDERED = np.array([1, 1, 1, 1, 0, 0], dtype=np.uint8)  # geom groups 0-3, as s
 def make_env(task, groups, width=32, height=24, num_points=64, num_envs=2):
     env_cfg, _ = task_registry.get_cfgs(task)
     env_cfg.env.num_envs = num_envs
+    env_cfg.terrain.mesh_type = "plane"  # the floor checks expect a flat floor
     env_cfg.vision.groups = list(groups)
     env_cfg.vision.width, env_cfg.vision.height, env_cfg.vision.num_points = width, height, num_points
     env, _ = task_registry.make_env(task, SimpleNamespace(device="cpu", seed=0, num_envs=num_envs), env_cfg)

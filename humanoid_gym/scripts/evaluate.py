@@ -15,6 +15,8 @@ Error over every rollout with falls included, FootballShoot's Error the mean |ba
 xyz, walking at 1 m/s holding heading 0, the reference's skipped rollouts skipped.
 --protocol=strict: the episodes the policy was trained on, falls excluded from the Error (and
 failed), FootballShoot's ||ball − goal||, FarReach targets all around, walking with yaw rate 0.
+--terrain=flat evaluates on a plane, --terrain=rough on the reference's 5 x 5 evaluation tiles
+(walking's default under both protocols; the tasks are flat); the run label in the table says which.
 Per run, markdown / CSV / LaTeX tables and the per-rollout CSV go to <run_dir>/evaluation/, named
 after the checkpoint and the protocol; the protocol is a column of every table.
 Several runs also print the paper's Table 1 (methods as rows, tasks as columns; --out gets
@@ -33,6 +35,7 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspa
 from humanoid_gym.utils.cli import RUN_FLAGS, check_task, get_args, run_main  # noqa: E402
 
 PROTOCOLS = ("paper", "strict")  # the config groups evaluation.paper / evaluation.strict
+TERRAINS = ("rough", "flat")
 EXTRA = [
     {"name": "--rollouts", "type": int, "default": 20, "min": 1, "help": "rollouts per run (default: 20, as the paper)"},
     {"name": "--runs", "type": str, "default": None,
@@ -40,6 +43,8 @@ EXTRA = [
     {"name": "--out", "type": str, "default": None, "help": "folder for the combined table of all runs"},
     {"name": "--protocol", "type": str, "default": "paper", "choices": PROTOCOLS,
      "help": "paper: the reference's evaluation, for tables next to the paper's; strict: this project's (default: paper)"},
+    {"name": "--terrain", "type": str, "default": None, "choices": TERRAINS,
+     "help": "rough: the reference's 5 x 5 evaluation tiles; flat: a plane (default: the env's, walking rough, tasks flat)"},
 ]
 DEFAULT_NUM_ENVS = 4
 EXAMPLE = ("python humanoid_gym/scripts/evaluate.py --task=h1_reaching --load_run=-1\n"
@@ -69,12 +74,22 @@ def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_
     return collector.rollouts[:rollouts]
 
 
-def apply_evaluation_overrides(env_cfg, protocol: str = "paper") -> None:
-    """The task's evaluation overrides, then the protocol's (`evaluation.paper` / `.strict`)."""
+def apply_evaluation_overrides(env_cfg, protocol: str = "paper", terrain: str | None = None) -> None:
+    """The task's evaluation overrides, then the protocol's (`evaluation.paper` / `.strict`), then
+    --terrain: `flat` a plane, `rough` the evaluation tiles (`evaluation.rough_terrain`)."""
     from humanoid_gym.envs.base.base_config import update_from_dict
 
     update_from_dict(env_cfg, copy.deepcopy(env_cfg.evaluation.overrides or {}))
     update_from_dict(env_cfg, copy.deepcopy(getattr(env_cfg.evaluation, protocol).overrides or {}))
+    if terrain == "flat":
+        env_cfg.terrain.mesh_type = "plane"
+    elif terrain == "rough":
+        update_from_dict(env_cfg, {"terrain": copy.deepcopy(env_cfg.evaluation.rough_terrain)})
+
+
+def terrain_label(env_cfg) -> str:
+    t = env_cfg.terrain
+    return "flat" if t.mesh_type == "plane" else f"rough {t.num_rows}x{t.num_cols}"
 
 
 def evaluate_run(args) -> tuple[str, dict]:
@@ -86,8 +101,10 @@ def evaluate_run(args) -> tuple[str, dict]:
     from humanoid_gym.rl.methods import method_label
 
     protocol = getattr(args, "protocol", None) or "paper"
+    terrain = getattr(args, "terrain", None)
     env, env_cfg, runner, train_cfg, run_dir, checkpoint = load_run(
-        args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=lambda cfg: apply_evaluation_overrides(cfg, protocol)
+        args, default_num_envs=DEFAULT_NUM_ENVS,
+        edit_env_cfg=lambda cfg: apply_evaluation_overrides(cfg, protocol, terrain)
     )
     rules = getattr(env_cfg.evaluation, protocol)
     policy = runner.get_inference_policy(device=str(env.device))
@@ -104,10 +121,15 @@ def evaluate_run(args) -> tuple[str, dict]:
         print(f"warning: only {len(rollouts)} of {args.rollouts} rollouts ended within the step limit")
     summary = metrics.summarize(rollouts, env_cfg.evaluation.success_threshold, falls_in_error=rules.falls_in_error,
                                 protocol=protocol)
-    summary.update(task=args.task, method=method_label(train_cfg), run=os.path.basename(run_dir))
+    summary.update(task=args.task, method=method_label(train_cfg), run=os.path.basename(run_dir),
+                   terrain=terrain_label(env_cfg))
     tag = os.path.splitext(os.path.basename(checkpoint))[0]
     label = f"{args.task} {os.path.basename(run_dir)} {tag}"
+    if terrain or summary["terrain"] != "flat":  # flat is every task's ground: named only when asked for
+        label += f" ({summary['terrain']})"
     tag += f"_{protocol}"  # file names: both protocols' tables can sit side by side
+    if terrain:
+        tag += f"_{terrain}"
     out_dir = os.path.join(run_dir, "evaluation")
     write_tables(out_dir, tag, [(label, summary)])
     with open(os.path.join(out_dir, f"{tag}_rollouts.csv"), "w") as f:

@@ -20,6 +20,16 @@ class WalkingCfg(LeggedRobotCfg):
     class env(LeggedRobotCfg.env):
         episode_length_s = 24.0
 
+    class terrain(LeggedRobotCfg.terrain):
+        # the paper's walking ground: the reference's rough tiles with their curriculum
+        mesh_type = "heightfield"
+
+    class sim(LeggedRobotCfg.sim):
+        # rough ground (tools/contact_budget.py, random full-clip actions, 32 worlds, 3 s): contacts
+        # per world p99 8 (H1) / 20 (G1) / 9 (H1-2), max 60, pooled over worlds; constraint rows p99
+        # 33, max 59, so njmax stays 192 (the one world past it, at 256 too, was blowing up: a bad world)
+        nconmax = 48
+
     class commands:
         resampling_time = 8.0  # [s]
         heading_command = True  # yaw rate from a heading error
