@@ -19,7 +19,7 @@ G1 = Robot(
     head_camera={"body": "waist_yaw_link", "pos": [0.05366, 0.01753, 0.47387],
                  "quat": [0.91496, 0.0, 0.403545, 0.0], "fovy": 58.0},
     root_height=0.75,  # standing pelvis height at the default pose is 0.742 m
-    joint_groups={"waist": ["waist"], "arms": ["shoulder", "elbow"], "hip_yaw_roll": ["hip_yaw", "hip_roll"]},
+    joint_groups={"waist": ["waist"]},  # arms and hips: the default groups fit its joint names
     default_joint_angles={"hip_pitch": -0.4, "knee": 0.8, "ankle_pitch": -0.4},
     # the merged torso body is waist_yaw_link
     body_aliases={"torso": ["torso", "waist"]},

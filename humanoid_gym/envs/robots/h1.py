@@ -12,7 +12,7 @@ H1 = Robot(
     # standing pelvis height at the default pose is 0.981 m; spawn 1 cm above it, not the
     # reference's 1.0 m drop
     root_height=0.99,
-    joint_groups={"waist": ["torso"], "arms": ["shoulder", "elbow"], "hip_yaw_roll": ["hip_yaw", "hip_roll"]},
+    joint_groups={"waist": ["torso"]},  # arms and hips: the default groups fit its joint names
     default_joint_angles={"hip_pitch": -0.4, "knee": 0.8, "ankle": -0.4},
     overrides={
         # the reference's foot collider (its training mesh is a 0.30 x 0.03 m keel, sole at -0.070)

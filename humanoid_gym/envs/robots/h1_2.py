@@ -10,7 +10,7 @@ H1_2 = Robot(
     head_camera={"body": "torso_link", "pos": [0.125, 0.0, 0.68],
                  "quat": [0.91496, 0.0, 0.403545, 0.0], "fovy": 58.0},
     root_height=0.975,  # standing pelvis height at the default pose is 0.965 m
-    joint_groups={"waist": ["torso"], "arms": ["shoulder", "elbow"], "hip_yaw_roll": ["hip_yaw", "hip_roll"]},
+    joint_groups={"waist": ["torso"]},  # arms and hips: the default groups fit its joint names
     default_joint_angles={"hip_pitch": -0.4, "knee": 0.8, "ankle_pitch": -0.4},
     overrides={
         "*": {"asset": {"penalize_contacts_on": ["hip", "knee", "pelvis", "torso", "shoulder", "elbow"]}},
