@@ -82,3 +82,31 @@ def test_viewer_page_draws_the_scene_in_a_headless_browser(logs_root):
     assert canvas.std() > 5.0, "the screenshot is blank"
     colours = {tuple(c) for c in canvas.reshape(-1, 3)[::7].astype(int)}
     assert len(colours) > 50, f"only {len(colours)} colours: the scene was not drawn"
+
+
+def test_the_blend_weight_panel_follows_a_blended_policy(logs_root, tmp_path, monkeypatch):
+    """No browser: the panel's data is what the page plots; after a step it holds env 0's weights."""
+    pytest.importorskip("viser", reason="the viewer needs viser (pip install -e '.[viewer]')")
+    from test_task_train_play import stand_in_skill
+
+    from humanoid_gym.scripts import view
+    from humanoid_gym.scripts.train import train
+
+    stand_in_skill("walking", 3, tmp_path / "skills" / "h1" / "walking.pt")
+    stand_in_skill("reaching", 6, tmp_path / "skills" / "h1" / "reaching.pt")
+    monkeypatch.setenv("HUMANOID_GYM_SKILLS", str(tmp_path / "skills"))
+    train(get_args(argv=["--task=h1_farreach", "--num_envs=2", "--device=cpu", "--max_iterations=1"]))
+    args = get_args(argv=["--task=h1_farreach", "--device=cpu", "--load_run=-1", "--host=127.0.0.1",
+                          f"--port={_free_port()}"], extra=view.EXTRA)
+    viewer = view.open_viewer(args)
+    try:
+        assert viewer.weights_plot is not None
+        viewer.run(max_steps=3, realtime=False)
+        joints, *weights = viewer.weights_plot.data
+        assert len(joints) == viewer.env.num_actions and len(weights) == 2  # walking, reaching
+        expected = viewer.policy.blend_weights[0].numpy()
+        np.testing.assert_allclose(np.stack(weights), expected, rtol=1e-6)
+        np.testing.assert_allclose(np.stack(weights).sum(axis=0), 1.0, rtol=1e-5)  # a softmax per joint
+    finally:
+        viewer.stop()
+        viewer.close()
