@@ -26,8 +26,9 @@ def set_seed(seed: int) -> None:
         torch.cuda.manual_seed_all(seed)
 
 
-# settings runs saved before they were removed (nothing read them): dropped when such a run is rebuilt
-RETIRED_ENV_KEYS = (("env", "send_timeouts"), ("terrain", "mesh_type"))
+# settings runs saved before they were removed (nothing read them): dropped when such a run is rebuilt.
+# (terrain.mesh_type was retired once and is read again since rough terrain came: it is kept.)
+RETIRED_ENV_KEYS = (("env", "send_timeouts"),)
 
 
 def _without_retired(saved_env: dict) -> dict:

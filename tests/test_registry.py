@@ -114,6 +114,9 @@ def test_a_saved_config_rebuilds_and_a_typo_in_it_is_refused():
     env["env"]["send_timeouts"] = True  # saved by runs from before the key was retired
     env_cfg, _ = task_registry.get_cfgs("g1_reaching", saved={"env": env, "train": train})
     assert env_cfg.rewards.scales.wrist_pos == 3.0
+    walk_env, walk_train = config_dicts(*task_registry.get_cfgs("h1_walking"))
+    walk_env["terrain"]["mesh_type"] = "plane"  # a walking run trained on flat ground is rebuilt flat
+    assert task_registry.get_cfgs("h1_walking", saved={"env": walk_env, "train": walk_train})[0].terrain.mesh_type == "plane"
     env["rewards"]["scales"]["wrist_poss"] = 1.0
     with pytest.raises(UserError, match=r"'rewards\.scales\.wrist_poss'.*wrist_pos"):
         task_registry.get_cfgs("g1_reaching", saved={"env": env, "train": train})
