@@ -8,7 +8,6 @@ only what it uses, with true defaults, the known tasks and an example.
 from __future__ import annotations
 
 import argparse
-import difflib
 import os
 import re
 import sys
@@ -49,12 +48,10 @@ def known_tasks() -> list[str]:
 
 
 def check_task(name: str) -> None:
-    tasks = known_tasks()
-    if name in tasks:
-        return
-    close = difflib.get_close_matches(name, tasks, n=3, cutoff=0.6)
-    hint = f" did you mean {' or '.join(close)}?" if close else ""
-    raise UserError(f"unknown task '{name}';{hint} known tasks: {', '.join(tasks)}")
+    """UserError (with "did you mean" and the known tasks) for a name the registry lacks."""
+    from humanoid_gym.utils.task_registry import task_registry
+
+    task_registry.get_task_class(name)
 
 
 def check_device(device: str | None) -> str:
