@@ -99,7 +99,10 @@ def read_skill(path: str, skill: str) -> tuple[dict, dict]:
     """(arch, state_dict of a FrozenSkill) from a skill file or from a run's model_<it>.pt."""
     from humanoid_gym.utils import runs
 
-    loaded = runs.load_checkpoint(path, map_location="cpu")
+    return _skill_from(path, runs.load_checkpoint(path, map_location="cpu"), skill)
+
+
+def _skill_from(path: str, loaded: dict, skill: str) -> tuple[dict, dict]:
     if loaded.get("format") == SKILL_FORMAT:
         return {k: loaded[k] for k in ARCH_KEYS}, loaded["state_dict"]
     if "actor_state_dict" in loaded:
@@ -148,7 +151,10 @@ def read_action_std(path: str) -> torch.Tensor | None:
     """The learned action std (d,) a skill file or run checkpoint stores, else None (MCP's Gaussians)."""
     from humanoid_gym.utils import runs
 
-    loaded = runs.load_checkpoint(path, map_location="cpu")
+    return _action_std_from(runs.load_checkpoint(path, map_location="cpu"))
+
+
+def _action_std_from(loaded: dict) -> torch.Tensor | None:
     if loaded.get("format") == SKILL_FORMAT:
         std = loaded.get("action_std")
         return None if std is None else torch.as_tensor(std, dtype=torch.float32)
@@ -225,22 +231,20 @@ def write_skill_file(run_dir: str, checkpoint: int = -1, out: str | None = None,
     if skill not in SKILL_GOAL_DIMS:
         raise UserError(f"run {run_dir} trained '{task}', which is not a skill ({', '.join(SKILL_GOAL_DIMS)})")
     path = runs.find_checkpoint(run_dir, checkpoint)
-    arch, state = read_skill(path, skill)
+    loaded = runs.load_checkpoint(path, map_location="cpu")  # read once: the actor and its std
+    arch, state = _skill_from(path, loaded, skill)
     check_arch(arch, skill, robot, arch["num_actions"], path)
-    out = out or default_skill_file(robot, skill)
-    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-    record = {"format": SKILL_FORMAT, **arch, "state_dict": state, "source": path}
-    std = read_action_std(path)
-    if std is not None:
-        record["action_std"] = std
-    torch.save(record, out)
-    return out
+    return _write_skill_record(out or default_skill_file(robot, skill), arch, state, path, _action_std_from(loaded))
 
 
 def save_skill(skill: FrozenSkill, out: str, source: str = "", action_std=None) -> str:
     """Write an in-memory FrozenSkill in the skill-file format (tests, conversions)."""
+    return _write_skill_record(out, skill.arch, skill.state_dict(), source, action_std)
+
+
+def _write_skill_record(out: str, arch: dict, state: dict, source: str, action_std) -> str:
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-    record = {"format": SKILL_FORMAT, **skill.arch, "state_dict": skill.state_dict(), "source": source}
+    record = {"format": SKILL_FORMAT, **arch, "state_dict": state, "source": source}
     if action_std is not None:
         record["action_std"] = torch.as_tensor(action_std, dtype=torch.float32)
     torch.save(record, out)
