@@ -24,6 +24,7 @@ from humanoid_gym.envs import observations as obs_fn
 from humanoid_gym.envs.base.base_config import BaseConfig
 from humanoid_gym.envs.skills.goal_skill import place_in_heading_frame
 from humanoid_gym.envs.skills.reaching import sample_sphere_in_box
+from humanoid_gym.envs.skills.squatting import sample_heights
 from humanoid_gym.envs.skills.stepping import sample_step_offsets
 from humanoid_gym.utils.errors import UserError
 from humanoid_gym.utils.math import heading_yaw, quat_rotate_inverse, quat_to_euler_xyz, yaw_quat
@@ -188,8 +189,7 @@ class TimedTargets:
                                    for box in (g.left_wrist_box, g.right_wrist_box)])[None]
             self.target = place_in_heading_frame(self.anchor_pos, self.anchor_yaw, r.wrist_home + offsets)
         elif self.skill == "squatting":
-            z = g.height_mean + g.height_std * torch.randn(1)
-            self.target = torch.clamp(z, g.height_range[0], g.height_range[1])
+            self.target = sample_heights(g, 1)
         else:
             offsets = sample_step_offsets(g.feet_max_radius, 1)
             offsets = torch.cat((offsets, torch.zeros_like(offsets[..., :1])), dim=-1)

@@ -12,6 +12,12 @@ from humanoid_gym.envs import observations as obs_fn
 from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
 
 
+def sample_heights(goals, count: int, device="cpu") -> torch.Tensor:
+    """(count,) pelvis targets ~ N(goals.height_mean, goals.height_std), clipped to goals.height_range."""
+    z = goals.height_mean + goals.height_std * torch.randn(count, device=device)
+    return torch.clamp(z, goals.height_range[0], goals.height_range[1])
+
+
 class SquattingCfg(GoalSkillCfg):
     class asset(GoalSkillCfg.asset):
         # the legs fold (squatting) or lift (stepping) near the ground: a knee or hip that
@@ -43,9 +49,7 @@ class SquattingEnv(GoalSkillEnv):
         self.height_target = torch.zeros(self.num_envs, device=self.device)
 
     def sample_heights(self, count: int) -> torch.Tensor:
-        g = self.cfg.goals
-        z = g.height_mean + g.height_std * torch.randn(count, device=self.device)
-        return torch.clamp(z, g.height_range[0], g.height_range[1])
+        return sample_heights(self.cfg.goals, count, self.device)
 
     def _resample_goals(self, mask: torch.Tensor) -> None:
         self.height_target[:] = torch.where(mask, self.sample_heights(self.num_envs), self.height_target)
