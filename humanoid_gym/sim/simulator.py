@@ -19,12 +19,13 @@ import numpy as np
 import torch
 import warp as wp
 
+from humanoid_gym.utils.cli import is_verbose
 
 
 def _init_warp_quietly() -> None:
     """Start Warp without its banner, its per-kernel "Module ... load" lines and, on a machine without
     CUDA, the driver warning its C++ side prints to stderr; HUMANOID_GYM_VERBOSE=1 shows them all."""
-    if os.environ.get("HUMANOID_GYM_VERBOSE", "0") == "1":
+    if is_verbose():
         wp.init()
         return
     wp.config.quiet = True
