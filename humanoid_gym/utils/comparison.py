@@ -10,7 +10,7 @@ import csv
 import io
 import math
 
-from humanoid_gym.utils.metrics import _num
+from humanoid_gym.utils.metrics import _num, error_cell, latex_tabular, markdown_grid
 
 FEASIBILITY = (("tilt", "Tilt [rad]", r"Tilt [rad]", 3), ("height", "h [m]", r"$h$ [m]", 3),
                ("torque", "τ [N·m]", r"$\tau$ [N$\cdot$m]", 2), ("power", "P [W]", r"$P$ [W]", 2))
@@ -52,7 +52,7 @@ def _table(rows, pm: str, mark: str, headers) -> list[list[str]]:
             if s is None:
                 line.append("–")
                 continue
-            line.append(f"{_num(s['error_mean'], 3)} {pm} {_num(s['error_std'], 3)}" + (mark if succeeded(s) else ""))
+            line.append(error_cell(s, pm) + (mark if succeeded(s) else ""))
         mine = [s for (mm, _), s in cells.items() if mm == m]
         line += [_num(_feasibility(mine, key), digits) for key, _, _, digits in FEASIBILITY]
         out.append(line)
@@ -61,9 +61,7 @@ def _table(rows, pm: str, mark: str, headers) -> list[list[str]]:
 
 def markdown(rows: list[tuple[str, dict]]) -> str:
     table = _table(rows, "±", " ✓", [h for _, h, _, _ in FEASIBILITY])
-    lines = ["| " + " | ".join(table[0]) + " |", "|---|" + "---:|" * (len(table[0]) - 1)]
-    lines += ["| " + " | ".join(line) + " |" for line in table[1:]]
-    return "\n".join(lines) + "\n" + "\n✓: mean Error below the task's success threshold\n"
+    return markdown_grid(table[0], table[1:]) + "\n✓: mean Error below the task's success threshold\n"
 
 
 def latex(rows: list[tuple[str, dict]]) -> str:
@@ -73,9 +71,7 @@ def latex(rows: list[tuple[str, dict]]) -> str:
     table = _table(rows, r"$\pm$", r" \checkmark", [h for _, _, h, _ in FEASIBILITY])
     head = [esc(c) for c in table[0][: len(table[0]) - len(FEASIBILITY)]] + table[0][len(table[0]) - len(FEASIBILITY):]
     body = [" & ".join(esc(c) for c in line) + r" \\" for line in table[1:]]
-    return "\n".join([r"% \checkmark needs \usepackage{amssymb}",
-                      r"\begin{tabular}{l" + "r" * (len(head) - 1) + "}", r"\toprule", " & ".join(head) + r" \\",
-                      r"\midrule", *body, r"\bottomrule", r"\end{tabular}"]) + "\n"
+    return "\n".join([r"% \checkmark needs \usepackage{amssymb}", *latex_tabular(head, body)]) + "\n"
 
 
 def csv_text(rows: list[tuple[str, dict]]) -> str:

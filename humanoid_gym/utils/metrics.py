@@ -143,12 +143,29 @@ def _num(x: float, digits: int) -> str:
     return "–" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{digits}f}"
 
 
+def error_cell(s: dict, pm: str) -> str:
+    """Error mean ± std of a summary, as every table writes it (`pm`: "±" or LaTeX's)."""
+    return f"{_num(s['error_mean'], 3)} {pm} {_num(s['error_std'], 3)}"
+
+
+def markdown_grid(header: list[str], rows: list[list[str]]) -> str:
+    """A markdown table, the first column left-aligned and the others right-aligned."""
+    lines = ["| " + " | ".join(header) + " |", "|---|" + "---:|" * (len(header) - 1)]
+    return "\n".join(lines + ["| " + " | ".join(row) + " |" for row in rows]) + "\n"
+
+
+def latex_tabular(header: list[str], body: list[str]) -> list[str]:
+    """The lines of a booktabs tabular: `header` cells and `body` lines, both already escaped."""
+    return [r"\begin{tabular}{l" + "r" * (len(header) - 1) + "}", r"\toprule", " & ".join(header) + r" \\",
+            r"\midrule", *body, r"\bottomrule", r"\end{tabular}"]
+
+
 def _cells(label: str, s: dict, pm: str) -> list[str]:
     success = "–" if math.isnan(s["success_rate"]) else f"{100 * s['success_rate']:.0f}%"
     return [
         label,
         s.get("protocol") or "–",
-        f"{_num(s['error_mean'], 3)} {pm} {_num(s['error_std'], 3)}",
+        error_cell(s, pm),
         success,
         f"{s['falls']}/{s['rollouts']}",
         _num(s["tilt"], 3),
@@ -160,9 +177,7 @@ def _cells(label: str, s: dict, pm: str) -> list[str]:
 
 
 def markdown_table(rows: list[tuple[str, dict]]) -> str:
-    lines = ["| " + " | ".join(HEADERS) + " |", "|---|" + "---:|" * (len(HEADERS) - 1)]
-    lines += ["| " + " | ".join(_cells(label, s, "±")) + " |" for label, s in rows]
-    return "\n".join(lines) + "\n"
+    return markdown_grid(list(HEADERS), [_cells(label, s, "±") for label, s in rows])
 
 
 def latex_table(rows: list[tuple[str, dict]]) -> str:
@@ -174,10 +189,7 @@ def latex_table(rows: list[tuple[str, dict]]) -> str:
         cells = _cells(label, s, r"$\pm$")
         cells = [esc(cells[0])] + [c.replace("%", r"\%").replace("–", "--") for c in cells[1:]]
         body.append(" & ".join(cells) + r" \\")
-    return "\n".join(
-        [r"\begin{tabular}{l" + "r" * (len(HEADERS) - 1) + "}", r"\toprule", " & ".join(LATEX_HEADERS) + r" \\",
-         r"\midrule", *body, r"\bottomrule", r"\end{tabular}"]
-    ) + "\n"
+    return "\n".join(latex_tabular(list(LATEX_HEADERS), body)) + "\n"
 
 
 def csv_table(rows: list[tuple[str, dict]]) -> str:
