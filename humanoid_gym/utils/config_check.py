@@ -29,6 +29,8 @@ def _kind(value) -> str:
 # saved kind -> the config kinds it may stand for (yaml writes 1.0 as 1.0 but a user may write 1)
 _FITS = {"int": {"int", "float"}, "float": {"float"}, "bool": {"bool"}, "str": {"str"}, "list": {"list"},
          "dict": {"dict", "group"}}
+# keys that hold a run's name or its index (legged_gym's load_run: -1 or '<date>_<run>')
+_NAME_OR_INDEX = {"load_run"}
 
 
 def check_saved_types(cfg, saved: dict, where: str, path: str = "") -> None:
@@ -45,6 +47,8 @@ def check_saved_types(cfg, saved: dict, where: str, path: str = "") -> None:
         if expected in ("none", "dict") or found == "none" and expected != "group":
             continue  # optional values, and free-form dicts (reward scales, skills), take any content
         if expected == "float" and found == "int" or expected in _FITS.get(found, ()):
+            continue
+        if key in _NAME_OR_INDEX and found in ("int", "str"):
             continue
         raise UserError(f"{where}: '{name}' is {value!r} ({found}), but the config expects a {expected} "
                         f"like {current!r}; fix the value in the file")
