@@ -10,10 +10,10 @@ cd "$(dirname "$0")/.."
 for tgz in "$from"/*.tgz; do
   [ -e "$tgz" ] || continue
   task=$(basename "$tgz" .tgz)
-  name=$(tar tzf "$tgz" | head -1 | cut -d/ -f1)
+  listing=$(tar tzf "$tgz"); name=${listing%%/*}
   tmp=$(mktemp -d)
   tar xzf "$tgz" -C "$tmp"
-  tar tzf "$tgz" | grep -q '/model_[0-9]*\.pt$' || { echo "$task: no checkpoint in $tgz, kept the old chunk"; rm -rf "$tmp"; continue; }
+  grep -q '/model_[0-9]*\.pt$' <<< "$listing" || { echo "$task: no checkpoint in $tgz, kept the old chunk"; rm -rf "$tmp"; continue; }
   for old in runs/"$task"/*/; do
     [ -d "$old" ] && [ "$(basename "$old")" != "$name" ] || continue
     cp -n "$old"/events.out.tfevents.* "$tmp/$name/" 2>/dev/null || true

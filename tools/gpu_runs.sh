@@ -19,18 +19,20 @@ export PYTHONUNBUFFERED=1 HUMANOID_GYM_LOGS=${HUMANOID_GYM_LOGS:-/tmp/hg_logs}
 t0=$(date +%s)
 TASKS=${TASKS:-"h1_walking h1_squatting h1_stepping"}
 trainer='humanoid_gym/scripts/train.py'
+pids=/tmp/gpu_runs.pids  # the timeout wrappers of this tool's runs (they pass a SIGINT on to train.py)
+running() { local p; for p in $(cat "$pids" 2>/dev/null); do kill -0 "$p" 2>/dev/null && return 0; done; return 1; }
 
 newest_run() { ls -td "$HUMANOID_GYM_LOGS/$1"/*/ 2>/dev/null | head -1; }
 
 pack() {
   local out="$OUT/progress.txt"
-  nvidia-smi --query-gpu=name,utilization.gpu,memory.used,memory.total --format=csv,noheader > "$out"
+  nvidia-smi --query-gpu=name,utilization.gpu,memory.used,memory.total --format=csv,noheader > "$out" 2>&1
   for t in $TASKS; do
     local run last
     run=$(newest_run "$t")
     echo "== $t ${run:+$(basename "$run")}" >> "$out"
     # the compact per-iteration lines carry the iteration, env-steps/s, reward and Error
-    grep -aE '^it [0-9]|error|stopped|saved|interrupt|Traceback' "/tmp/train_$t.log" 2>/dev/null | tail -n 3 | cut -c1-220 >> "$out"
+    grep -aE '^it [0-9]|^error:|^stopped|interrupt|Traceback|Killed' "/tmp/train_$t.log" 2>/dev/null | tail -n 3 | cut -c1-220 >> "$out"
     [ -n "$run" ] || continue
     last=$(ls "$run" | grep -E '^model_[0-9]+\.pt$' | sort -t_ -k2 -n | tail -1)
     [ -n "$last" ] || continue
@@ -42,7 +44,7 @@ pack() {
 
 case "$mode" in
   start)
-    seconds=$1; wait_s=$2; shift 2
+    seconds=$1; wait_s=$2; shift 2; : > "$pids"
     for t in $TASKS; do
       resume=()
       chunk=$(ls -d runs/"$t"/*/ 2>/dev/null | sort | tail -1)
@@ -52,17 +54,18 @@ case "$mode" in
       fi
       setsid nohup timeout --signal=INT "$seconds" python3 "$trainer" --task="$t" --headless "${resume[@]}" "$@" \
         > "/tmp/train_$t.log" 2>&1 < /dev/null &
+      echo $! >> "$pids"
       echo "started $t ${resume[*]}"
     done ;;
   poll) wait_s=${1:-0} ;;
   stop)
-    pkill -INT -f "$trainer"
-    wait_s=0; for _ in $(seq 60); do pgrep -f "$trainer" > /dev/null || break; sleep 2; done ;;
+    for p in $(cat "$pids" 2>/dev/null); do kill -INT "$p" 2>/dev/null; done
+    wait_s=0; for _ in $(seq 60); do running || break; sleep 2; done ;;
   *) echo "usage: gpu_runs.sh start SECONDS WAIT [train.py flags] | poll WAIT | stop"; exit 2 ;;
 esac
 while [ $(( $(date +%s) - t0 )) -lt "$wait_s" ]; do
   sleep 10
-  pgrep -f "$trainer" > /dev/null || { echo "no run is training any more"; break; }
+  running || { echo "no run is training any more"; break; }
 done
 pack
 echo "call took $(( $(date +%s) - t0 )) s"
