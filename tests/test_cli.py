@@ -3,6 +3,7 @@ per-script help, quiet output, runs that can be moved, and -1 as the newest run.
 
 import importlib
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -212,6 +213,9 @@ def test_training_output_is_quiet_and_plain_when_piped(tmp_path):
     assert lines[0].startswith("run folder: " + str(tmp_path / "logs" / "h1_walking"))
     compact = [line for line in lines if line.startswith("it 2/3 ")]
     assert compact and "steps/s" in compact[0] and "reward" in compact[0] and "ETA" in compact[0]
+    # one base for the compact lines and rsl_rl's blocks: the first and the last of three iterations
+    blocks = re.findall(r"Learning iteration (\d+/\d+)", out.stdout)
+    assert blocks == ["1/3", "3/3"], blocks
 
 
 def test_episode_reward_terms_average_over_ended_episodes():

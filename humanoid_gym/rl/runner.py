@@ -10,11 +10,13 @@ import re
 import statistics
 import sys
 
+import torch
 from rsl_rl.runners import OnPolicyRunner
 from rsl_rl.utils.utils import resolve_callable
 
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.vision import IMAGE_GROUPS
+from humanoid_gym.sim.memory import check_fits
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
 
@@ -92,6 +94,18 @@ def _shape_mismatches(expected: dict, found: dict) -> list[str]:
 
 
 _ESCAPES = re.compile(r"\x1b\[[0-9;]*m")
+# rsl_rl's block counts iterations from 0 ("Learning iteration 4/5" is the fifth of five): the compact
+# lines count from 1, so the block is given the same base
+_BLOCK_ITERATION = re.compile(r"Learning iteration (\d+)/(\d+)")
+
+
+def rollout_bytes(env, num_steps: int) -> int:
+    """What rsl_rl's RolloutStorage allocates: every observation group, the actions with the
+    policy's mean and std, and six scalars (reward, done, value, log prob, return, advantage), for
+    each step of each world."""
+    obs = env.get_observations()
+    per_world = sum(v[0].numel() * v.element_size() for v in obs.values(include_nested=True, leaves_only=True))
+    return num_steps * env.num_envs * (per_world + 4 * (3 * env.num_actions + 6))
 
 
 class ThresholdReached(Exception):
@@ -106,6 +120,10 @@ class Runner(OnPolicyRunner):
     def __init__(self, env, train_cfg: dict, log_dir: str | None = None, device: str = "cpu",
                  full_log_interval: int = 50, verbose: bool = False, stop_at_error: float | None = None,
                  stop_patience: int = 50) -> None:
+        steps = train_cfg["num_steps_per_env"]
+        check_fits(rollout_bytes(env, steps), torch.device(device),
+                   f"PPO's rollout storage for {env.num_envs:,} worlds x {steps} steps",
+                   "use fewer worlds (--num_envs) or steps (runner.num_steps_per_env)")
         quiet = contextlib.nullcontext() if verbose else contextlib.redirect_stdout(io.StringIO())
         with quiet:  # rsl_rl prints both models' layer lists at construction
             super().__init__(env, train_cfg, log_dir=log_dir, device=device)
@@ -143,8 +161,6 @@ class Runner(OnPolicyRunner):
         # once an episode has ended
         below = bool(errors) and bool(self.logger.rewbuffer) and statistics.mean(errors) < self.stop_at_error
         if self.is_distributed:  # every rank must leave the loop at the same iteration
-            import torch
-
             flag = torch.tensor([0.0 if below else 1.0], device=self.device)
             torch.distributed.all_reduce(flag)
             below = flag.item() == 0.0
@@ -169,6 +185,7 @@ class Runner(OnPolicyRunner):
             return
         done = it + 1 - start_it
         if self.verbose or done == 1 or (it + 1) % self.full_log_interval == 0 or it + 1 == total_it:
+            text = _BLOCK_ITERATION.sub(lambda m: f"Learning iteration {int(m.group(1)) + 1}/{m.group(2)}", text)
             print(text if sys.stdout.isatty() else _ESCAPES.sub("", text), end="", flush=True)
             return
         steps = self.cfg["num_steps_per_env"] * self.env.num_envs * logger.gpu_world_size
