@@ -17,7 +17,7 @@ SKILL_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b
 
 
 class PolicyViewer:
-    def __init__(self, env, policy, env_index: int = 0, host: str = "0.0.0.0", port: int = 8080) -> None:
+    def __init__(self, env, policy, env_index: int = 0, host: str = "127.0.0.1", port: int = 8080) -> None:
         import viser
 
         from humanoid_gym.sim.web_scene import WebScene

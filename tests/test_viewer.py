@@ -110,3 +110,11 @@ def test_the_blend_weight_panel_follows_a_blended_policy(logs_root, tmp_path, mo
     finally:
         viewer.stop()
         viewer.close()
+
+
+def test_the_viewer_serves_this_machine_only_unless_told():
+    """A policy viewer is not published to the network by default: --host=0.0.0.0 opens it."""
+    from humanoid_gym.scripts import view
+
+    assert get_args(argv=["--task=h1_walking"], extra=view.EXTRA).host == "127.0.0.1"
+    assert get_args(argv=["--task=h1_walking", "--host=0.0.0.0"], extra=view.EXTRA).host == "0.0.0.0"

@@ -131,6 +131,11 @@ def measure(args) -> dict:
     return result
 
 
+def _memory_cell(gb: float) -> str:
+    """Device memory is read from CUDA; the CPU has no such figure (n/a, not a NaN)."""
+    return "n/a" if gb != gb else f"{gb:.2f}"
+
+
 def table(results: list[dict], task: str) -> str:
     mode = "env step as one CUDA graph" if results[0]["graph"] and results[0]["card"] != "cpu" else "eager env step"
     head = f"{task} ({results[0].get('variant', 'project')} dynamics, {results[0].get('terrain', 'plane')}) on {results[0]['card']} ({results[0]['device']}, {mode}); env-steps/s"
@@ -146,7 +151,7 @@ def table(results: list[dict], task: str) -> str:
         renders = f" {r['renders']:,.0f} |" if vision else ""
         lines.append(
             f"| {r['num_envs']} | {r['physics']:,.0f} |{renders} {r['env_step']:,.0f} | {r['env_policy']:,.0f} "
-            f"| {r['ppo']:,.0f} | {r['ppo_iteration_s']:.2f} | {r['memory_gb']:.2f} |"
+            f"| {r['ppo']:,.0f} | {r['ppo_iteration_s']:.2f} | {_memory_cell(r['memory_gb'])} |"
         )
     return "\n".join(lines)
 

@@ -15,7 +15,8 @@ from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main  # noqa: E402
 
 EXTRA = [
     {"name": "--env", "type": int, "default": 0, "min": 0, "help": "which env to show (default: %(default)s)"},
-    {"name": "--host", "type": str, "default": "0.0.0.0", "help": "address to serve on (default: %(default)s)"},
+    {"name": "--host", "type": str, "default": "127.0.0.1",
+     "help": "address to serve on; 0.0.0.0 shows the viewer to the whole network (default: %(default)s)"},
     {"name": "--port", "type": int, "default": 8080, "min": 1, "help": "port; the next free one if taken (default: %(default)s)"},
     {"name": "--steps", "type": int, "default": None, "min": 1, "help": "stop after this many policy steps (default: run until Ctrl-C)"},
 ]
@@ -38,9 +39,20 @@ def open_viewer(args):
     return viewer
 
 
+def check_viewer_installed() -> None:
+    """viser is an extra (setup.py): say how to get it before a run is loaded, not after."""
+    from humanoid_gym.utils.errors import UserError
+
+    try:
+        import viser  # noqa: F401
+    except ImportError:
+        raise UserError('view.py needs the viewer extra: pip install -e ".[viewer]"') from None
+
+
 def main() -> None:
     args = get_args("Watch a trained policy live in the browser (viser).", EXTRA, flags=RUN_FLAGS, example=EXAMPLE,
                     defaults={"num_envs": 1, "load_run": -1})
+    check_viewer_installed()
     viewer = open_viewer(args)
     try:
         viewer.run(args.steps)
