@@ -123,3 +123,25 @@ def test_stepping_trains_and_evaluates(logs_root):
                                           extra=EXTRA))
     assert summary["protocol"] == "strict" and not summary["falls_in_error"]
     assert os.path.isfile(os.path.join(run, "evaluation", "model_1_strict.md"))
+
+
+def test_walking_can_be_evaluated_at_a_turn_or_sideways_command():
+    """--command holds (v_x, v_y, yaw rate) through the rollout; the heading controller stays off."""
+    import humanoid_gym.envs  # noqa: F401
+    from types import SimpleNamespace
+
+    from humanoid_gym.scripts.evaluate import parse_command
+    from humanoid_gym.utils.errors import UserError
+    from humanoid_gym.utils.task_registry import task_registry
+
+    env_cfg, _ = task_registry.get_cfgs("h1_walking")
+    apply_evaluation_overrides(env_cfg, "paper", "flat", parse_command("0,0,0.5"))
+    env, _ = task_registry.make_env("h1_walking", SimpleNamespace(num_envs=2, device="cpu", seed=0), env_cfg)
+    for _ in range(3):
+        env.step(torch.zeros(env.num_envs, env.num_actions))
+    assert torch.allclose(env.commands[:, :3], torch.tensor([0.0, 0.0, 0.5]).expand(2, 3))
+    with pytest.raises(UserError, match="three numbers"):
+        parse_command("0.5,0")
+    reaching_cfg, _ = task_registry.get_cfgs("h1_reaching")
+    with pytest.raises(UserError, match="walking"):
+        apply_evaluation_overrides(reaching_cfg, "paper", None, [1.0, 0.0, 0.0])

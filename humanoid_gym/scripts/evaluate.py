@@ -45,6 +45,8 @@ EXTRA = [
      "help": "paper: the reference's evaluation, for tables next to the paper's; strict: this project's (default: paper)"},
     {"name": "--terrain", "type": str, "default": None, "choices": TERRAINS,
      "help": "rough: the reference's 5 x 5 evaluation tiles; flat: a plane (default: the env's, walking rough, tasks flat)"},
+    {"name": "--command", "type": str, "default": None,
+     "help": "walking: a fixed command v_x,v_y,yaw_rate (m/s, m/s, rad/s) instead of the protocol's 1,0,0 ahead"},
 ]
 DEFAULT_NUM_ENVS = 4
 EXAMPLE = ("python humanoid_gym/scripts/evaluate.py --task=h1_reaching --load_run=-1\n"
@@ -74,9 +76,26 @@ def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_
     return collector.rollouts[:rollouts]
 
 
-def apply_evaluation_overrides(env_cfg, protocol: str = "paper", terrain: str | None = None) -> None:
+def parse_command(flag: str | None) -> list[float] | None:
+    """--command=v_x,v_y,yaw_rate -> three finite floats."""
+    from humanoid_gym.utils.errors import UserError
+
+    if flag is None:
+        return None
+    try:
+        values = [float(v) for v in flag.split(",")]
+    except ValueError:
+        values = []
+    if len(values) != 3 or not all(math.isfinite(v) for v in values):
+        raise UserError(f"--command={flag}: give three numbers v_x,v_y,yaw_rate, e.g. --command=0,0.5,0")
+    return values
+
+
+def apply_evaluation_overrides(env_cfg, protocol: str = "paper", terrain: str | None = None,
+                               command: list[float] | None = None) -> None:
     """The task's evaluation overrides, then the protocol's (`evaluation.paper` / `.strict`), then
-    --terrain: `flat` a plane, `rough` the evaluation tiles (`evaluation.rough_terrain`)."""
+    --terrain: `flat` a plane, `rough` the evaluation tiles (`evaluation.rough_terrain`), then
+    --command: walking's fixed (v_x, v_y, yaw rate), the yaw rate given, not a heading held."""
     from humanoid_gym.envs.base.base_config import update_from_dict
 
     update_from_dict(env_cfg, copy.deepcopy(env_cfg.evaluation.overrides or {}))
@@ -85,6 +104,12 @@ def apply_evaluation_overrides(env_cfg, protocol: str = "paper", terrain: str | 
         env_cfg.terrain.mesh_type = "plane"
     elif terrain == "rough":
         update_from_dict(env_cfg, {"terrain": copy.deepcopy(env_cfg.evaluation.rough_terrain)})
+    if command is not None:
+        from humanoid_gym.utils.errors import UserError
+
+        if not hasattr(getattr(env_cfg, "commands", None), "fixed"):
+            raise UserError("--command is for the walking skill, whose goal is a velocity command")
+        env_cfg.commands.fixed, env_cfg.commands.heading_command = list(command), False
 
 
 def terrain_label(env_cfg) -> str:
@@ -102,9 +127,10 @@ def evaluate_run(args) -> tuple[str, dict]:
 
     protocol = getattr(args, "protocol", None) or "paper"
     terrain = getattr(args, "terrain", None)
+    command = parse_command(getattr(args, "command", None))
     env, env_cfg, runner, train_cfg, run_dir, checkpoint = load_run(
         args, default_num_envs=DEFAULT_NUM_ENVS,
-        edit_env_cfg=lambda cfg: apply_evaluation_overrides(cfg, protocol, terrain)
+        edit_env_cfg=lambda cfg: apply_evaluation_overrides(cfg, protocol, terrain, command)
     )
     rules = getattr(env_cfg.evaluation, protocol)
     policy = runner.get_inference_policy(device=str(env.device))
@@ -130,6 +156,9 @@ def evaluate_run(args) -> tuple[str, dict]:
     tag += f"_{protocol}"  # file names: both protocols' tables can sit side by side
     if terrain:
         tag += f"_{terrain}"
+    if command is not None:
+        label += " (command " + ",".join(f"{v:g}" for v in command) + ")"
+        tag += "_command_" + "_".join(f"{v:g}" for v in command)
     out_dir = os.path.join(run_dir, "evaluation")
     write_tables(out_dir, tag, [(label, summary)])
     with open(os.path.join(out_dir, f"{tag}_rollouts.csv"), "w") as f:
