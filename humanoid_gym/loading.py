@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import os
 
-from humanoid_gym.registry import task_registry
+from humanoid_gym.registry import config_dicts, task_registry
 from humanoid_gym.utils import runs
-from humanoid_gym.utils.config_check import check_saved_types
+from humanoid_gym.utils.config_check import check_saved_types, check_values
 from humanoid_gym.utils.errors import UserError
 
 
@@ -18,7 +18,8 @@ def disable_training_randomisation(env_cfg) -> None:
 
 
 def saved_configs(task: str, saved: dict, run_dir: str):
-    """The task's configs with a run's saved values written in, each value type-checked first."""
+    """The task's configs with a run's saved values written in, each value type-checked first and
+    every number checked after (a `.nan` is the right type)."""
     from humanoid_gym.rl.methods import saved_method
 
     method, _ = saved_method(saved)
@@ -26,7 +27,9 @@ def saved_configs(task: str, saved: dict, run_dir: str):
     where = os.path.join(run_dir, runs.CONFIG_FILE)
     check_saved_types(env_cfg, saved["env"], where, "env.")
     check_saved_types(train_cfg, saved["train"], where, "train.")
-    return task_registry.get_cfgs(task, saved=saved)
+    env_cfg, train_cfg = task_registry.get_cfgs(task, saved=saved)
+    check_values(*config_dicts(env_cfg, train_cfg), where)
+    return env_cfg, train_cfg
 
 
 def resolve_run(args, default_num_envs: int = 1, edit_env_cfg=None):

@@ -7,7 +7,6 @@ when first imported; `humanoid_gym.utils.task_registry` is the legged_gym addres
 from __future__ import annotations
 
 import copy
-import difflib
 import random
 
 import numpy as np
@@ -15,6 +14,7 @@ import torch
 
 from humanoid_gym.envs import catalog
 from humanoid_gym.envs.base.base_config import to_dict, update_from_dict
+from humanoid_gym.utils.cli import check_task
 from humanoid_gym.utils.errors import UserError
 
 
@@ -56,10 +56,7 @@ class TaskRegistry:
         return sorted(self.task_classes)
 
     def _check(self, name: str) -> None:
-        if name not in self.task_classes:
-            near = difflib.get_close_matches(name, self.task_names(), n=3)
-            hint = f"did you mean {', '.join(near)}? " if near else ""
-            raise UserError(f"unknown task '{name}'; {hint}known tasks: {', '.join(self.task_names())}")
+        check_task(name, self.task_names())
 
     def get_task_class(self, name: str) -> type:
         self._check(name)

@@ -248,3 +248,152 @@ def test_dependencies_are_bounded_and_installed_within_bounds():
         spec = reqs[name].specifier
         assert any(s.operator in ("<", "==", "~=") for s in spec), f"{name} has no upper bound in setup.py"
         assert version(name) in spec, f"installed {name} {version(name)} is outside {spec}"
+
+
+# ------------------------------------------------------------------ checked before the heavy imports
+def test_bad_flags_are_refused_before_torch_warp_or_mujoco_load():
+    """A one-line error should not wait seconds for imports it does not need."""
+    code = (
+        "import sys\n"
+        "from humanoid_gym.utils.cli import get_args\n"
+        "from humanoid_gym.utils.errors import UserError\n"
+        "for argv in (['--task=h1_walkng'], ['--num_envs=0'], ['--seed=-2'], ['--device=gpu']):\n"
+        "    try:\n"
+        "        get_args(argv=argv)\n"
+        "    except UserError:\n"
+        "        continue\n"
+        "    raise SystemExit(f'{argv} was accepted')\n"
+        "print(sorted(m for m in ('torch', 'warp', 'mujoco', 'mujoco_warp') if m in sys.modules))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "[]"
+
+
+def test_the_task_names_read_from_the_catalog_are_the_registry_s():
+    from humanoid_gym.utils.cli import catalog_task_names
+    from humanoid_gym.utils.task_registry import task_registry
+
+    assert catalog_task_names() == task_registry.task_names()
+
+
+# ---------------------------------------------------------------------------------- seeds, devices
+@pytest.mark.parametrize("seed", ["-2", str(2**32)])
+def test_a_seed_numpy_cannot_take_is_one_line(seed, logs_root, monkeypatch, capsys):
+    one_error(run_script("train", f"--seed={seed}", *CPU, monkeypatch=monkeypatch, capsys=capsys),
+              "--seed must be -1 (draw one) or between 0 and 2**32 - 1", f"(got {seed})")
+    assert not logs_root.exists()
+
+
+def test_cpu_0_is_the_cpu():
+    from humanoid_gym.utils.cli import get_args
+
+    assert get_args(argv=["--device=cpu:0"]).device == "cpu"
+
+
+def test_view_without_the_viewer_extra_says_how_to_install_it(monkeypatch, capsys):
+    monkeypatch.setitem(sys.modules, "viser", None)  # as if viser were not installed
+    one_error(run_script("view", "--device=cpu", monkeypatch=monkeypatch, capsys=capsys),
+              'pip install -e ".[viewer]"')
+
+
+def test_ctrl_c_saves_exits_130_and_a_drawn_seed_is_recorded(logs_root, monkeypatch, capsys):
+    from humanoid_gym.rl.runner import Runner
+
+    print_iteration = Runner._print_iteration
+
+    def ctrl_c_after_the_first_iteration(self, *args, **kwargs):
+        print_iteration(self, *args, **kwargs)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(Runner, "_print_iteration", ctrl_c_after_the_first_iteration)
+    code, out, err = run_script("train", "--seed=-1", "--max_iterations=5", *CPU, monkeypatch=monkeypatch,
+                                capsys=capsys)
+    assert code == 130, err
+    assert not any("Traceback" in line for line in err), err
+    (run,) = (logs_root / "h1_walking").iterdir()
+    assert "model_0.pt" in os.listdir(run) and f"interrupted: saved {run / 'model_0.pt'}" in out
+    drawn = [line for line in out.splitlines() if line.startswith("seed: ")]
+    assert drawn == [f"seed: {drawn[0].split()[1]} (drawn for --seed=-1)"]
+    assert yaml.safe_load(open(run / "config.yaml"))["train"]["seed"] == int(drawn[0].split()[1])
+
+
+# ------------------------------------------------------------------------------- no NaN gets in
+@pytest.mark.parametrize("group, key, value, expected", [
+    ("rewards", "tracking_sigma", float("nan"), "'env.rewards.tracking_sigma' is nan"),
+    ("rewards.scales", "base_height", float("inf"), "'env.rewards.scales.base_height' is inf"),
+    ("sim", "dt", float("nan"), "'env.sim.dt' is nan"),
+    ("sim", "dt", 0.0, "'env.sim.dt' must be positive"),
+    ("control", "decimation", 0, "'env.control.decimation' must be positive"),
+    ("env", "num_envs", -4, "'env.env.num_envs' must be positive"),
+])
+def test_a_bad_number_in_the_config_classes_is_one_line(group, key, value, expected, logs_root, monkeypatch,
+                                                       capsys):
+    from humanoid_gym.utils.task_registry import task_registry
+
+    cfg = task_registry.env_cfgs["h1_walking"]
+    for name in group.split("."):
+        cfg = getattr(cfg, name)
+    monkeypatch.setattr(cfg, key, value)
+    one_error(run_script("train", "--max_iterations=1", "--device=cpu", monkeypatch=monkeypatch, capsys=capsys),
+              "the config of h1_walking", expected)
+    assert not logs_root.exists()
+
+
+def test_a_bad_number_in_the_ppo_config_is_one_line(logs_root, monkeypatch, capsys):
+    from humanoid_gym.utils.task_registry import task_registry
+
+    monkeypatch.setattr(task_registry.train_cfgs["h1_walking"].algorithm, "learning_rate", float("nan"))
+    one_error(run_script("train", "--max_iterations=1", *CPU, monkeypatch=monkeypatch, capsys=capsys),
+              "'train.algorithm.learning_rate' is nan")
+    assert not logs_root.exists()
+
+
+def _edit_saved(run, path, value):
+    config = os.path.join(run, "config.yaml")
+    saved = yaml.safe_load(open(config))
+    group = saved
+    for key in path.split(".")[:-1]:
+        group = group[key]
+    group[path.split(".")[-1]] = value
+    yaml.safe_dump(saved, open(config, "w"), sort_keys=False)
+
+
+@pytest.mark.parametrize("script, argv, key, value, expected", [
+    ("play", ["--no_video", "--no_export", "--steps=1"], "env.rewards.tracking_sigma", float("nan"), "is nan"),
+    ("play", ["--no_video", "--no_export", "--steps=1"], "env.sim.dt", float("nan"), "is nan"),
+    ("evaluate", ["--rollouts=1"], "env.control.decimation", 0, "must be positive"),
+    ("train", ["--resume", "--max_iterations=1"], "env.rewards.scales.base_height", float("nan"), "is nan"),
+])
+def test_a_bad_number_in_a_saved_config_names_the_file_and_key(script, argv, key, value, expected, run_copy,
+                                                               monkeypatch, capsys):
+    _edit_saved(run_copy, key, value)
+    before = sorted(os.listdir(os.path.dirname(run_copy)))
+    one_error(run_script(script, "--task=h1_walking", *CPU, *argv, monkeypatch=monkeypatch, capsys=capsys),
+              os.path.join(run_copy, "config.yaml"), f"'{key}' {expected}")
+    assert sorted(os.listdir(os.path.dirname(run_copy))) == before
+
+
+def test_a_resumed_run_continues_with_its_saved_config_edits_included(run_copy, monkeypatch, capsys):
+    """As play.py and evaluate.py rebuild a run: its config.yaml wins over the task's config
+    classes, and the flags given win over both."""
+    _edit_saved(run_copy, "env.rewards.tracking_sigma", 3.5)  # the task's config says 5.0
+    _edit_saved(run_copy, "train.runner.max_iterations", 7)
+    code, out, err = run_script("train", "--task=h1_walking", "--resume", "--max_iterations=1", *CPU,
+                                monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 0, err
+    resumed = out.splitlines()[-1].removeprefix("done: ")
+    assert resumed != run_copy
+    saved = yaml.safe_load(open(os.path.join(resumed, "config.yaml")))
+    assert saved["env"]["rewards"]["tracking_sigma"] == 3.5
+    assert saved["train"]["runner"]["max_iterations"] == 1
+    assert "model_1.pt" in os.listdir(resumed)
+
+
+# ------------------------------------------------------------------------ memory that cannot fit
+def test_a_world_count_that_cannot_fit_is_one_line_before_anything_is_allocated(logs_root, monkeypatch, capsys):
+    line = one_error(run_script("train", "--num_envs=100000000", "--max_iterations=1", "--device=cpu",
+                                monkeypatch=monkeypatch, capsys=capsys),
+                     "the simulation of 100,000,000 worlds", "of cpu memory, but", "is free", "--num_envs")
+    assert " TB " in line  # ~66 kB a world
+    assert not (logs_root / "h1_walking").exists()

@@ -19,6 +19,7 @@ import numpy as np
 import torch
 import warp as wp
 
+from humanoid_gym.sim.memory import check_fits, size_text, world_bytes
 from humanoid_gym.utils.cli import is_verbose
 
 
@@ -90,6 +91,11 @@ class Simulator:
         self.num_worlds = num_worlds
         self.decimation = decimation
         self.device = torch.device(device)
+        # before anything is allocated: too many worlds would otherwise grow until the kernel kills us
+        per_world = world_bytes(mj_model, nconmax, njmax, batched_fields)
+        check_fits(per_world * num_worlds + mj_model.nbuffer, self.device,
+                   f"the simulation of {num_worlds:,} worlds ({size_text(per_world)} a world)",
+                   "use fewer worlds (--num_envs)")
         self.wp_device = wp.get_device("cpu" if self.device.type == "cpu" else f"cuda:{self.device.index or 0}")
         with wp.ScopedDevice(self.wp_device):
             self.model = mjw.put_model(mj_model, batch_sizes={name: num_worlds for name in batched_fields})

@@ -8,8 +8,11 @@ only what it uses, with true defaults, the known tasks and an example.
 from __future__ import annotations
 
 import argparse
+import ast
+import difflib
 import os
 import re
+import secrets
 import sys
 
 from humanoid_gym.utils.errors import UserError
@@ -24,7 +27,7 @@ COMMON_FLAGS = {
     "experiment_name": dict(type=str, default=None, help="log folder under logs/ (default: the task name)"),
     "run_name": dict(type=str, default=None, help="suffix of the run folder name"),
     "max_iterations": dict(type=int, default=None, help="PPO iterations to run (default: the task's config)"),
-    "seed": dict(type=int, default=None, help="random seed (default: the task's config)"),
+    "seed": dict(type=int, default=None, help="random seed; -1 draws one (default: the task's config)"),
     "device": dict(type=str, default=None, help="cpu, cuda or cuda:N (default: cuda:0 if CUDA is present, else cpu)"),
     "verbose": dict(action="store_true", help="show kernel loading, warnings and rsl_rl's full block every iteration"),
 }
@@ -41,36 +44,73 @@ def default_device() -> str:
     return "cuda:0" if torch.cuda.is_available() else "cpu"
 
 
+_CATALOG = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "envs", "catalog.py")
+
+
+def catalog_task_names() -> list[str]:
+    """The names of the `entry(...)` calls in envs/catalog.py, read from its source: what the
+    registry will hold, known without the seconds torch, warp and mujoco take to import."""
+    with open(_CATALOG) as f:
+        tree = ast.parse(f.read())
+    return sorted(node.args[0].value for node in ast.walk(tree)
+                  if isinstance(node, ast.Call) and getattr(node.func, "id", None) == "entry"
+                  and node.args and isinstance(node.args[0], ast.Constant))
+
+
 def known_tasks() -> list[str]:
-    from humanoid_gym.utils.task_registry import task_registry
+    """The registered task names: the registry's once it is loaded (it also knows tasks a user's
+    script registered), before that the catalog's, so a misspelt task and --help answer at once."""
+    if "humanoid_gym.registry" in sys.modules:
+        return sys.modules["humanoid_gym.registry"].task_registry.task_names()
+    return catalog_task_names()
 
-    return task_registry.task_names()
+
+def check_task(name: str, known: list[str] | None = None) -> None:
+    """UserError (with "did you mean" and the known tasks) for a name not among `known` (default:
+    known_tasks())."""
+    known = known_tasks() if known is None else known
+    if name not in known:
+        near = difflib.get_close_matches(name, known, n=3)
+        hint = f"did you mean {', '.join(near)}? " if near else ""
+        raise UserError(f"unknown task '{name}'; {hint}known tasks: {', '.join(known)}")
 
 
-def check_task(name: str) -> None:
-    """UserError (with "did you mean" and the known tasks) for a name the registry lacks."""
-    from humanoid_gym.utils.task_registry import task_registry
+SEED_LIMIT = 2**32  # numpy's seeds are 0 .. 2**32 - 1
 
-    task_registry.get_task_class(name)
+
+def check_seed(seed: int | None, what: str = "--seed") -> int | None:
+    """The seed to use: -1 (legged_gym's "any seed") draws one and prints it, so the run can be
+    repeated; a seed numpy cannot take is a UserError."""
+    if seed is None:
+        return None
+    if seed == -1:
+        # 2**31 leaves room for torchrun's seed + rank
+        seed = secrets.randbelow(2**31)
+        print(f"seed: {seed} (drawn for {what}=-1)", flush=True)
+        return seed
+    if not 0 <= seed < SEED_LIMIT:
+        raise UserError(f"{what} must be -1 (draw one) or between 0 and 2**32 - 1 (got {seed})")
+    return seed
 
 
 def check_device(device: str | None) -> str:
-    """'cpu', 'cuda' or 'cuda:N', present on this machine; returns the normalised name."""
-    import torch
-
+    """'cpu', 'cuda' or 'cuda:N', present on this machine; returns the normalised name. The form is
+    checked before torch is imported (seconds), its presence after."""
     if device is None:
         return default_device()
+    if device in ("cpu", "cpu:0"):  # torch's spelling of the one CPU device
+        return "cpu"
     m = re.fullmatch(r"cuda(?::(\d+))?", device)
-    if device != "cpu" and m is None:
+    if m is None:
         raise UserError(f"unknown device '{device}': use cpu, cuda or cuda:N")
-    if m is not None:
-        if not torch.cuda.is_available():
-            raise UserError(f"--device={device}, but CUDA is not available here (torch {torch.__version__}); use --device=cpu")
-        index = int(m.group(1) or 0)
-        if index >= torch.cuda.device_count():
-            raise UserError(f"--device={device}, but this machine has {torch.cuda.device_count()} CUDA device(s)")
-        return f"cuda:{index}"
-    return device
+    import torch
+
+    if not torch.cuda.is_available():
+        raise UserError(f"--device={device}, but CUDA is not available here (torch {torch.__version__}); use --device=cpu")
+    index = int(m.group(1) or 0)
+    if index >= torch.cuda.device_count():
+        raise UserError(f"--device={device}, but this machine has {torch.cuda.device_count()} CUDA device(s)")
+    return f"cuda:{index}"
 
 
 def _check_positive(args, name: str) -> None:
@@ -137,6 +177,7 @@ def get_args(description: str = "", extra: list[dict] | None = None, argv=None, 
                 raise UserError(f"--{name} must be at least {spec['min']} (got {value})")
     if getattr(args, "task", None) is not None:
         check_task(args.task)
+    args.seed = check_seed(args.seed)
     args.device = check_device(args.device)
     configure_output(args.verbose)
     return args
@@ -152,9 +193,12 @@ def is_verbose() -> bool:
 
 
 def run_main(main) -> None:
-    """Run a script's main(); a UserError becomes one line on stderr and exit status 2."""
+    """Run a script's main(); a UserError becomes one line on stderr and exit status 2, Ctrl-C exit
+    status 130 without a traceback."""
     try:
         main()
     except UserError as e:
         print(f"error: {e}", file=sys.stderr)
         sys.exit(2)
+    except KeyboardInterrupt:  # Ctrl-C: what was worth keeping is saved; 128 + SIGINT, as shells expect
+        sys.exit(130)

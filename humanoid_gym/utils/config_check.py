@@ -1,10 +1,14 @@
-"""Values read back from a run's config.yaml, checked against the types of the config classes, so a
-hand-edited `decimation: two` is one error that names the key, not a traceback deep in the env."""
+"""Values read back from a run's config.yaml, checked against the types of the config classes, and
+every config's numbers checked before a run is built, so a hand-edited `decimation: two` or a `.nan`
+reward scale is one error that names the key, not a traceback deep in the env or a run that trains
+to `mean return nan`."""
 
 from __future__ import annotations
 
+import math
 import numbers
 
+from humanoid_gym.utils.cli import SEED_LIMIT
 from humanoid_gym.utils.errors import UserError
 
 
@@ -52,3 +56,43 @@ def check_saved_types(cfg, saved: dict, where: str, path: str = "") -> None:
             continue
         raise UserError(f"{where}: '{name}' is {value!r} ({found}), but the config expects a {expected} "
                         f"like {current!r}; fix the value in the file")
+
+
+# keys whose value divides time or counts worlds: zero or less has no meaning
+_POSITIVE = ("env.sim.dt", "env.control.decimation", "env.env.num_envs")
+
+
+def _first_non_finite(value, name: str):
+    if isinstance(value, dict):
+        for key, item in value.items():
+            found = _first_non_finite(item, f"{name}.{key}" if name else str(key))
+            if found:
+                return found
+    elif isinstance(value, (list, tuple)):
+        for i, item in enumerate(value):
+            found = _first_non_finite(item, f"{name}[{i}]")
+            if found:
+                return found
+    elif isinstance(value, numbers.Real) and not isinstance(value, bool) and not math.isfinite(value):
+        return name, value
+    return None
+
+
+def check_values(env: dict, train: dict, where: str) -> None:
+    """UserError at the first number of a run's two configs (as dicts, after every override) that is
+    not finite, a time step or world count that is not positive, or a seed numpy cannot take; `where`
+    says where the values came from (a config.yaml, or the task's config classes)."""
+    values = {"env": env, "train": train}
+    found = _first_non_finite(values, "")
+    if found:
+        name, value = found
+        raise UserError(f"{where}: '{name}' is {value!r}; config numbers must be finite")
+    for name in _POSITIVE:
+        value = values
+        for key in name.split("."):
+            value = value.get(key) if isinstance(value, dict) else None
+        if isinstance(value, numbers.Real) and not value > 0:
+            raise UserError(f"{where}: '{name}' must be positive, not {value!r}")
+    seed = train.get("seed")
+    if isinstance(seed, numbers.Integral) and not -1 <= seed < SEED_LIMIT:
+        raise UserError(f"{where}: 'train.seed' must be -1 (draw one) or between 0 and 2**32 - 1 (got {seed!r})")
