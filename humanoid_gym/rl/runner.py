@@ -135,14 +135,19 @@ class Runner(OnPolicyRunner):
         self.stopped_at: int | None = None  # the iteration after which a threshold stop ended learn()
         self._log_block = self.logger.log
         self.logger.log = self._log_iteration
-        if not verbose:  # rsl_rl reports every repository it cannot find a git state for
-            init_writer = self.logger.init_logging_writer
+        # the run records this project's commit and diff (rsl_rl's git/ folder), as legged_gym's do
+        self.add_git_repo_to_log(os.path.dirname(os.path.abspath(__file__)))
+        init_writer = self.logger.init_logging_writer
 
-            def quiet_init_writer():
-                with contextlib.redirect_stdout(io.StringIO()):
-                    init_writer()
+        def init_writer_quietly():
+            # rsl_rl reports every repository it cannot find a git state for
+            with contextlib.nullcontext() if verbose else contextlib.redirect_stdout(io.StringIO()):
+                init_writer()
+            git_dir = os.path.join(self.logger.log_dir or "", "git")
+            if os.path.isdir(git_dir) and not os.listdir(git_dir):  # an installed copy outside a repository
+                os.rmdir(git_dir)
 
-            self.logger.init_logging_writer = quiet_init_writer
+        self.logger.init_logging_writer = init_writer_quietly
 
     def _log_iteration(self, it: int, start_it: int, total_it: int, collect_time: float, learn_time: float,
                        *args, **kwargs) -> None:

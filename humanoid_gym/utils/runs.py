@@ -79,7 +79,17 @@ def find_run(experiment_name: str, load_run: str | int = -1) -> str:
     runs = [r for r in runs if os.path.isdir(r) and checkpoints(r)]
     if not runs:
         raise UserError(f"no run with a checkpoint found: looked in {root}")
-    return max(runs, key=started_at)
+    newest = max(runs, key=started_at)
+    ended = [r for r in runs if ended_how(r) is not None]
+    if newest in ended:
+        return newest
+    # a run killed after its first checkpoint (out of memory, a machine taken back) is not what
+    # "the newest run" means to a user; it is still one --load_run=<name> away
+    chosen = max(ended, key=started_at) if ended else newest
+    also = f"; using {os.path.basename(chosen)}, the newest that did" if chosen is not newest else ""
+    print(f"note: the newest run {os.path.basename(newest)} did not end (killed?){also}; "
+          f"--load_run={os.path.basename(newest)} takes it", flush=True)
+    return chosen
 
 
 def find_checkpoint(run_dir: str, checkpoint: int = -1) -> str:
@@ -111,6 +121,29 @@ def save_config(run_dir: str, task: str, env_cfg: dict, train_cfg: dict) -> None
     record.update({"env": _relative_to_package(env_cfg), "train": _relative_to_package(train_cfg)})
     with open(os.path.join(run_dir, CONFIG_FILE), "w") as f:
         yaml.safe_dump(record, f, sort_keys=False)
+
+
+def mark_ended(run_dir: str, how: str) -> None:
+    """Record in config.yaml how a run ended ('completed', 'stopped at its threshold', 'interrupted'),
+    so -1 can tell a run that ended from one that was killed."""
+    path = os.path.join(run_dir, CONFIG_FILE)
+    with open(path) as f:
+        record = yaml.safe_load(f)
+    record["ended"] = {"how": how, "at": datetime.now().isoformat(timespec="seconds")}
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:  # written whole, then swapped in: a kill now leaves the old file
+        yaml.safe_dump(record, f, sort_keys=False)
+    os.replace(tmp, path)
+
+
+def ended_how(run_dir: str) -> str | None:
+    """How a run ended, or None for one still going or killed (and runs from before the record)."""
+    try:
+        with open(os.path.join(run_dir, CONFIG_FILE)) as f:
+            ended = (yaml.safe_load(f) or {}).get("ended")
+    except (OSError, yaml.YAMLError, AttributeError):
+        return None
+    return ended.get("how") if isinstance(ended, dict) else None
 
 
 def load_config(run_dir: str) -> dict:

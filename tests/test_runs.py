@@ -1,0 +1,56 @@
+"""Run folders over their life: a run resumed by name can be played, evaluated and resumed again; a
+run records how it ended, and -1 prefers runs that ended over one that was killed."""
+
+import os
+import shutil
+
+import yaml
+
+from humanoid_gym.utils import runs
+from humanoid_gym.utils.cli import get_args
+
+CPU = ["--device=cpu", "--num_envs=2"]
+
+
+def _train(*argv):
+    from humanoid_gym.scripts.train import train
+
+    return train(get_args(argv=["--task=h1_reaching", "--max_iterations=1", *CPU, *argv]))
+
+
+def test_a_run_resumed_by_name_plays_evaluates_and_resumes(logs_root, capsys):
+    from humanoid_gym.scripts import evaluate, play
+
+    first = _train()
+    second = _train("--resume", f"--load_run={os.path.basename(first)}")
+    with open(os.path.join(second, runs.CONFIG_FILE)) as f:
+        saved = yaml.safe_load(f)
+    assert saved["train"]["runner"]["load_run"] == os.path.basename(first)  # it records what it resumed
+    name = os.path.basename(second)
+    play.play(get_args(argv=["--task=h1_reaching", f"--load_run={name}", "--device=cpu", "--no_video", "--no_export", "--steps=5"],
+                       extra=play.EXTRA))
+    _, summary = evaluate.evaluate_run(get_args(argv=["--task=h1_reaching", f"--load_run={name}", "--device=cpu",
+                                                      "--num_envs=2", "--rollouts=2"], extra=evaluate.EXTRA))
+    assert summary["rollouts"] == 2
+    third = _train("--resume", f"--load_run={name}")
+    assert [it for it, _ in runs.checkpoints(third)][-1] > [it for it, _ in runs.checkpoints(second)][-1]
+
+
+def test_runs_record_how_they_ended_and_minus_one_skips_a_killed_run(logs_root, capsys):
+    finished = _train()
+    assert runs.ended_how(finished) == "completed"
+    assert not os.path.isdir(os.path.join(finished, "git")) or os.listdir(os.path.join(finished, "git"))
+    # a run killed after its first checkpoint: a copy without the record, started later
+    killed = finished + "_killed"
+    shutil.copytree(finished, killed)
+    with open(os.path.join(killed, runs.CONFIG_FILE)) as f:
+        record = yaml.safe_load(f)
+    del record["ended"]
+    record["started"] = "2999-01-01T00:00:00"
+    with open(os.path.join(killed, runs.CONFIG_FILE), "w") as f:
+        yaml.safe_dump(record, f)
+    capsys.readouterr()
+    assert runs.find_run("h1_reaching", -1) == finished
+    note = capsys.readouterr().out
+    assert "did not end" in note and os.path.basename(killed) in note
+    assert runs.find_run("h1_reaching", os.path.basename(killed)) == killed  # by name it is still there
