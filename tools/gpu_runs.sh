@@ -8,7 +8,7 @@
 #
 # start: each task trains in its own process, detached (setsid), so it goes on between calls for as
 # long as the machine is held; a task with a committed chunk in runs/<task>/<run>/ (see
-# tools/gpu_collect.sh) continues it with --resume (optimiser state included), otherwise it starts
+# tools/collect_chunks.sh) continues it with --resume (optimiser state included), otherwise it starts
 # from scratch. Every mode ends by packing, per task, the newest run's config.yaml, newest checkpoint
 # and TensorBoard events into $OUT/<task>.tgz, and prints each run's last log line and the card's
 # load; keep WAIT near 200 s so every call returns with checkpoints at most ~4 minutes old.

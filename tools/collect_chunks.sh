@@ -1,12 +1,19 @@
 #!/usr/bin/env bash
-# Here, after a call of tools/gpu_runs.sh returned: makes each returned run the committed chunk that the
-# next GPU machine (or the CPU) continues.   bash tools/gpu_collect.sh FILES_AT   then commit runs/.
+# Makes a run the committed chunk that the next GPU machine (or the CPU) continues; then commit runs/.
+#   bash tools/collect_chunks.sh FILES_AT            the <task>.tgz that a call of tools/gpu_runs.sh returned
+#   bash tools/collect_chunks.sh logs/<task>/<run>   a run trained here (e.g. on the CPU)
 # runs/<task>/<run>/ keeps one run per task: the newest checkpoint (optimiser state included), its
 # config.yaml, and the TensorBoard events of this run and of every chunk before it, so the curves
 # stay whole across machines.
 set -euo pipefail
-from=$1
+from=$(realpath "$1")
 cd "$(dirname "$0")/.."
+if [ -f "$from/config.yaml" ]; then  # a run folder: pack it as gpu_runs.sh packs a returned run
+  task=$(basename "$(dirname "$from")"); last=$(ls "$from" | grep -E '^model_[0-9]+\.pt$' | sort -t_ -k2 -n | tail -1)
+  packed=$(mktemp -d); name=$(basename "$from")
+  (cd "$from/.." && tar czf "$packed/$task.tgz" "$name/config.yaml" ${last:+"$name/$last"} $(cd "$from/.." && ls -d "$name"/events.out.tfevents.* 2>/dev/null))
+  from=$packed
+fi
 for tgz in "$from"/*.tgz; do
   [ -e "$tgz" ] || continue
   task=$(basename "$tgz" .tgz)
