@@ -19,7 +19,10 @@ for w in mujoco mujoco_core mujoco_warp rsl_rl_lib tensordict pyvers gitpython g
   ls "$last"/${w}-*.whl > /dev/null 2>&1 || fail "no $w wheel in $last/"
 done
 warp=$(cat $(pieces) | xz -d | tar xO ./warp/config.py 2>/dev/null | grep -oP '^version\s*(:\s*str)?\s*=\s*"\K[^"]+' || true)
-tree=$(git ls-files -z | xargs -0 du -cb 2>/dev/null | tail -1 | cut -f1)
+# what every call carries besides the bundle part: tracked and untracked (not ignored) files, and the
+# source snapshot .gpuSrc/ when one is made (tools/gpu_runs.sh's header)
+tree=$( (git ls-files -z -c -o --exclude-standard | xargs -0 du -cb 2>/dev/null || true) | awk '$2 == "total" {s += $1} END {print s + 0}')
+[ -d .gpuSrc ] && tree=$(( tree + $(du -sb .gpuSrc | cut -f1) ))
 biggest=0; for d in "${parts[@]}"; do s=$(du -sb "$d" | cut -f1); [ "$s" -gt "$biggest" ] && biggest=$s; done
 total=$(( (tree + biggest) / 1048576 ))
 [ "$total" -lt 62 ] || fail "a call would carry ${total} MiB (tree $((tree / 1048576)) MiB + part $((biggest / 1048576)) MiB): rebuild with PARTS=3"

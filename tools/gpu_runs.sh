@@ -16,6 +16,8 @@
 set -u
 mode=$1; shift
 export PYTHONUNBUFFERED=1 HUMANOID_GYM_LOGS=${HUMANOID_GYM_LOGS:-/tmp/hg_logs}
+# the project from this folder, whether or not it is pip-installed on the machine
+export PYTHONPATH=$PWD${PYTHONPATH:+:$PYTHONPATH}
 t0=$(date +%s)
 TASKS=${TASKS:-"h1_walking h1_squatting h1_stepping"}
 trainer='humanoid_gym/scripts/train.py'
