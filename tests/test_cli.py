@@ -298,15 +298,15 @@ def test_view_without_the_viewer_extra_says_how_to_install_it(monkeypatch, capsy
 
 
 def test_ctrl_c_saves_exits_130_and_a_drawn_seed_is_recorded(logs_root, monkeypatch, capsys):
-    from humanoid_gym.rl.runner import Runner
+    from humanoid_gym.rl.logger import CompactLogger
 
-    print_iteration = Runner._print_iteration
+    log = CompactLogger.log
 
     def ctrl_c_after_the_first_iteration(self, *args, **kwargs):
-        print_iteration(self, *args, **kwargs)
+        log(self, *args, **kwargs)
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(Runner, "_print_iteration", ctrl_c_after_the_first_iteration)
+    monkeypatch.setattr(CompactLogger, "log", ctrl_c_after_the_first_iteration)
     code, out, err = run_script("train", "--seed=-1", "--max_iterations=5", *CPU, monkeypatch=monkeypatch,
                                 capsys=capsys)
     assert code == 130, err

@@ -6,7 +6,8 @@ import os
 import pytest
 import torch
 
-from humanoid_gym.scripts.evaluate import EXTRA, apply_evaluation_overrides, evaluate, run_rollouts, run_specs
+from humanoid_gym.evaluation import apply_evaluation_overrides, parse_command, run_rollouts
+from humanoid_gym.scripts.evaluate import EXTRA, evaluate, run_specs
 from humanoid_gym.utils.cli import get_args
 from humanoid_gym.utils.metrics import summarize
 
@@ -130,7 +131,6 @@ def test_walking_can_be_evaluated_at_a_turn_or_sideways_command():
     import humanoid_gym.envs  # noqa: F401
     from types import SimpleNamespace
 
-    from humanoid_gym.scripts.evaluate import parse_command
     from humanoid_gym.utils.errors import UserError
     from humanoid_gym.utils.task_registry import task_registry
 

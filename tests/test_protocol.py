@@ -3,7 +3,8 @@
 import pytest
 import torch
 
-from humanoid_gym.scripts.evaluate import EXTRA, PROTOCOLS, apply_evaluation_overrides
+from humanoid_gym.evaluation import PROTOCOLS, apply_evaluation_overrides
+from humanoid_gym.scripts.evaluate import EXTRA
 from humanoid_gym.utils.cli import get_args
 from humanoid_gym.utils.errors import UserError
 from humanoid_gym.utils.metrics import RolloutCollector, markdown_table, step_quantities, summarize

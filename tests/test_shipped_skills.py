@@ -24,7 +24,7 @@ def skill_env(skill: str):
         pytest.skip(f"no shipped {skill} skill ({path}): train it with "
                     f"`train.py --task={ROBOT}_{skill}` and write it with `export_skill.py --task={ROBOT}_{skill}`")
     from humanoid_gym.loading import disable_training_randomisation
-    from humanoid_gym.scripts.evaluate import apply_evaluation_overrides
+    from humanoid_gym.evaluation import apply_evaluation_overrides
 
     env_cfg, _ = task_registry.get_cfgs(f"{ROBOT}_{skill}")
     disable_training_randomisation(env_cfg)

@@ -10,7 +10,7 @@ import torch
 import humanoid_gym.envs  # noqa: F401
 from humanoid_gym.envs.base.terrain import TerrainLevels
 from humanoid_gym.envs.skills.walking import WalkingCfg
-from humanoid_gym.scripts.evaluate import apply_evaluation_overrides, terrain_label
+from humanoid_gym.evaluation import apply_evaluation_overrides, terrain_label
 from humanoid_gym.sim import terrain as T
 from humanoid_gym.utils.errors import UserError
 from humanoid_gym.utils.task_registry import task_registry

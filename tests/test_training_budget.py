@@ -43,3 +43,21 @@ def test_training_stops_once_the_error_has_stayed_below_the_stop_level(logs_root
     assert checkpoints == ["model_0.pt", "model_2.pt"]  # stopped after its 3rd iteration, saved there
     run = train(get_args(argv=["--task=h1_squatting_no_stop", "--num_envs=4", "--device=cpu", "--max_iterations=4"]))
     assert "model_3.pt" in os.listdir(run)
+
+
+def test_the_stop_returns_from_learn_after_saving_and_closes_the_writer_normally(tmp_path, monkeypatch, capsys):
+    from types import SimpleNamespace
+
+    from humanoid_gym.rl.logger import CompactLogger
+
+    closed = []
+    monkeypatch.setattr(CompactLogger, "stop_logging_writer", lambda self: closed.append("stopped"))
+    monkeypatch.setattr(CompactLogger, "abort_logging_writer", lambda self: closed.append("aborted"))
+    task_registry.register("h1_squatting_stop_in_learn", SquattingEnv, ShortSquattingCfg(), StopEarlyPPO())
+    env, _ = task_registry.make_env("h1_squatting_stop_in_learn", SimpleNamespace(num_envs=4, device="cpu", seed=0))
+    runner, _ = task_registry.make_alg_runner(env, "h1_squatting_stop_in_learn", log_dir=str(tmp_path))
+    assert runner.learn(20) is None
+    assert runner.stopped_at == 2 and runner.current_learning_iteration == 2 and runner.iterations_below == 3
+    assert sorted(f for f in os.listdir(tmp_path) if f.startswith("model_")) == ["model_0.pt", "model_2.pt"]
+    assert closed == ["stopped"]  # a finished run for the writer, not an aborted one
+    assert "stopped after iteration 3: Task/error below 100 for 3 iterations" in capsys.readouterr().out

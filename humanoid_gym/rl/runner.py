@@ -1,21 +1,21 @@
-"""rsl_rl 5 glue: our PPO config classes as rsl_rl's dict, and a runner that resumes cleanly."""
+"""rsl_rl 5 glue: our PPO config classes as rsl_rl's dict, and a runner that resumes cleanly and
+stops at its threshold."""
 
 from __future__ import annotations
 
 import contextlib
-import datetime
 import io
 import os
-import re
-import statistics
-import sys
+import time
 
 import torch
 from rsl_rl.runners import OnPolicyRunner
+from rsl_rl.utils import check_nan
 from rsl_rl.utils.utils import resolve_callable
 
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.vision import IMAGE_GROUPS
+from humanoid_gym.rl.logger import CompactLogger
 from humanoid_gym.sim.memory import check_fits
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
@@ -93,12 +93,6 @@ def _shape_mismatches(expected: dict, found: dict) -> list[str]:
     return out
 
 
-_ESCAPES = re.compile(r"\x1b\[[0-9;]*m")
-# rsl_rl's block counts iterations from 0 ("Learning iteration 4/5" is the fifth of five): the compact
-# lines count from 1, so the block is given the same base
-_BLOCK_ITERATION = re.compile(r"Learning iteration (\d+)/(\d+)")
-
-
 def rollout_bytes(env, num_steps: int) -> int:
     """What rsl_rl's RolloutStorage allocates: every observation group, the actions with the
     policy's mean and std, and six scalars (reward, done, value, log prob, return, advantage), for
@@ -108,14 +102,10 @@ def rollout_bytes(env, num_steps: int) -> int:
     return num_steps * env.num_envs * (per_world + 4 * (3 * env.num_actions + 6))
 
 
-class ThresholdReached(Exception):
-    """Raised out of rsl_rl's learning loop once the logged Error has stayed below the stop level."""
-
-
 class Runner(OnPolicyRunner):
-    """OnPolicyRunner whose `load` checks shapes first and continues the iteration count, and whose
-    console output is one line per iteration, with rsl_rl's full block every `full_log_interval`
-    iterations (every iteration when verbose); no escape codes when stdout is not a terminal."""
+    """OnPolicyRunner whose `load` checks shapes first and continues the iteration count, whose
+    console is rl/logger.py's CompactLogger, and whose `learn` may end early: once the logged Error
+    has stayed below `stop_at_error` for `stop_patience` iterations (`stopped_at` says after which)."""
 
     def __init__(self, env, train_cfg: dict, log_dir: str | None = None, device: str = "cpu",
                  full_log_interval: int = 50, verbose: bool = False, stop_at_error: float | None = None,
@@ -127,81 +117,93 @@ class Runner(OnPolicyRunner):
         quiet = contextlib.nullcontext() if verbose else contextlib.redirect_stdout(io.StringIO())
         with quiet:  # rsl_rl prints both models' layer lists at construction
             super().__init__(env, train_cfg, log_dir=log_dir, device=device)
-        self.full_log_interval = max(int(full_log_interval), 1)
-        self.verbose = verbose
+        # OnPolicyRunner builds its Logger inline (no factory to override): ours replaces it before
+        # anything has been logged
+        self.logger = CompactLogger(
+            log_dir=log_dir, cfg=self.cfg, env_cfg=self.env.cfg, num_envs=self.env.num_envs,
+            is_distributed=self.is_distributed, gpu_world_size=self.gpu_world_size,
+            gpu_global_rank=self.gpu_global_rank, device=self.device,
+            full_log_interval=full_log_interval, verbose=verbose)
         self.stop_at_error = stop_at_error
         self.stop_patience = max(int(stop_patience), 1)
         self.iterations_below = 0  # consecutive iterations whose logged Error was below stop_at_error
         self.stopped_at: int | None = None  # the iteration after which a threshold stop ended learn()
-        self._log_block = self.logger.log
-        self.logger.log = self._log_iteration
         # the run records this project's commit and diff (rsl_rl's git/ folder), as legged_gym's do
         self.add_git_repo_to_log(os.path.dirname(os.path.abspath(__file__)))
-        init_writer = self.logger.init_logging_writer
-
-        def init_writer_quietly():
-            # rsl_rl reports every repository it cannot find a git state for
-            with contextlib.nullcontext() if verbose else contextlib.redirect_stdout(io.StringIO()):
-                init_writer()
-            git_dir = os.path.join(self.logger.log_dir or "", "git")
-            if os.path.isdir(git_dir) and not os.listdir(git_dir):  # an installed copy outside a repository
-                os.rmdir(git_dir)
-
-        self.logger.init_logging_writer = init_writer_quietly
-
-    def _log_iteration(self, it: int, start_it: int, total_it: int, collect_time: float, learn_time: float,
-                       *args, **kwargs) -> None:
-        logger = self.logger
-        errors = [float(e["Task/error"]) for e in logger.ep_extras if "Task/error" in e]
-        block = io.StringIO()
-        with contextlib.redirect_stdout(block):  # rsl_rl also writes TensorBoard scalars here
-            self._log_block(it, start_it, total_it, collect_time, learn_time, *args, **kwargs)
-        self._print_iteration(it, start_it, total_it, collect_time, learn_time, errors, block.getvalue())
-        self._check_stop(it, errors)
-
-    def _check_stop(self, it: int, errors: list[float]) -> None:
-        if self.stop_at_error is None:
-            return
-        # the logged Error is held between rollout ends and starts at 0: it means something only
-        # once an episode has ended
-        below = bool(errors) and bool(self.logger.rewbuffer) and statistics.mean(errors) < self.stop_at_error
-        if self.is_distributed:  # every rank must leave the loop at the same iteration
-            flag = torch.tensor([0.0 if below else 1.0], device=self.device)
-            torch.distributed.all_reduce(flag)
-            below = flag.item() == 0.0
-        self.iterations_below = self.iterations_below + 1 if below else 0
-        if self.iterations_below >= self.stop_patience:
-            self.stopped_at = it
-            raise ThresholdReached(f"Task/error below {self.stop_at_error:g} for {self.stop_patience} iterations")
 
     def learn(self, num_learning_iterations: int, init_at_random_ep_len: bool = False) -> None:
-        """rsl_rl's loop, ended early (with a final checkpoint) once the stop level is reached."""
-        self.iterations_below, self.stopped_at = 0, None
-        try:
-            super().learn(num_learning_iterations, init_at_random_ep_len=init_at_random_ep_len)
-        except ThresholdReached as reached:
-            if self.logger.writer is not None:
-                self.save(os.path.join(self.logger.log_dir, f"model_{self.stopped_at}.pt"))
-            print(f"stopped after iteration {self.stopped_at + 1}: {reached}", flush=True)
+        """OnPolicyRunner.learn of rsl_rl 5.5, step for step, plus the stop rule.
 
-    def _print_iteration(self, it, start_it, total_it, collect_time, learn_time, errors, text) -> None:
-        logger = self.logger
-        if logger.writer is None:
-            return
-        done = it + 1 - start_it
-        if self.verbose or done == 1 or (it + 1) % self.full_log_interval == 0 or it + 1 == total_it:
-            text = _BLOCK_ITERATION.sub(lambda m: f"Learning iteration {int(m.group(1)) + 1}/{m.group(2)}", text)
-            print(text if sys.stdout.isatty() else _ESCAPES.sub("", text), end="", flush=True)
-            return
-        steps = self.cfg["num_steps_per_env"] * self.env.num_envs * logger.gpu_world_size
-        fps = steps / max(collect_time + learn_time, 1e-9)
-        eta = datetime.timedelta(seconds=int(logger.tot_time / done * (total_it - it - 1)))
-        line = f"it {it + 1}/{total_it}  {fps:,.0f} steps/s"
-        if logger.rewbuffer:
-            line += f"  reward {statistics.mean(logger.rewbuffer):.2f}  ep len {statistics.mean(logger.lenbuffer):.0f}"
-        if errors:
-            line += f"  error {statistics.mean(errors):.3f}"
-        print(f"{line}  ETA {eta}", flush=True)
+        rsl_rl's loop can be left early only by an exception, and calling it one iteration at a time
+        would save a checkpoint, reopen the log writer and re-broadcast the parameters every
+        iteration; so its loop is written out here, where the stop is a `break` followed by the
+        usual final checkpoint and closing of the writer.
+        """
+        self.iterations_below, self.stopped_at = 0, None
+        if init_at_random_ep_len:  # spread the episodes' ends for exploration
+            self.env.episode_length_buf = torch.randint_like(
+                self.env.episode_length_buf, high=int(self.env.max_episode_length))
+        obs = self.env.get_observations().to(self.device)
+        self.alg.train_mode()
+        if self.is_distributed:
+            print(f"Synchronizing parameters for rank {self.gpu_global_rank}...")
+            self.alg.broadcast_parameters()
+        self.logger.init_logging_writer()
+        rnd = bool(self.cfg["algorithm"].get("rnd_cfg"))
+        start_it = self.current_learning_iteration
+        total_it = start_it + num_learning_iterations
+        try:
+            for it in range(start_it, total_it):
+                start = time.time()
+                with torch.inference_mode():
+                    for _ in range(self.cfg["num_steps_per_env"]):
+                        actions = self.alg.act(obs)
+                        obs, rewards, dones, extras = self.env.step(actions.to(self.env.device))
+                        if self.cfg.get("check_for_nan", True):
+                            check_nan(obs, rewards, dones)
+                        obs, rewards, dones = (obs.to(self.device), rewards.to(self.device), dones.to(self.device))
+                        self.alg.process_env_step(obs, rewards, dones, extras)
+                        intrinsic_rewards = self.alg.intrinsic_rewards if rnd else None
+                        self.logger.process_env_step(rewards, dones, extras, intrinsic_rewards)
+                    stop = time.time()
+                    collect_time, start = stop - start, stop
+                    self.alg.compute_returns(obs)
+                loss_dict = self.alg.update()
+                learn_time = time.time() - start
+                self.current_learning_iteration = it
+                self.logger.log(it=it, start_it=start_it, total_it=total_it, collect_time=collect_time,
+                                learn_time=learn_time, loss_dict=loss_dict, learning_rate=self.alg.learning_rate,
+                                action_std=self.alg.get_policy().output_std,
+                                rnd_weight=self.alg.rnd.weight if rnd else None)
+                if self._stop_level_held():
+                    self.stopped_at = it
+                    break
+                if self.logger.writer is not None and it % self.cfg["save_interval"] == 0:
+                    self.save(os.path.join(self.logger.log_dir, f"model_{it}.pt"))
+            if self.logger.writer is not None:
+                self.save(os.path.join(self.logger.log_dir, f"model_{self.current_learning_iteration}.pt"))
+        except BaseException:  # e.g. Ctrl-C: the writer closes the run as aborted
+            self.logger.abort_logging_writer()
+            raise
+        self.logger.stop_logging_writer()
+        if self.stopped_at is not None:
+            print(f"stopped after iteration {self.stopped_at + 1}: Task/error below {self.stop_at_error:g} "
+                  f"for {self.stop_patience} iterations", flush=True)
+
+    def _stop_level_held(self) -> bool:
+        """Counts the iterations in a row whose logged Error was below stop_at_error; True once
+        there have been stop_patience of them."""
+        if self.stop_at_error is None:
+            return False
+        below = self.logger.error is not None and self.logger.error < self.stop_at_error
+        if self.is_distributed:
+            # only rank 0 logs episodes (rsl_rl's other ranks have no writer, hence no Error): its
+            # decision is every rank's, so all leave the loop at the same iteration
+            flag = torch.tensor([1.0 if below else 0.0], device=self.device)
+            torch.distributed.broadcast(flag, src=0)
+            below = flag.item() == 1.0
+        self.iterations_below = self.iterations_below + 1 if below else 0
+        return self.iterations_below >= self.stop_patience
 
     def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None) -> dict:
         loaded = runs.load_checkpoint(path, map_location=map_location or self.device)

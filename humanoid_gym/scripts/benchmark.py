@@ -18,9 +18,7 @@ import subprocess
 import sys
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
-
-from humanoid_gym.utils.cli import get_args, run_main  # noqa: E402
+from humanoid_gym.utils.cli import get_args, run_main
 
 FLAGS = ("task", "num_envs", "device", "verbose")
 EXAMPLE = "python humanoid_gym/scripts/benchmark.py --task=h1_walking --num_envs_list=1024,4096,8192"
@@ -74,9 +72,9 @@ def measure(args) -> dict:
 
     update_from_dict(env_cfg, DYNAMICS[args.variant])
     if args.vision:
-        from humanoid_gym.scripts.train import parse_vision
+        from humanoid_gym.envs.base.vision import parse_groups
 
-        env_cfg.vision.groups = parse_vision(args.vision)
+        env_cfg.vision.groups = parse_groups(args.vision)
     if args.terrain:
         env_cfg.terrain.mesh_type = args.terrain
     if args.terrain_tiles:

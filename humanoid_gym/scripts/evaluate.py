@@ -26,16 +26,12 @@ comparison.{md,csv,tex}).
 from __future__ import annotations
 
 import copy
-import math
 import os
-import sys
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+from humanoid_gym.evaluation import (PROTOCOLS, TERRAINS, apply_evaluation_overrides, parse_command, run_rollouts,
+                                     terrain_label, write_tables)
+from humanoid_gym.utils.cli import RUN_FLAGS, check_task, get_args, run_main
 
-from humanoid_gym.utils.cli import RUN_FLAGS, check_task, get_args, run_main  # noqa: E402
-
-PROTOCOLS = ("paper", "strict")  # the config groups evaluation.paper / evaluation.strict
-TERRAINS = ("rough", "flat")
 EXTRA = [
     {"name": "--rollouts", "type": int, "default": 20, "min": 1, "help": "rollouts per run (default: 20, as the paper)"},
     {"name": "--runs", "type": str, "default": None,
@@ -51,70 +47,6 @@ EXTRA = [
 DEFAULT_NUM_ENVS = 4
 EXAMPLE = ("python humanoid_gym/scripts/evaluate.py --task=h1_reaching --load_run=-1\n"
            "  python humanoid_gym/scripts/evaluate.py --runs=h1_reaching:-1,h1_walking:-1 --out=tables")
-
-
-def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_first_rollouts: int = 0,
-                 skip_first_steps: int = 0):
-    """Step `env` with `policy` until `rollouts` rollouts have ended (after the skipped ones, see
-    metrics.RolloutCollector); returns them (metrics.Rollout)."""
-    import torch
-
-    from humanoid_gym.utils.metrics import RolloutCollector, step_quantities
-
-    collector = RolloutCollector(env.num_envs, device=env.device, skip_first_rollouts=skip_first_rollouts,
-                                 skip_first_steps=skip_first_steps)
-    if max_steps is None:  # every env ends a rollout at least once an episode
-        per_env = math.ceil(rollouts / env.num_envs) + skip_first_rollouts + 1
-        max_steps = skip_first_steps + per_env * env.max_episode_length
-    obs = env.get_observations()
-    # no_grad, not inference_mode: buffers the env re-creates here must stay usable outside
-    with torch.no_grad():
-        while len(collector.rollouts) < rollouts and collector.step < max_steps:
-            obs, _, dones, extras = env.step(policy(obs))
-            quantities = step_quantities(env.base_euler, env.root_pos[:, 2], env.torques, env.dof_vel)
-            collector.record(quantities, env.evaluation_error(), env.rollout_boundary(), dones, extras["time_outs"])
-    return collector.rollouts[:rollouts]
-
-
-def parse_command(flag: str | None) -> list[float] | None:
-    """--command=v_x,v_y,yaw_rate -> three finite floats."""
-    from humanoid_gym.utils.errors import UserError
-
-    if flag is None:
-        return None
-    try:
-        values = [float(v) for v in flag.split(",")]
-    except ValueError:
-        values = []
-    if len(values) != 3 or not all(math.isfinite(v) for v in values):
-        raise UserError(f"--command={flag}: give three numbers v_x,v_y,yaw_rate, e.g. --command=0,0.5,0")
-    return values
-
-
-def apply_evaluation_overrides(env_cfg, protocol: str = "paper", terrain: str | None = None,
-                               command: list[float] | None = None) -> None:
-    """The task's evaluation overrides, then the protocol's (`evaluation.paper` / `.strict`), then
-    --terrain: `flat` a plane, `rough` the evaluation tiles (`evaluation.rough_terrain`), then
-    --command: walking's fixed (v_x, v_y, yaw rate), the yaw rate given, not a heading held."""
-    from humanoid_gym.envs.base.base_config import update_from_dict
-
-    update_from_dict(env_cfg, copy.deepcopy(env_cfg.evaluation.overrides or {}))
-    update_from_dict(env_cfg, copy.deepcopy(getattr(env_cfg.evaluation, protocol).overrides or {}))
-    if terrain == "flat":
-        env_cfg.terrain.mesh_type = "plane"
-    elif terrain == "rough":
-        update_from_dict(env_cfg, {"terrain": copy.deepcopy(env_cfg.evaluation.rough_terrain)})
-    if command is not None:
-        from humanoid_gym.utils.errors import UserError
-
-        if not hasattr(getattr(env_cfg, "commands", None), "fixed"):
-            raise UserError("--command is for the walking skill, whose goal is a velocity command")
-        env_cfg.commands.fixed, env_cfg.commands.heading_command = list(command), False
-
-
-def terrain_label(env_cfg) -> str:
-    t = env_cfg.terrain
-    return "flat" if t.mesh_type == "plane" else f"rough {t.num_rows}x{t.num_cols}"
 
 
 def evaluate_run(args) -> tuple[str, dict]:
@@ -168,16 +100,6 @@ def evaluate_run(args) -> tuple[str, dict]:
         policy.save(env.dof_names, env.dt, os.path.join(out_dir, f"{tag}_blend_weights.png"), first)
     print(f"evaluated {checkpoint} ({protocol} protocol): {summary['rollouts']} rollouts on {env.num_envs} envs -> {out_dir}")
     return label, summary
-
-
-def write_tables(out_dir: str, name: str, rows) -> None:
-    from humanoid_gym.utils import metrics
-
-    os.makedirs(out_dir, exist_ok=True)
-    for ext, text in (("md", metrics.markdown_table(rows)), ("csv", metrics.csv_table(rows)),
-                      ("tex", metrics.latex_table(rows))):
-        with open(os.path.join(out_dir, f"{name}.{ext}"), "w") as f:
-            f.write(text)
 
 
 def run_specs(args) -> list[tuple[str, str, int | None]]:

@@ -8,12 +8,8 @@ and check it), which every task that names the skill picks up.
 
 from __future__ import annotations
 
-import os
-import sys
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
-
-from humanoid_gym.utils.cli import get_args, run_main  # noqa: E402
+from humanoid_gym.utils.cli import get_args, run_main
 
 FLAGS = ("task", "load_run", "checkpoint", "experiment_name", "verbose")
 EXAMPLE = "python humanoid_gym/scripts/export_skill.py --task=h1_walking --load_run=-1"

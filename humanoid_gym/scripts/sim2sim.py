@@ -8,11 +8,8 @@ numbers in the training simulator.
 from __future__ import annotations
 
 import os
-import sys
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
-
-from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main  # noqa: E402
+from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main
 
 EXTRA = [
     {"name": "--rollouts", "type": int, "default": 10, "min": 1, "help": "rollouts in each simulator (default: %(default)s)"},
@@ -43,7 +40,7 @@ def sim2sim(args) -> dict:
     from humanoid_gym.loading import load_run
     from humanoid_gym.registry import task_registry
     from humanoid_gym.rl.export import export_onnx
-    from humanoid_gym.scripts.evaluate import apply_evaluation_overrides, run_rollouts, write_tables
+    from humanoid_gym.evaluation import apply_evaluation_overrides, run_rollouts, write_tables
     from humanoid_gym.utils import metrics
 
     skill = s2s.check_supported(args.task, task_registry.get_task_class(args.task))

@@ -3,12 +3,9 @@
 from __future__ import annotations
 
 import os
-import sys
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
-
-from humanoid_gym.utils.cli import TRAIN_FLAGS, check_seed, get_args, run_main  # noqa: E402
-from humanoid_gym.utils.errors import UserError  # noqa: E402
+from humanoid_gym.utils.cli import TRAIN_FLAGS, check_seed, get_args, run_main
+from humanoid_gym.utils.errors import UserError
 
 EXAMPLE = ("python humanoid_gym/scripts/train.py --task=h1_walking --num_envs=4096\n"
            "  python humanoid_gym/scripts/train.py --task=h1_walking --resume --load_run=-1 --max_iterations=500\n"
@@ -26,20 +23,9 @@ EXTRA = [
 ]
 
 
-def parse_vision(flag: str | None) -> list[str] | None:
-    if flag is None:
-        return None
-    from humanoid_gym.envs.base.vision import VISION_GROUPS
-
-    groups = [g.strip() for g in flag.split(",") if g.strip() and g.strip() != "none"]
-    unknown = [g for g in groups if g not in VISION_GROUPS]
-    if unknown:
-        raise UserError(f"--vision: unknown group(s) {', '.join(unknown)}; known: {', '.join(VISION_GROUPS)}, none")
-    return groups
-
-
 def train(args) -> str:
     """Returns the run folder."""
+    from humanoid_gym.envs.base.vision import parse_groups
     from humanoid_gym.loading import saved_configs
     from humanoid_gym.rl.distributed import local_device_and_seed
     from humanoid_gym.utils import runs
@@ -52,7 +38,7 @@ def train(args) -> str:
     from humanoid_gym.rl.methods import method_label, parse_skills, run_tag, saved_method
 
     method, skills = getattr(args, "method", None), parse_skills(getattr(args, "skills", None))
-    vision = parse_vision(getattr(args, "vision", None))
+    vision = parse_groups(getattr(args, "vision", None))
     # fails fast on an unknown task, method or skill
     env_cfg, train_cfg = task_registry.get_cfgs(args.task, method=method, skills=skills)
     apply_train_args(train_cfg, args)

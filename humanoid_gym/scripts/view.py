@@ -6,12 +6,8 @@ walking command or a new goal, and the blend weights per joint of a blended task
 
 from __future__ import annotations
 
-import os
-import sys
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
-
-from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main  # noqa: E402
+from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main
 
 EXTRA = [
     {"name": "--env", "type": int, "default": 0, "min": 0, "help": "which env to show (default: %(default)s)"},
@@ -25,7 +21,7 @@ EXAMPLE = "python humanoid_gym/scripts/view.py --task=h1_walking --load_run=-1 -
 
 def open_viewer(args):
     from humanoid_gym.loading import load_run
-    from humanoid_gym.scripts.evaluate import apply_evaluation_overrides
+    from humanoid_gym.evaluation import apply_evaluation_overrides
     from humanoid_gym.utils.errors import UserError
     from humanoid_gym.viewer import PolicyViewer
 

@@ -1,0 +1,71 @@
+"""rsl_rl's Logger with this project's console: one line per iteration, rsl_rl's full block every
+`full_log_interval` iterations (every iteration when verbose), no escape codes when stdout is not a
+terminal, and rsl_rl's other prints kept for --verbose."""
+
+from __future__ import annotations
+
+import contextlib
+import datetime
+import io
+import os
+import re
+import statistics
+import sys
+
+from rsl_rl.utils.logger import Logger
+
+_ESCAPES = re.compile(r"\x1b\[[0-9;]*m")
+# rsl_rl's block counts iterations from 0 ("Learning iteration 4/5" is the fifth of five): the compact
+# lines count from 1, so the block is given the same base
+_BLOCK_ITERATION = re.compile(r"Learning iteration (\d+)/(\d+)")
+
+
+class CompactLogger(Logger):
+    """Takes rsl_rl's Logger arguments plus `full_log_interval` and `verbose`. After each `log`,
+    `error` is the iteration's mean logged Task/error, or None while it means nothing yet."""
+
+    def __init__(self, *args, full_log_interval: int = 50, verbose: bool = False, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self.full_log_interval = max(int(full_log_interval), 1)
+        self.verbose = verbose
+        self.error: float | None = None
+
+    def _quiet(self):
+        return contextlib.nullcontext() if self.verbose else contextlib.redirect_stdout(io.StringIO())
+
+    def init_logging_writer(self) -> None:
+        with self._quiet():  # rsl_rl reports every repository it cannot find a git state for
+            super().init_logging_writer()
+        git_dir = os.path.join(self.log_dir or "", "git")
+        if os.path.isdir(git_dir) and not os.listdir(git_dir):  # an installed copy outside a repository
+            os.rmdir(git_dir)
+
+    def log(self, it: int, start_it: int, total_it: int, collect_time: float, learn_time: float,
+            *args, **kwargs) -> None:
+        # read before rsl_rl's log, which clears the episode extras
+        errors = [float(e["Task/error"]) for e in self.ep_extras if "Task/error" in e]
+        # the logged Error is held between rollout ends and starts at 0: it means something only
+        # once an episode has ended
+        self.error = statistics.mean(errors) if errors and self.rewbuffer else None
+        block = io.StringIO()
+        with contextlib.redirect_stdout(block):  # rsl_rl also writes TensorBoard scalars here
+            super().log(it, start_it, total_it, collect_time, learn_time, *args, **kwargs)
+        self.print_iteration(it, start_it, total_it, collect_time, learn_time, errors, block.getvalue())
+
+    def print_iteration(self, it, start_it, total_it, collect_time, learn_time, errors, block) -> None:
+        if self.writer is None:
+            return
+        done = it + 1 - start_it
+        if self.verbose or done == 1 or (it + 1) % self.full_log_interval == 0 or it + 1 == total_it:
+            block = _BLOCK_ITERATION.sub(lambda m: f"Learning iteration {int(m.group(1)) + 1}/{m.group(2)}", block)
+            print(block if sys.stdout.isatty() else _ESCAPES.sub("", block), end="", flush=True)
+            return
+        steps = self.cfg["num_steps_per_env"] * self.num_envs * self.gpu_world_size
+        fps = steps / max(collect_time + learn_time, 1e-9)
+        eta = datetime.timedelta(seconds=int(self.tot_time / done * (total_it - it - 1)))
+        line = f"it {it + 1}/{total_it}  {fps:,.0f} steps/s"
+        if self.rewbuffer:
+            line += f"  reward {statistics.mean(self.rewbuffer):.2f}  ep len {statistics.mean(self.lenbuffer):.0f}"
+        if errors:
+            line += f"  error {statistics.mean(errors):.3f}"
+        print(f"{line}  ETA {eta}", flush=True)
