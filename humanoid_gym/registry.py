@@ -1,20 +1,35 @@
-"""legged_gym's task registry: name -> (env class, env config, PPO config).
+"""The task registry (legged_gym's API): name -> (env class, env config, PPO config), and a trained
+run rebuilt from its saved config.
 
-It sits above envs/ and rl/ (nothing there imports it) and registers every name of the catalog
-when first imported; `humanoid_gym.utils.task_registry` is the legged_gym address of the same object.
+It sits above envs/ and rl/ (nothing there imports it) and registers every name of the catalog when
+first imported. Its address is legged_gym's: `from humanoid_gym.utils import get_args, task_registry`
+(utils/__init__.py loads this module on first use).
+
+A run's configs are resolved once (`get_cfgs`: the task's config classes, the method, a saved run's
+config.yaml); the command line enters them in one function, `update_cfg_from_args`, which
+`make_env` and `make_alg_runner` call as legged_gym's do. `--print_config` shows the layers
+(envs/base/config_layers.py).
 """
 
 from __future__ import annotations
 
 import copy
+import os
 import random
+import weakref
 
 import numpy as np
 import torch
 
 from humanoid_gym.envs import catalog
 from humanoid_gym.envs.base.base_config import to_dict, update_from_dict
-from humanoid_gym.utils.cli import check_task
+from humanoid_gym.envs.base.config_layers import ConfigLayers, source_of
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
+from humanoid_gym.rl.methods import apply_method, run_tag, saved_method
+from humanoid_gym.rl.runner import Runner, rsl_rl_config
+from humanoid_gym.utils import runs
+from humanoid_gym.utils.cli import CPU_NUM_ENVS, check_task, default_device, is_verbose
+from humanoid_gym.utils.config_check import check_saved_types, check_values
 from humanoid_gym.utils.errors import UserError
 
 
@@ -38,6 +53,11 @@ def _without_retired(saved_env: dict) -> dict:
     return saved_env
 
 
+def config_layers() -> ConfigLayers:
+    """An empty record of a resolution's layers, for get_cfgs(layers=...) and --print_config."""
+    return ConfigLayers(LeggedRobotCfg, LeggedRobotCfgPPO)
+
+
 class TaskRegistry:
     def __init__(self) -> None:
         self.task_classes: dict[str, type] = {}
@@ -55,61 +75,125 @@ class TaskRegistry:
     def task_names(self) -> list[str]:
         return sorted(self.task_classes)
 
-    def _check(self, name: str) -> None:
-        check_task(name, self.task_names())
-
     def get_task_class(self, name: str) -> type:
-        self._check(name)
+        check_task(name, self.task_names())
         return self.task_classes[name]
 
     def get_cfgs(self, name: str, saved: dict | None = None, method: str | None = None,
-                 skills: list[str] | None = None):
+                 skills: list[str] | None = None, where: str = "the saved config",
+                 layers: ConfigLayers | None = None):
         """Fresh copies of a task's configs, set up to train with `method` on `skills` (rl/methods.py;
-        default: the task's own); `saved` (a run's config.yaml) overrides them, method included, so
-        an old run is rebuilt as it was trained even if the repository's config changed since."""
-        from humanoid_gym.rl.methods import apply_method, saved_method
-
-        self._check(name)
+        default: the task's own). `saved` (a run's config.yaml, read from `where`) overrides them,
+        method included, so an old run is rebuilt as it was trained even if the repository's config
+        changed since: each saved value is type-checked before it is written in, every number after.
+        `layers`, if given, records each step for --print_config."""
+        check_task(name, self.task_names())
         env_cfg = copy.deepcopy(self.env_cfgs[name])
         train_cfg = copy.deepcopy(self.train_cfgs[name])
+        if layers is not None:
+            layers.record_classes(self.env_cfgs[name], self.train_cfgs[name])
         without = None
         if saved is not None and method is None:
             method, without = saved_method(saved)
         apply_method(train_cfg, name, method, skills, without)
+        if layers is not None:
+            layers.record(f"method: {train_cfg.method.name}", train_cfg=train_cfg,
+                          source=source_of(type(train_cfg.method)))
         if saved is not None:
-            update_from_dict(env_cfg, _without_retired(saved["env"]))
-            update_from_dict(train_cfg, saved["train"])
+            check_saved_types(env_cfg, saved["env"], where, "env.")
+            check_saved_types(train_cfg, saved["train"], where, "train.")
+            try:
+                update_from_dict(env_cfg, _without_retired(saved["env"]), "env.")
+                update_from_dict(train_cfg, saved["train"], "train.")
+            except UserError as e:
+                raise UserError(f"{where}: {e}") from None
+            check_values(*config_dicts(env_cfg, train_cfg), where)
+            if layers is not None:
+                layers.record("saved run", env_cfg, train_cfg, source=where)
         return env_cfg, train_cfg
 
     def make_env(self, name: str, args=None, env_cfg=None):
+        """legged_gym's: the env of task `name` built from `env_cfg` (default: the task's config) with
+        the command line's --num_envs; seeded with --seed, else the task's PPO seed."""
         task_class = self.get_task_class(name)
         if env_cfg is None:
             env_cfg, _ = self.get_cfgs(name)
-        device = getattr(args, "device", None) or ("cuda:0" if torch.cuda.is_available() else "cpu")
-        if args is not None and getattr(args, "num_envs", None) is not None:
-            env_cfg.env.num_envs = args.num_envs
-        elif torch.device(device).type == "cpu" and env_cfg.env.num_envs > 64:
-            env_cfg.env.num_envs = 16  # a laptop-sized default; the GPU default stays the config's
-        _, train_cfg = self.get_cfgs(name)
+        update_cfg_from_args(env_cfg, None, args)
         seed = getattr(args, "seed", None)
-        set_seed(seed if seed is not None else train_cfg.seed)
-        env = task_class(cfg=env_cfg, device=device)
+        set_seed(seed if seed is not None else self.train_cfgs[name].seed)
+        env = task_class(cfg=env_cfg, device=_device(args))
         return env, env_cfg
 
-    def make_alg_runner(self, env, name: str | None = None, args=None, train_cfg=None, log_dir: str | None = None):
-        from humanoid_gym.rl.runner import Runner, rsl_rl_config
-
+    def make_alg_runner(self, env, name: str | None = None, args=None, train_cfg=None, log_root="default",
+                        log_dir: str | None = None):
+        """legged_gym's: a PPO runner for `env` from `train_cfg` (default: the task's config) with the
+        command line's run flags. Its logs and checkpoints go to `log_dir`, a run folder the caller
+        keeps (train.py), else as legged_gym's `log_root` says: "default" a new run folder under
+        logs/<experiment_name>/ holding the config.yaml that play.py and evaluate.py rebuild the run
+        from (removed again if it never gets a checkpoint), None none. With `runner.resume` the
+        checkpoint `runner.load_run` / `runner.checkpoint` name (-1: the newest) is loaded."""
         if train_cfg is None:
             if name is None:
                 raise UserError("make_alg_runner needs a task name or a train_cfg")
             _, train_cfg = self.get_cfgs(name)
-        apply_train_args(train_cfg, args)
-        from humanoid_gym.utils.cli import is_verbose
-
-        runner = Runner(env, rsl_rl_config(train_cfg, env), log_dir=log_dir, device=str(env.device),
-                        full_log_interval=train_cfg.runner.full_log_interval, verbose=is_verbose(),
-                        stop_at_error=stop_level(train_cfg, env.cfg), stop_patience=train_cfg.runner.stop_patience)
+        update_cfg_from_args(None, train_cfg, args)
+        r = train_cfg.runner
+        resume_path = locate_run(r.experiment_name, r.load_run, r.checkpoint)[1] if r.resume else None
+        made_here = log_dir is None and log_root is not None
+        if made_here:
+            if name is None:
+                raise UserError("make_alg_runner needs the task name to record its run (or log_root=None)")
+            experiment = r.experiment_name if log_root == "default" else log_root
+            log_dir = runs.new_run_dir(experiment, run_folder_name(env.cfg, train_cfg))
+            runs.save_config(log_dir, name, *config_dicts(env.cfg, train_cfg))
+        runner = build_runner(env, train_cfg, log_dir)
+        if made_here:  # train.py marks its runs itself; a script of legged_gym's kind cannot
+            weakref.finalize(runner, _close_run, log_dir)
+        if resume_path is not None:
+            runner.load(resume_path)
+            print(f"resuming from {resume_path} at iteration {runner.current_learning_iteration}", flush=True)
         return runner, train_cfg
+
+
+def _device(args) -> str:
+    return getattr(args, "device", None) or default_device()
+
+
+def update_cfg_from_args(env_cfg, train_cfg, args):
+    """legged_gym's one place where command-line values enter a config: --num_envs into `env_cfg`
+    (without it, on the CPU, a config's thousands of worlds become CPU_NUM_ENVS), the run flags and
+    --seed into `train_cfg`. Either config may be None, and so may `args` (no flags)."""
+    if env_cfg is not None:
+        num_envs = getattr(args, "num_envs", None)
+        if num_envs is not None:
+            env_cfg.env.num_envs = num_envs
+        elif torch.device(_device(args)).type == "cpu" and env_cfg.env.num_envs > 4 * CPU_NUM_ENVS:
+            env_cfg.env.num_envs = CPU_NUM_ENVS  # a laptop-sized default; the GPU default stays the config's
+    if train_cfg is not None and args is not None:
+        r = train_cfg.runner
+        for flag in ("experiment_name", "run_name", "max_iterations", "load_run", "checkpoint"):
+            value = getattr(args, flag, None)
+            if value is not None:
+                setattr(r, flag, value)
+        if getattr(args, "resume", False):
+            r.resume = True
+        if getattr(args, "seed", None) is not None:
+            train_cfg.seed = args.seed
+    return env_cfg, train_cfg
+
+
+def build_runner(env, train_cfg, log_dir: str | None = None) -> Runner:
+    return Runner(env, rsl_rl_config(train_cfg, env), log_dir=log_dir, device=str(env.device),
+                  full_log_interval=train_cfg.runner.full_log_interval, verbose=is_verbose(),
+                  stop_at_error=stop_level(train_cfg, env.cfg), stop_patience=train_cfg.runner.stop_patience)
+
+
+def _close_run(run_dir: str) -> None:
+    """When a run's runner goes (or its process exits): a folder without a checkpoint is removed,
+    one with a checkpoint is recorded as ended, so -1 takes it. A killed process never gets here."""
+    runs.remove_if_unfinished(run_dir)
+    if os.path.isdir(run_dir) and runs.ended_how(run_dir) is None:
+        runs.mark_ended(run_dir, "process exited")
 
 
 def stop_level(train_cfg, env_cfg) -> float | None:
@@ -121,22 +205,78 @@ def stop_level(train_cfg, env_cfg) -> float | None:
     return float(threshold) if r.stop_at_threshold and threshold is not None else None
 
 
-def apply_train_args(train_cfg, args) -> None:
-    if args is None:
-        return
-    r = train_cfg.runner
-    for flag in ("experiment_name", "run_name", "max_iterations", "load_run", "checkpoint"):
-        value = getattr(args, flag, None)
-        if value is not None:
-            setattr(r, flag, value)
-    if getattr(args, "resume", False):
-        r.resume = True
-    if getattr(args, "seed", None) is not None:
-        train_cfg.seed = args.seed
-
-
 def config_dicts(env_cfg, train_cfg) -> tuple[dict, dict]:
     return to_dict(env_cfg), to_dict(train_cfg)
+
+
+def run_folder_name(env_cfg, train_cfg) -> str:
+    """The part of a run folder's name after the date: method, vision groups, run_name."""
+    vision = "-".join(env_cfg.vision.groups)
+    return "_".join(filter(None, (run_tag(train_cfg), vision, train_cfg.runner.run_name)))
+
+
+def locate_run(experiment_name: str, load_run=None, checkpoint=None) -> tuple[str, str]:
+    """(run folder, model_<it>.pt) that legged_gym's load_run and checkpoint name (None or -1: the
+    newest run that ended, its last checkpoint)."""
+    run_dir = runs.find_run(experiment_name, -1 if load_run is None else load_run)
+    return run_dir, runs.find_checkpoint(run_dir, -1 if checkpoint is None else checkpoint)
+
+
+# ------------------------------------------------------------------------- rebuilding a trained run
+def disable_training_randomisation(env_cfg) -> None:
+    """The paper's evaluation protocol: observation noise, pushes and friction randomisation off."""
+    env_cfg.noise.add_noise = False
+    env_cfg.domain_rand.push_robots = False
+    env_cfg.domain_rand.randomize_friction = False
+
+
+def resolve_run(args, default_num_envs: int = 1, edit_env_cfg=None, layers: ConfigLayers | None = None,
+                protocol: str = "evaluation protocol"):
+    """(env_cfg, train_cfg, run_dir, checkpoint_path) of --task/--load_run/--checkpoint, the env
+    config as play/evaluate use it (`default_num_envs` worlds unless --num_envs, which make_env
+    applies, says otherwise), without building anything.
+
+    `edit_env_cfg(env_cfg)`, if given, changes the rebuilt config; `layers` records the steps, this
+    one and the training randomisation turned off under the name `protocol`."""
+    check_task(args.task, task_registry.task_names())
+    experiment = args.experiment_name or task_registry.train_cfgs[args.task].runner.experiment_name
+    run_dir, checkpoint = locate_run(experiment, args.load_run, args.checkpoint)
+    saved = runs.load_config(run_dir)
+    if saved.get("task") != args.task:
+        raise UserError(f"run {run_dir} was trained on task '{saved.get('task')}', not '{args.task}'")
+    where = os.path.join(run_dir, runs.CONFIG_FILE)
+    env_cfg, train_cfg = task_registry.get_cfgs(args.task, saved=saved, where=where, layers=layers)
+    env_cfg.env.num_envs = default_num_envs
+    if layers is not None:
+        layers.record("command line", env_cfg)
+    disable_training_randomisation(env_cfg)
+    if edit_env_cfg is not None:
+        edit_env_cfg(env_cfg)
+    if layers is not None:
+        layers.record(protocol, env_cfg)
+    return env_cfg, train_cfg, run_dir, checkpoint
+
+
+def load_run(args, default_num_envs: int = 1, edit_env_cfg=None):
+    """(env, env_cfg, runner, train_cfg, run_dir, checkpoint_path) for --task/--load_run/--checkpoint.
+
+    `edit_env_cfg(env_cfg)`, if given, changes the rebuilt config before the env is made."""
+    env_cfg, train_cfg, run_dir, checkpoint = resolve_run(args, default_num_envs, edit_env_cfg)
+    env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
+    runner = build_runner(env, train_cfg)
+    runner.load(checkpoint)
+    return env, env_cfg, runner, train_cfg, run_dir, checkpoint
+
+
+def print_run_config(args, default_num_envs: int = 1, edit_env_cfg=None,
+                     protocol: str = "evaluation protocol") -> None:
+    """--print_config of play.py / evaluate.py: the config load_run would build the env from, each
+    value marked with its layer; builds nothing."""
+    layers = config_layers()
+    env_cfg, _, run_dir, checkpoint = resolve_run(args, default_num_envs, edit_env_cfg, layers, protocol)
+    update_cfg_from_args(env_cfg, None, args)
+    layers.record("command line", env_cfg)
+    print(layers.yaml(f"{args.task}, run {run_dir}, {os.path.basename(checkpoint)}"), end="")
 
 
 task_registry = TaskRegistry()

@@ -16,7 +16,7 @@ def h1_walking_env():
     import humanoid_gym.envs  # noqa: F401
     from types import SimpleNamespace
 
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     cfg, _ = task_registry.get_cfgs("h1_walking")
     cfg.terrain.mesh_type = "plane"  # its tests read positions and frames against a flat floor at 0
@@ -38,7 +38,7 @@ def skill_env():
     import humanoid_gym.envs  # noqa: F401
     from types import SimpleNamespace
 
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     cache = {}
 

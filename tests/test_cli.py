@@ -223,7 +223,7 @@ def test_episode_reward_terms_average_over_ended_episodes():
     import humanoid_gym.envs  # noqa: F401
     from types import SimpleNamespace
 
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     env, _ = task_registry.make_env("h1_walking", SimpleNamespace(num_envs=2, device="cpu", seed=0))
     values = torch.tensor([1.0, 3.0])
@@ -272,7 +272,7 @@ def test_bad_flags_are_refused_before_torch_warp_or_mujoco_load():
 
 def test_the_task_names_read_from_the_catalog_are_the_registry_s():
     from humanoid_gym.utils.cli import catalog_task_names
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     assert catalog_task_names() == task_registry.task_names()
 
@@ -329,7 +329,7 @@ def test_ctrl_c_saves_exits_130_and_a_drawn_seed_is_recorded(logs_root, monkeypa
 ])
 def test_a_bad_number_in_the_config_classes_is_one_line(group, key, value, expected, logs_root, monkeypatch,
                                                        capsys):
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     cfg = task_registry.env_cfgs["h1_walking"]
     for name in group.split("."):
@@ -341,7 +341,7 @@ def test_a_bad_number_in_the_config_classes_is_one_line(group, key, value, expec
 
 
 def test_a_bad_number_in_the_ppo_config_is_one_line(logs_root, monkeypatch, capsys):
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     monkeypatch.setattr(task_registry.train_cfgs["h1_walking"].algorithm, "learning_rate", float("nan"))
     one_error(run_script("train", "--max_iterations=1", *CPU, monkeypatch=monkeypatch, capsys=capsys),

@@ -21,7 +21,7 @@ def sections() -> dict[str, str]:
 
 @pytest.mark.parametrize("title", ["Changing one number", "Adding a robot", "Adding a task"])
 def test_the_example_runs(title):
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     code = sections()[title]
     assert code, title

@@ -69,7 +69,7 @@ def test_walking_error_is_the_mean_velocity_error_of_the_episode(h1_walking_env)
 
 def test_walking_is_evaluated_at_a_fixed_one_metre_per_second_forward():
     import humanoid_gym.envs  # noqa: F401
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     env_cfg, _ = task_registry.get_cfgs("h1_walking")
     apply_evaluation_overrides(env_cfg)
@@ -132,7 +132,7 @@ def test_walking_can_be_evaluated_at_a_turn_or_sideways_command():
     from types import SimpleNamespace
 
     from humanoid_gym.utils.errors import UserError
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     env_cfg, _ = task_registry.get_cfgs("h1_walking")
     apply_evaluation_overrides(env_cfg, "paper", "flat", parse_command("0,0,0.5"))

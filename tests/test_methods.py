@@ -45,7 +45,7 @@ def method_runs(tmp_path_factory):
 
 @pytest.mark.parametrize("tag", list(RUNS))
 def test_each_method_trains_records_itself_reloads_plays_and_exports(method_runs, tag):
-    from humanoid_gym.loading import load_run
+    from humanoid_gym.registry import load_run
     from humanoid_gym.scripts.play import EXTRA, play
 
     run = method_runs[tag]

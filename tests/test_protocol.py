@@ -14,7 +14,7 @@ SHORT_TASKS = ("boxpush", "boxtransfer", "buttonpress", "packagelift", "football
 
 def _cfg(task, protocol):
     import humanoid_gym.envs  # noqa: F401
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     env_cfg, _ = task_registry.get_cfgs(task)
     apply_evaluation_overrides(env_cfg, protocol)
@@ -121,7 +121,7 @@ def test_an_unknown_farreach_sampler_is_one_clear_error():
     import humanoid_gym.envs  # noqa: F401
     from types import SimpleNamespace
 
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     env_cfg, _ = task_registry.get_cfgs("h1_farreach")
     env_cfg.goals.centre_sampler = "quadrant"

@@ -12,7 +12,7 @@ def _env(task, variant_values, num_envs=8):
     import humanoid_gym.envs  # noqa: F401
     from types import SimpleNamespace
 
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     cfg, _ = task_registry.get_cfgs(task)
     update_from_dict(cfg, variant_values)

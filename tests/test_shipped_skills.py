@@ -12,7 +12,7 @@ import pytest
 import torch
 
 from humanoid_gym.rl.skills import default_skill_file, load_skill, resolve_skills
-from humanoid_gym.utils.task_registry import task_registry
+from humanoid_gym.utils import task_registry
 
 ROBOT, NUM_ENVS, SECONDS = "h1", 4, 3.0
 
@@ -23,7 +23,7 @@ def skill_env(skill: str):
     if not os.path.isfile(path):
         pytest.skip(f"no shipped {skill} skill ({path}): train it with "
                     f"`train.py --task={ROBOT}_{skill}` and write it with `export_skill.py --task={ROBOT}_{skill}`")
-    from humanoid_gym.loading import disable_training_randomisation
+    from humanoid_gym.registry import disable_training_randomisation
     from humanoid_gym.evaluation import apply_evaluation_overrides
 
     env_cfg, _ = task_registry.get_cfgs(f"{ROBOT}_{skill}")

@@ -12,7 +12,7 @@ from humanoid_gym.utils.cli import get_args
 
 def _env(task):
     import humanoid_gym.envs  # noqa: F401
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     env_cfg, _ = task_registry.get_cfgs(task)
     env_cfg.noise.add_noise = False  # the policy observation itself, not a noisy copy of it

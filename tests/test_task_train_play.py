@@ -32,7 +32,7 @@ def farreach_run(tmp_path_factory):
     """(run folder, the walking stand-in) of a 2-iteration h1_farreach run whose skill files are gone."""
     import humanoid_gym.envs  # noqa: F401
     from humanoid_gym.scripts.train import train
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     tmp = tmp_path_factory.mktemp("farreach")
     patch = pytest.MonkeyPatch()
@@ -64,7 +64,7 @@ def test_training_learns_the_high_level_net_and_stores_the_frozen_skills(farreac
 
 def test_a_task_run_plays_and_exports_without_its_skill_files(farreach_run):
     from humanoid_gym.scripts.play import EXTRA, play
-    from humanoid_gym.loading import load_run
+    from humanoid_gym.registry import load_run
 
     written = play(get_args(argv=FAST + ["--load_run=-1", "--steps=20", "--no_video", "--num_envs=1"], extra=EXTRA))
     assert os.path.getsize(written["blend_weights"]) > 10_000  # the PNG of the per-joint weights

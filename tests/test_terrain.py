@@ -13,7 +13,7 @@ from humanoid_gym.envs.skills.walking import WalkingCfg
 from humanoid_gym.evaluation import apply_evaluation_overrides, terrain_label
 from humanoid_gym.sim import terrain as T
 from humanoid_gym.utils.errors import UserError
-from humanoid_gym.utils.task_registry import task_registry
+from humanoid_gym.utils import task_registry
 
 
 def small_grid(cfg, rows=2, cols=7, proportions=(1, 1, 1, 1, 1, 1, 1)):

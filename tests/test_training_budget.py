@@ -6,7 +6,7 @@ from humanoid_gym.envs.catalog import H1SquattingCfg, H1SquattingCfgPPO
 from humanoid_gym.envs.skills.squatting import SquattingEnv
 from humanoid_gym.registry import stop_level
 from humanoid_gym.utils.cli import get_args
-from humanoid_gym.utils.task_registry import task_registry
+from humanoid_gym.utils import task_registry
 
 
 class ShortSquattingCfg(H1SquattingCfg):

@@ -11,7 +11,7 @@ import pytest
 import torch
 
 from humanoid_gym.utils.errors import UserError
-from humanoid_gym.utils.task_registry import task_registry
+from humanoid_gym.utils import task_registry
 
 RENDERED = np.array([1, 1, 1, 1, 0, 0], dtype=np.uint8)  # geom groups 0-3, as sim/cameras.py renders
 

@@ -15,7 +15,7 @@ from humanoid_gym.rl.blend import BlendActorCritic
 from humanoid_gym.rl.skills import proprio_dim, save_skill
 from humanoid_gym.utils.cli import get_args
 from humanoid_gym.utils.errors import UserError
-from humanoid_gym.utils.task_registry import task_registry
+from humanoid_gym.utils import task_registry
 from test_blend import DIST, D, GOAL, random_skill
 from test_task_train_play import stand_in_skill
 
@@ -183,7 +183,7 @@ def test_the_video_shows_the_camera_view_beside_the_scene(groups):
 def test_two_iterations_of_a_blended_task_with_rgb_train_play_and_export(tmp_path, logs_root, monkeypatch):
     import onnxruntime
 
-    from humanoid_gym.loading import load_run
+    from humanoid_gym.registry import load_run
     from humanoid_gym.scripts.play import EXTRA as PLAY_EXTRA, play
     from humanoid_gym.scripts.train import EXTRA, train
     from humanoid_gym.utils import runs

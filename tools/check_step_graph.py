@@ -6,7 +6,7 @@ from types import SimpleNamespace
 import torch
 
 sys.path.insert(0, ".")
-from humanoid_gym.utils.task_registry import task_registry  # noqa: E402
+from humanoid_gym.utils import task_registry  # noqa: E402
 
 
 def rollout(capture: bool, steps: int = 40):

@@ -24,7 +24,7 @@ EXTRA = [{"name": "--seconds", "type": float, "default": 5.0, "help": "simulated
 def main() -> None:
     import warp as wp
 
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     args = get_args("Contacts and constraint rows per world under random actions.", EXTRA)
     env, cfg = task_registry.make_env(args.task, args)

@@ -36,13 +36,13 @@ def main() -> None:
     import torch
     import warp as wp
 
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     args = get_args("Per-part time of the env step and the PPO iteration.", EXTRA)
     env_cfg, _ = task_registry.get_cfgs(args.task)
     env_cfg.sim.capture_env_step = False
     env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
-    runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, log_dir=None)
+    runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, log_root=None)
     dev = env.device
     totals: dict[str, float] = defaultdict(float)
     depth = [0]

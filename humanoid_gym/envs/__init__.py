@@ -1,2 +1,2 @@
 """Skills, tasks and robots. The registered names are in envs/catalog.py; the registry
-(`from humanoid_gym.utils.task_registry import task_registry`) registers them on first use."""
+(`from humanoid_gym.utils import task_registry`) registers them on first use."""

@@ -14,7 +14,7 @@ from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfgPPO
 from humanoid_gym.envs.robots.g1 import G1
 from humanoid_gym.envs.robots.h1 import H1
 from humanoid_gym.envs.robots.h1_2 import H1_2
-from humanoid_gym.envs.robots.robot import Robot, robot_configs
+from humanoid_gym.envs.robots.robot import Robot, check_override_keys, robot_configs
 from humanoid_gym.envs.skills.reaching import ReachingCfg, ReachingEnv
 from humanoid_gym.envs.skills.squatting import SquattingCfg, SquattingEnv
 from humanoid_gym.envs.skills.stepping import SteppingCfg, SteppingEnv
@@ -34,6 +34,7 @@ class Entry(NamedTuple):
     env_class: type
     env_cfg: type
     train_cfg: type
+    robot: Robot | None = None
 
 
 CATALOG: list[Entry] = []
@@ -44,8 +45,18 @@ def entry(name: str, env_class: type, robot: Robot, env_cfg: type, train_cfg: ty
     if not name.startswith(robot.name + "_"):
         raise ValueError(f"catalog name '{name}' does not start with its robot's name '{robot.name}_'")
     env, ppo = robot_configs(robot, name[len(robot.name) + 1 :], env_cfg, train_cfg)
-    CATALOG.append(Entry(name, env_class, env, ppo))
+    CATALOG.append(Entry(name, env_class, env, ppo, robot))
     return env, ppo
+
+
+def check_robots(entries: list[Entry]) -> None:
+    """Every key of a robot's overrides names one of its entries (robots/robot.py, check_override_keys)."""
+    keys: dict[str, list[str]] = {}
+    for e in entries:
+        if e.robot is not None:
+            keys.setdefault(e.robot.name, []).append(e.name[len(e.robot.name) + 1 :])
+    for robot in {e.robot.name: e.robot for e in entries if e.robot is not None}.values():
+        check_override_keys(robot, keys[robot.name])
 
 
 # ==================================================================================== skills
@@ -87,3 +98,6 @@ H1_2BoxTransferCfg, H1_2BoxTransferCfgPPO = entry("h1_2_boxtransfer", BoxTransfe
 H1PackageCarryCfg, H1PackageCarryCfgPPO = entry("h1_packagecarry", PackageCarryEnv, H1, PackageCarryCfg, PackageCarryCfgPPO)
 G1PackageCarryCfg, G1PackageCarryCfgPPO = entry("g1_packagecarry", PackageCarryEnv, G1, PackageCarryCfg, PackageCarryCfgPPO)
 H1_2PackageCarryCfg, H1_2PackageCarryCfgPPO = entry("h1_2_packagecarry", PackageCarryEnv, H1_2, PackageCarryCfg, PackageCarryCfgPPO)
+
+# after the last entry: only now are all of a robot's keys known
+check_robots(CATALOG)

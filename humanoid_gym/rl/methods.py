@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import copy
 
-from humanoid_gym.envs.base.base_config import BaseConfig
+from humanoid_gym.envs.base.base_config import BaseConfig, config_keys, did_you_mean
 from humanoid_gym.envs.skills.contract import SKILL_GOALS
 from humanoid_gym.utils.errors import UserError
 
@@ -109,6 +109,17 @@ def method_cfg(name: str) -> type:
     return METHODS[name]
 
 
+def check_options(cfg) -> None:
+    """UserError for an option that the class naming the method (the one that sets `name`) does not
+    declare: a subclass changes the values of its options, and a misspelt one would reach an actor
+    that reads options by name and ignores the rest."""
+    declared = next(c for c in type(cfg).__mro__ if "name" in c.__dict__).options
+    for key in config_keys(cfg.options):
+        if key not in config_keys(declared):
+            raise UserError(f"method '{cfg.name}' ({type(cfg).__name__}): unknown option 'method.options.{key}'"
+                            f"{did_you_mean(key, config_keys(declared))}")
+
+
 def parse_skills(text: str | None) -> list[str] | None:
     """'walking,reaching' -> ['walking', 'reaching']; None stays None."""
     if text is None:
@@ -130,6 +141,7 @@ def apply_method(train_cfg, task: str, method: str | None = None, skills: list[s
     if method is None:
         method = own.name if own is not None else ("skillblender" if task_skills else "ppo")
     cfg = own if own is not None and own.name == method else method_cfg(method)()
+    check_options(cfg)
     if not task_skills and method != "ppo":
         raise UserError(f"task '{task}' is a skill, trained from scratch: it takes --method=ppo only "
                         f"('{method}' composes the skills of a SkillBench task)")

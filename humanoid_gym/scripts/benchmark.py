@@ -63,7 +63,7 @@ def _rate(fn, steps: int, num_envs: int, device) -> float:
 def measure(args) -> dict:
     import torch
 
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     t0 = time.perf_counter()
     env_cfg, _ = task_registry.get_cfgs(args.task)
@@ -82,7 +82,7 @@ def measure(args) -> dict:
     if args.graph or args.eager:
         env_cfg.sim.capture_env_step = bool(args.graph)
     env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
-    runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, log_dir=None)
+    runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, log_root=None)
     setup_s = time.perf_counter() - t0
     n, dev = env.num_envs, env.device
     policy = runner.get_inference_policy(device=str(dev))

@@ -53,17 +53,24 @@ def evaluate_run(args) -> tuple[str, dict]:
     """Evaluate --task/--load_run/--checkpoint; writes its tables, returns (label, summary)."""
     from humanoid_gym.utils import metrics
     from humanoid_gym.utils.errors import UserError
-    from humanoid_gym.loading import load_run
+    from humanoid_gym.registry import load_run
 
     from humanoid_gym.rl.methods import method_label
 
     protocol = getattr(args, "protocol", None) or "paper"
     terrain = getattr(args, "terrain", None)
     command = parse_command(getattr(args, "command", None))
+
+    def protocol_overrides(cfg):
+        apply_evaluation_overrides(cfg, protocol, terrain, command)
+
+    if getattr(args, "print_config", False):  # the config load_run would build, by layer; nothing is built
+        from humanoid_gym.registry import print_run_config
+
+        print_run_config(args, DEFAULT_NUM_ENVS, protocol_overrides, f"evaluation protocol: {protocol}")
+        return "", {}
     env, env_cfg, runner, train_cfg, run_dir, checkpoint = load_run(
-        args, default_num_envs=DEFAULT_NUM_ENVS,
-        edit_env_cfg=lambda cfg: apply_evaluation_overrides(cfg, protocol, terrain, command)
-    )
+        args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=protocol_overrides)
     rules = getattr(env_cfg.evaluation, protocol)
     policy = runner.get_inference_policy(device=str(env.device))
     from humanoid_gym.utils.plots import BlendWeightRecorder
@@ -127,6 +134,8 @@ def evaluate(args) -> list[tuple[str, dict]]:
         one = copy.copy(args)
         one.task, one.load_run, one.checkpoint = task, run, checkpoint
         rows.append(evaluate_run(one))
+    if getattr(args, "print_config", False):
+        return []
     print(metrics.markdown_table(rows), end="")
     if args.out:
         write_tables(args.out, f"evaluation_{getattr(args, 'protocol', None) or 'paper'}", rows)
@@ -144,7 +153,8 @@ def evaluate(args) -> list[tuple[str, dict]]:
 
 def main() -> None:
     evaluate(get_args("Evaluate trained runs with the paper's metrics (Error, success, Tilt, h, tau, P).", EXTRA,
-                      flags=RUN_FLAGS, example=EXAMPLE, defaults={"num_envs": DEFAULT_NUM_ENVS, "load_run": -1}))
+                      flags=(*RUN_FLAGS, "print_config"), example=EXAMPLE,
+                      defaults={"num_envs": DEFAULT_NUM_ENVS, "load_run": -1}))
 
 
 if __name__ == "__main__":

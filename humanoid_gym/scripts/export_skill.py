@@ -20,7 +20,7 @@ EXTRA = [{"name": "--out", "type": str, "default": None, "help": "file to write 
 def export_skill(args) -> str:
     from humanoid_gym.rl.skills import write_skill_file
     from humanoid_gym.utils import runs
-    from humanoid_gym.utils.task_registry import task_registry
+    from humanoid_gym.utils import task_registry
 
     _, train_cfg = task_registry.get_cfgs(args.task)
     run_dir = runs.find_run(args.experiment_name or train_cfg.runner.experiment_name,

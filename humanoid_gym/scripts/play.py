@@ -24,8 +24,11 @@ def play(args) -> dict:
     import torch
 
     from humanoid_gym.rl.export import export_policy
-    from humanoid_gym.loading import load_run
+    from humanoid_gym.registry import load_run, print_run_config
 
+    if getattr(args, "print_config", False):  # the config load_run would build, by layer; nothing is built
+        print_run_config(args, default_num_envs=1)
+        return {}
     env, env_cfg, runner, _, run_dir, checkpoint = load_run(args, default_num_envs=1)
     policy = runner.get_inference_policy(device=str(env.device))
     out_dir = os.path.join(run_dir, "exported")
@@ -68,7 +71,7 @@ def play(args) -> dict:
 
 def main() -> None:
     play(get_args("Play a trained policy: record an mp4 of env 0, export TorchScript and ONNX.", EXTRA,
-                  flags=RUN_FLAGS, example=EXAMPLE, defaults={"num_envs": 1, "load_run": -1}))
+                  flags=(*RUN_FLAGS, "print_config"), example=EXAMPLE, defaults={"num_envs": 1, "load_run": -1}))
 
 
 if __name__ == "__main__":

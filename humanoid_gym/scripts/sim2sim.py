@@ -37,7 +37,7 @@ def sim_config(args):
 
 def sim2sim(args) -> dict:
     from humanoid_gym import sim2sim as s2s
-    from humanoid_gym.loading import load_run
+    from humanoid_gym.registry import load_run
     from humanoid_gym.registry import task_registry
     from humanoid_gym.rl.export import export_onnx
     from humanoid_gym.evaluation import apply_evaluation_overrides, run_rollouts, write_tables

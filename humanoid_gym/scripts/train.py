@@ -11,7 +11,8 @@ EXAMPLE = ("python humanoid_gym/scripts/train.py --task=h1_walking --num_envs=40
            "  python humanoid_gym/scripts/train.py --task=h1_walking --resume --load_run=-1 --max_iterations=500\n"
            "  python humanoid_gym/scripts/train.py --task=h1_buttonpress --method=mcp\n"
            "  python humanoid_gym/scripts/train.py --task=h1_buttonpress --skills=reaching   # w/o Walking\n"
-           "  python humanoid_gym/scripts/train.py --task=h1_walking --vision=rgb,depth   # head camera images")
+           "  python humanoid_gym/scripts/train.py --task=h1_walking --vision=rgb,depth   # head camera images\n"
+           "  python humanoid_gym/scripts/train.py --task=g1_buttonpress --method=mcp --print_config   # by layer")
 EXTRA = [
     {"name": "--method", "type": str, "default": None,
      "help": "skillblender (a task's default), ppo, hb, sequential, mcp, no_softmax (see rl/methods.py)"},
@@ -23,31 +24,30 @@ EXTRA = [
 ]
 
 
-def train(args) -> str:
-    """Returns the run folder."""
+def train(args) -> str | None:
+    """Returns the run folder (None for --print_config, which builds nothing)."""
     from humanoid_gym.envs.base.vision import parse_groups
-    from humanoid_gym.loading import saved_configs
+    from humanoid_gym.registry import (config_dicts, config_layers, locate_run, run_folder_name, task_registry,
+                                       update_cfg_from_args)
     from humanoid_gym.rl.distributed import local_device_and_seed
+    from humanoid_gym.rl.methods import method_label, parse_skills, saved_method
     from humanoid_gym.utils import runs
     from humanoid_gym.utils.config_check import check_values
-    from humanoid_gym.utils.task_registry import apply_train_args, config_dicts, task_registry
 
     if not args.resume and (args.load_run is not None or args.checkpoint is not None):
         raise UserError("--load_run and --checkpoint choose what to continue: add --resume "
                         "(a new run always starts from scratch)")
-    from humanoid_gym.rl.methods import method_label, parse_skills, run_tag, saved_method
-
     method, skills = getattr(args, "method", None), parse_skills(getattr(args, "skills", None))
     vision = parse_groups(getattr(args, "vision", None))
+    layers = config_layers() if getattr(args, "print_config", False) else None
     # fails fast on an unknown task, method or skill
-    env_cfg, train_cfg = task_registry.get_cfgs(args.task, method=method, skills=skills)
-    apply_train_args(train_cfg, args)
+    env_cfg, train_cfg = task_registry.get_cfgs(args.task, method=method, skills=skills, layers=layers)
+    update_cfg_from_args(None, train_cfg, args)  # make_env applies the env's part
     where = f"the config of {args.task}"
     resume_path = None
     if train_cfg.runner.resume:
-        experiment = train_cfg.runner.experiment_name
-        run = runs.find_run(experiment, train_cfg.runner.load_run if train_cfg.runner.load_run is not None else -1)
-        resume_path = runs.find_checkpoint(run, train_cfg.runner.checkpoint if train_cfg.runner.checkpoint is not None else -1)
+        r = train_cfg.runner
+        run, resume_path = locate_run(r.experiment_name, r.load_run, r.checkpoint)
         runs.load_checkpoint(resume_path)  # a broken checkpoint fails before the env is built
         saved = runs.load_config(run)
         if saved.get("task") != args.task:
@@ -60,11 +60,21 @@ def train(args) -> str:
                             "with its own method and skills (drop --method and --skills, or start a new run)")
         # the run's config.yaml wins over the task's config classes, hand edits included, as when
         # play.py and evaluate.py rebuild it; the flags given still override it
-        env_cfg, train_cfg = saved_configs(args.task, saved, run)
-        apply_train_args(train_cfg, args)
         where = os.path.join(run, runs.CONFIG_FILE)
+        layers = config_layers() if layers is not None else None
+        env_cfg, train_cfg = task_registry.get_cfgs(args.task, saved=saved, where=where, layers=layers)
+        update_cfg_from_args(None, train_cfg, args)
+        # make_alg_runner loads the checkpoint checked here, not one that -1 finds later
+        train_cfg.runner.load_run = os.path.basename(run)
+        train_cfg.runner.checkpoint = next(it for it, path in runs.checkpoints(run) if path == resume_path)
     if vision is not None:
         env_cfg.vision.groups = list(vision)
+    if layers is not None:
+        update_cfg_from_args(env_cfg, None, args)
+        layers.record("command line", env_cfg, train_cfg)
+        print(layers.yaml(f"train.py --task={args.task}: " + (f"resuming {where}" if resume_path else "a new run")),
+              end="")
+        return None
     if train_cfg.runner.max_iterations < 1:
         raise UserError(f"max_iterations must be at least 1 ({where} says {train_cfg.runner.max_iterations})")
     check_values(*config_dicts(env_cfg, train_cfg), where)
@@ -75,15 +85,12 @@ def train(args) -> str:
 
         check_skill_sources(train_cfg.policy.skills, env_cfg.asset.name)
 
-    vision_tag = "-".join(env_cfg.vision.groups)
-    name = "_".join(filter(None, (run_tag(train_cfg), vision_tag, train_cfg.runner.run_name)))
-    run_dir = runs.new_run_dir(train_cfg.runner.experiment_name, name) if is_main_rank else None
+    run_dir = runs.new_run_dir(train_cfg.runner.experiment_name, run_folder_name(env_cfg, train_cfg)) \
+        if is_main_rank else None
     try:
         env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
-        runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, train_cfg, log_dir=run_dir)
-        if resume_path is not None:
-            runner.load(resume_path)
-            print(f"resuming from {resume_path} at iteration {runner.current_learning_iteration}")
+        runner, train_cfg = task_registry.make_alg_runner(env, args.task, train_cfg=train_cfg, log_root=None,
+                                                          log_dir=run_dir)
         if run_dir is not None:
             runs.save_config(run_dir, args.task, *config_dicts(env_cfg, train_cfg))
             print(f"run folder: {run_dir}", flush=True)

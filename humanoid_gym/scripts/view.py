@@ -20,7 +20,7 @@ EXAMPLE = "python humanoid_gym/scripts/view.py --task=h1_walking --load_run=-1 -
 
 
 def open_viewer(args):
-    from humanoid_gym.loading import load_run
+    from humanoid_gym.registry import load_run
     from humanoid_gym.evaluation import apply_evaluation_overrides
     from humanoid_gym.utils.errors import UserError
     from humanoid_gym.viewer import PolicyViewer

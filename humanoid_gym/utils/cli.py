@@ -17,10 +17,15 @@ import sys
 
 from humanoid_gym.utils.errors import UserError
 
+# the worlds a run gets on the CPU without --num_envs when its config asks for more than
+# 4 x this (the thousands a GPU runs); registry.update_cfg_from_args applies it
+CPU_NUM_ENVS = 16
+
 # name -> argparse keywords; a script picks the ones it uses
 COMMON_FLAGS = {
     "task": dict(type=str, default="h1_walking", help="registered task name (default: %(default)s)"),
-    "num_envs": dict(type=int, default=None, help="parallel worlds (default: the task's config on cuda, 16 on cpu)"),
+    "num_envs": dict(type=int, default=None,
+                     help=f"parallel worlds (default: the task's config on cuda, {CPU_NUM_ENVS} on cpu)"),
     "resume": dict(action="store_true", help="continue training a run (the latest, or --load_run)"),
     "load_run": dict(type=str, default=None, help="run folder name, or -1 for the newest run (default: -1)"),
     "checkpoint": dict(type=int, default=None, help="iteration of model_<it>.pt to load (default: -1, the last)"),
@@ -30,9 +35,13 @@ COMMON_FLAGS = {
     "seed": dict(type=int, default=None, help="random seed; -1 draws one (default: the task's config)"),
     "device": dict(type=str, default=None, help="cpu, cuda or cuda:N (default: cuda:0 if CUDA is present, else cpu)"),
     "verbose": dict(action="store_true", help="show kernel loading, warnings and rsl_rl's full block every iteration"),
+    "print_config": dict(action="store_true",
+                         help="print the resolved config as YAML, each value that differs from LeggedRobotCfg / "
+                              "LeggedRobotCfgPPO marked with the layer that set it, and exit (nothing is built)"),
 }
-ALL_FLAGS = tuple(COMMON_FLAGS)
-TRAIN_FLAGS = ALL_FLAGS
+# legged_gym's flags: what get_args() gives a script that names none (a user's own train.py)
+ALL_FLAGS = tuple(name for name in COMMON_FLAGS if name != "print_config")
+TRAIN_FLAGS = (*ALL_FLAGS, "print_config")
 RUN_FLAGS = ("task", "num_envs", "load_run", "checkpoint", "experiment_name", "seed", "device", "verbose")
 # the legged_gym flag that scripts here accept and ignore (rendering is always offscreen)
 _IGNORED = ("--headless",)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import difflib
 import os
 import re
 import shutil
@@ -13,6 +14,7 @@ from humanoid_gym import ROOT_DIR, logs_dir
 from humanoid_gym.utils.errors import UserError
 
 CONFIG_FILE = "config.yaml"
+RECORD_KEYS = ("task", "started", "ended", "env", "train")  # what save_config and mark_ended write
 _MODEL = re.compile(r"^model_(\d+)\.pt$")
 
 
@@ -159,6 +161,11 @@ def load_config(run_dir: str) -> dict:
         raise UserError(f"{path} is not valid YAML{line}: fix or restore it") from None
     if not isinstance(saved, dict) or not isinstance(saved.get("env"), dict) or not isinstance(saved.get("train"), dict):
         raise UserError(f"{path} is not a humanoid_gym run config (it needs 'task', 'env' and 'train')")
+    for key in saved:
+        if key not in RECORD_KEYS:  # below env and train, the config loader refuses unknown keys
+            near = difflib.get_close_matches(str(key), RECORD_KEYS, n=1)
+            hint = f"did you mean {near[0]}? " if near else ""
+            raise UserError(f"{path}: unknown top-level key '{key}'; {hint}a run config holds {', '.join(RECORD_KEYS)}")
     return saved
 
 

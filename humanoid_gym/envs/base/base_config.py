@@ -64,9 +64,16 @@ def _known(obj, key: str, path: str) -> object:
     override must not create a setting nothing reads."""
     if key in config_keys(obj):
         return getattr(obj, key)
-    near = difflib.get_close_matches(key, config_keys(obj), n=3)
-    hint = f"; did you mean {', '.join(near)}?" if near else f"; known: {', '.join(config_keys(obj))}"
-    raise UserError(f"unknown config key '{path}{key}'{hint}")
+    raise UserError(f"unknown config key '{path}{key}'{did_you_mean(key, config_keys(obj))}")
+
+
+def did_you_mean(name: str, known) -> str:
+    """'; did you mean a, b?' with the names of `known` nearest to `name`, else '; known: ...'."""
+    known = list(known)
+    near = difflib.get_close_matches(name, known, n=3)
+    if near:
+        return f"; did you mean {', '.join(near)}?"
+    return f"; known: {', '.join(known)}" if known else "; there are none"
 
 
 def update_from_dict(obj, values: dict, path: str = "") -> None:
@@ -80,10 +87,11 @@ def update_from_dict(obj, values: dict, path: str = "") -> None:
             setattr(obj, key, value)
 
 
-def derive(base: type, name: str, values: dict, path: str = "") -> type:
+def derive(base: type, name: str, values: dict, path: str = "", layer: str = "") -> type:
     """A subclass of config class `base` named `name` with nested `values` overriding its settings,
-    as a hand-written `class name(base)` with nested group subclasses would."""
-    attrs = {}
+    as a hand-written `class name(base)` with nested group subclasses would. `layer` names where the
+    values come from, for --print_config (envs/base/config_layers.py)."""
+    attrs = {"_layer": layer} if layer else {}
     for key, value in values.items():
         current = _known(base, key, path)
         if isinstance(value, dict) and inspect.isclass(current):

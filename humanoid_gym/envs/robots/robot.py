@@ -13,7 +13,8 @@ import os
 from dataclasses import dataclass, field
 
 from humanoid_gym import RESOURCES_DIR
-from humanoid_gym.envs.base.base_config import derive
+from humanoid_gym.envs.base.base_config import derive, did_you_mean
+from humanoid_gym.utils.errors import UserError
 
 
 @dataclass(frozen=True)
@@ -82,4 +83,17 @@ def robot_configs(robot: Robot, key: str, env_base: type, ppo_base: type) -> tup
         clamped = {n: {**s, "clamp": list(robot.subgoal_clamps.get(n, s["clamp"]))} for n, s in skills.items()}
         merge(ppo, {"policy": {"skills": clamped}})
     name = f"{robot.name.upper()}{env_base.__name__}"
-    return derive(env_base, name, values), derive(ppo_base, f"{name}PPO", ppo)
+    layer = f"robot: {robot.name}"
+    return derive(env_base, name, values, layer=layer), derive(ppo_base, f"{name}PPO", ppo, layer=layer)
+
+
+def check_override_keys(robot: Robot, keys) -> None:
+    """UserError for a key of the robot's overrides, ppo_overrides or subgoal_clamps that is none of
+    `keys` (the skills and tasks it is registered for) nor "*": `robot_configs` looks a key up and
+    takes nothing when it is absent, so a misspelt one would change nothing, silently."""
+    keys = sorted(keys)
+    for table in ("overrides", "ppo_overrides", "subgoal_clamps"):
+        for key in getattr(robot, table):
+            if key != "*" and key not in keys:
+                raise UserError(f"robot {robot.name}: {table} key '{key}' is none of its skills or tasks"
+                                f"{did_you_mean(key, keys)}")
