@@ -107,21 +107,9 @@ class PolicyViewer:
             w = self.policy.blend_weights[self.i].float().cpu().numpy()
             self.weights_plot.data = (self._joints, *w.astype(np.float64))
 
-    def _targets(self) -> np.ndarray:
-        """World points of env i's goal, to draw: wrist or foot targets, or the squatting height."""
-        env = self.env
-        for name in ("wrist_targets", "foot_targets"):
-            if hasattr(env, name):
-                return getattr(env, name)[self.i].cpu().numpy().reshape(-1, 3)
-        if hasattr(env, "height_target"):
-            p = env.root_pos[self.i].cpu().numpy().copy()
-            p[2] = float(env.height_target[self.i])
-            return p[None]
-        return np.zeros((0, 3))
-
     def _show(self) -> None:
         self.scene.update(self.env.sim.host_state(self.i))
-        targets = self._targets()
+        targets = self.env.goal_markers()[self.i].cpu().numpy()
         while len(self.markers) < len(targets):
             self.markers.append(self.server.scene.add_icosphere(f"/goal/{len(self.markers)}", radius=0.04,
                                                                 color=(230, 60, 60), opacity=0.8))

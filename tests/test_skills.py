@@ -90,6 +90,22 @@ def test_every_skill_env_puts_its_goal_first_in_the_observation(skill_env, task)
     assert any("knee" in name for name in terminating) == ("knee" in TERMINATIONS[task])
 
 
+def test_goal_markers_are_the_goals_in_the_world_frame(skill_env):
+    """What videos and the viewer draw: the wrist and foot targets as they are; the squat height as
+    two points either side of the pelvis (one inside it would be hidden); nothing for walking."""
+    reaching, stepping, squatting = (skill_env(f"h1_{skill}") for skill in ("reaching", "stepping", "squatting"))
+    assert torch.equal(reaching.goal_markers(), reaching.wrist_targets)
+    assert torch.equal(stepping.goal_markers(), stepping.foot_targets)
+    n = squatting.num_envs
+    points = squatting.goal_markers()
+    assert points.shape == (n, 2, 3)
+    torch.testing.assert_close(points[..., 2], squatting.height_target[:, None].expand(n, 2))
+    left, right = (squatting.to_heading(points[:, k] - squatting.root_pos) for k in (0, 1))
+    torch.testing.assert_close(left[:, :2], torch.tensor([0.0, 0.3]).expand(n, 2), atol=1e-5, rtol=0)
+    torch.testing.assert_close(right[:, :2], torch.tensor([0.0, -0.3]).expand(n, 2), atol=1e-5, rtol=0)
+    assert skill_env("h1_walking").goal_markers().shape == (4, 0, 3)
+
+
 def test_home_feet_are_the_published_default_stance(skill_env):
     env = skill_env("h1_stepping")
     # robots.md: feet 0.406 m apart, ankle-body origin 0.070 m above the sole, pelvis 0.981 m

@@ -167,6 +167,16 @@ def test_goal_vectors_are_in_the_heading_frame():
     torch.testing.assert_close(env._goal_obs()[1, :3], world_to_heading(yaw[1], world[1]), atol=1e-5, rtol=1e-5)
 
 
+def test_goal_markers_are_the_task_goals_in_the_world_frame():
+    """What videos and the viewer draw: the point the object or the wrists must reach."""
+    goals = {"h1_boxpush": lambda env: env.box_goal[:, None], "h1_buttonpress": lambda env: env.button[:, None],
+             "h1_footballshoot": lambda env: env.ball_goal[:, None], "h1_farreach": lambda env: env.wrist_targets,
+             "h1_cabinetclose": lambda env: env.wrist_targets.expand(2, 2, 3)}
+    for task, goal in goals.items():
+        env = make(task)
+        assert torch.equal(env.goal_markers(), goal(env)), task
+
+
 def test_box_reset_restores_position_orientation_and_velocity():
     env = make("h1_boxpush")
     q, v = env.box_qadr, env.box_dadr

@@ -71,6 +71,43 @@ def test_exported_policies_match_the_torch_policy(logs_root):
         np.testing.assert_allclose(out[0], expected[i], rtol=1e-4, atol=1e-4)
 
 
+def test_ctrl_c_in_play_keeps_a_playable_video_and_exits_130(logs_root, monkeypatch, capsys):
+    """Ctrl-C during play's video: the mp4 of the frames so far is closed properly, one line says
+    so, no traceback, exit status 130; progress lines (no control characters off a terminal)."""
+    import imageio
+
+    from humanoid_gym.envs.base.legged_robot import LeggedRobot
+    from humanoid_gym.scripts import play
+    from humanoid_gym.utils.cli import run_main
+
+    run_train("--max_iterations=1")  # h1_walking: rough ground
+    step, calls = LeggedRobot.step, []
+
+    def ctrl_c_at_step_10(self, actions):
+        calls.append(1)
+        if len(calls) == 10:
+            raise KeyboardInterrupt
+        return step(self, actions)
+
+    monkeypatch.setattr(LeggedRobot, "step", ctrl_c_at_step_10)
+    monkeypatch.setattr(sys, "argv", ["play.py", *FAST, "--num_envs=1", "--load_run=-1", "--steps=400", "--no_export"])
+    capsys.readouterr()
+    with pytest.raises(SystemExit) as exit_:
+        run_main(play.main)
+    out, err = capsys.readouterr()
+    assert exit_.value.code == 130 and "Traceback" not in err, err
+    (message,) = [line for line in out.splitlines() if line.startswith("interrupted")]
+    frames = int(message.split("has its first ")[1].split()[0])
+    assert message.startswith("interrupted after 9 of 400 steps; ") and frames >= 1
+    video = message.split("; ")[1].split(" has its")[0]
+    with imageio.get_reader(video) as reader:
+        assert reader.count_frames() == frames
+        assert reader.get_data(0).std() > 5  # a picture, not a blank frame
+    progress = [line for line in out.splitlines() if line.startswith("video: ")]
+    assert progress and progress[0].startswith("video: 1/"), out
+    assert "ETA" in progress[0] and "\r" not in out and "\x1b" not in out
+
+
 def _cli(script, *args, env_extra=None):
     env = dict(os.environ, **(env_extra or {}))
     return subprocess.run([sys.executable, os.path.join(SCRIPTS, script), *args], capture_output=True, text=True,

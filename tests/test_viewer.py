@@ -85,7 +85,8 @@ def test_viewer_page_draws_the_scene_in_a_headless_browser(logs_root):
 
 
 def test_the_blend_weight_panel_follows_a_blended_policy(logs_root, tmp_path, monkeypatch):
-    """No browser: the panel's data is what the page plots; after a step it holds env 0's weights."""
+    """No browser: the panel's data is what the page plots; after a step it holds env 0's weights,
+    and the goal's red spheres stand on env 0's wrist targets."""
     pytest.importorskip("viser", reason="the viewer needs viser (pip install -e '.[viewer]')")
     from test_task_train_play import stand_in_skill
 
@@ -107,6 +108,8 @@ def test_the_blend_weight_panel_follows_a_blended_policy(logs_root, tmp_path, mo
         expected = viewer.policy.blend_weights[0].numpy()
         np.testing.assert_allclose(np.stack(weights), expected, rtol=1e-6)
         np.testing.assert_allclose(np.stack(weights).sum(axis=0), 1.0, rtol=1e-5)  # a softmax per joint
+        targets = viewer.env.goal_markers()[0].numpy()
+        np.testing.assert_allclose(np.stack([m.position for m in viewer.markers]), targets, rtol=1e-6)
     finally:
         viewer.stop()
         viewer.close()

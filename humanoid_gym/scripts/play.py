@@ -37,32 +37,50 @@ def play(args) -> dict:
     if not args.no_export:
         written.update(export_policy(runner, out_dir, tag))
 
-    video = None
+    video, frames = None, 0
     if not args.no_video:
         from humanoid_gym.sim.render import WorldVideo
+        from humanoid_gym.utils.progress import Progress
 
         video = WorldVideo(env.sim)
+        stride = video.frame_stride(env.dt)
+        written["video"] = os.path.join(out_dir, f"{tag}.mp4")
+        os.makedirs(out_dir, exist_ok=True)
+        video.record(written["video"], fps=1.0 / (stride * env.dt))
+        progress = Progress(-(-args.steps // stride), "video")
     obs = env.get_observations()
     total_reward = torch.zeros(env.num_envs, device=env.device)
     blend_weights = []  # a blended task's per-joint skill weights of env 0, step by step
-    with torch.inference_mode():
-        for _ in range(args.steps):
-            obs, rew, dones, _ = env.step(policy(obs))
-            total_reward += rew
-            if getattr(policy, "blend_weights", None) is not None:
-                blend_weights.append(policy.blend_weights[0].cpu())
-            if video is not None:
-                video.capture(env.vision.view(0) if env.vision is not None else None)
+    step = 0
+    try:
+        with torch.inference_mode():
+            for step in range(args.steps):
+                obs, rew, dones, _ = env.step(policy(obs))
+                total_reward += rew
+                if getattr(policy, "blend_weights", None) is not None:
+                    blend_weights.append(policy.blend_weights[0].cpu())
+                if video is not None and step % stride == 0:
+                    video.capture(env.vision.view(0) if env.vision is not None else None,
+                                  markers=env.goal_markers()[0].cpu().numpy())
+                    frames += 1
+                    progress.update(frames)
+    except KeyboardInterrupt:  # Ctrl-C: keep the video so far, a playable file; run_main exits 130
+        where = ""
+        if video is not None:
+            video.close()
+            progress.end_line()
+            where = f"; {written['video']} has its first {frames} frames"
+        print(f"interrupted after {step} of {args.steps} steps{where}", flush=True)
+        raise
+    if video is not None:
+        video.close()
+        progress.finish(frames)
     if blend_weights:
         from humanoid_gym.utils.plots import plot_blend_weights
 
         written["blend_weights"] = plot_blend_weights(
             torch.stack(blend_weights), policy.skill_names, env.dof_names, env.dt,
             os.path.join(out_dir, f"{tag}_blend_weights.png"))
-    if video is not None:
-        written["video"] = os.path.join(out_dir, f"{tag}.mp4")
-        os.makedirs(out_dir, exist_ok=True)
-        video.save(written["video"], fps=1.0 / env.dt)
     print(f"played {args.steps} steps of {args.task} from {checkpoint}: mean return {total_reward.mean().item():.3f}")
     for kind, path in written.items():
         print(f"  {kind}: {path}")

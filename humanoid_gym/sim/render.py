@@ -2,16 +2,43 @@
 
 The default camera is a free one aimed anew every frame (`FramingCamera`) rather than a camera of
 the model: a fixed offset cannot know how tall the robot is or where a task put its objects.
+
+Where OpenGL is Mesa's CPU rasteriser (no GPU), videos are made cheaper: a smaller frame, fewer
+frames a second, no multisampling, a smaller shadow map, and only the ground near the robot.
 """
 
 from __future__ import annotations
 
+import copy
 import math
 
 import mujoco
 import numpy as np
 
 from humanoid_gym.utils.errors import UserError
+
+HARDWARE_SIZE, SOFTWARE_SIZE = (640, 480), (320, 240)
+SOFTWARE_FPS = 25  # frames a second kept where each costs a CPU's time; a GPU keeps every step
+# goal markers: small red spheres, as the web viewer draws them
+MARKER_RGBA = np.array([0.9, 0.24, 0.24, 1.0], dtype=np.float32)
+MARKER_RADIUS = 0.05
+HIDDEN_GROUP = 5  # geom group the renderer leaves out: far ground pieces (no model geom uses it)
+
+
+def software_gl() -> bool:
+    """Whether offscreen OpenGL here is a CPU rasteriser (Mesa's llvmpipe, softpipe or swrast)."""
+    try:
+        from OpenGL import GL
+
+        context = mujoco.GLContext(16, 16)
+        try:
+            context.make_current()
+            name = (GL.glGetString(GL.GL_RENDERER) or b"").decode(errors="replace").lower()
+        finally:
+            context.free()
+    except Exception:  # no GL at all: WorldVideo says so when it makes its renderer
+        return False
+    return any(s in name for s in ("llvmpipe", "softpipe", "swrast"))
 
 
 def robot_geoms(model: mujoco.MjModel, root_body: int = 1) -> np.ndarray:
@@ -20,9 +47,10 @@ def robot_geoms(model: mujoco.MjModel, root_body: int = 1) -> np.ndarray:
 
 
 def object_geoms(model: mujoco.MjModel, root_body: int = 1) -> np.ndarray:
-    """Ids of the task's geoms: everything but the robot and the (infinite) ground plane."""
+    """Ids of the task's geoms: everything but the robot and the ground (a plane, or heightfields)."""
     others = model.body_rootid[model.geom_bodyid] != root_body
-    return np.flatnonzero(others & (model.geom_type != mujoco.mjtGeom.mjGEOM_PLANE))
+    ground = np.isin(model.geom_type, (mujoco.mjtGeom.mjGEOM_PLANE, mujoco.mjtGeom.mjGEOM_HFIELD))
+    return np.flatnonzero(others & ~ground)
 
 
 class FramingCamera:
@@ -111,24 +139,39 @@ class FramingCamera:
 class WorldVideo:
     """Renders world `world` of a Simulator, by default from a FramingCamera.
 
-    `camera` names a camera of the model instead (e.g. the scene's "track").
+    `camera` names a camera of the model instead (e.g. the scene's "track"). The frame is
+    `width` x `height`, by default 640 x 480 (320 x 240 in software OpenGL). After `record(path,
+    fps)` frames go to that mp4 as they come (`close()` finishes it); before, they collect in `frames`.
     """
 
     def __init__(
         self,
         sim,
         world: int = 0,
-        width: int = 640,
-        height: int = 480,
+        width: int | None = None,
+        height: int | None = None,
         camera: str | None = None,
         azimuth: float | None = None,
         elevation: float = -15.0,
+        ground_radius: float = 16.0,
     ) -> None:
         self.sim, self.world, self.camera = sim, world, camera
-        model = sim.mj_model
-        # the offscreen buffer is sized from the model; a bigger video needs a bigger one (visual only)
+        self.software = software_gl()
+        default = SOFTWARE_SIZE if self.software else HARDWARE_SIZE
+        width, height = width or default[0], height or default[1]
+        # the renderer's own copy of the model: its visual fields change per frame (clip planes,
+        # ground pieces shown), and the simulation's model must not see that
+        self.model = model = copy.copy(sim.mj_model)
+        # the offscreen buffer is sized from the model; a bigger video needs a bigger one
         model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)
         model.vis.global_.offheight = max(model.vis.global_.offheight, height)
+        self._zfar = model.vis.map.zfar * model.stat.extent
+        self._pieces = np.zeros(0, dtype=int)
+        if self.software:
+            # llvmpipe pays for every sample and every triangle: no multisampling, a 1k shadow map
+            model.vis.quality.offsamples = 0
+            model.vis.quality.shadowsize = min(model.vis.quality.shadowsize, 1024)
+            self._ground_near(ground_radius)
         try:
             self.renderer = mujoco.Renderer(model, height=height, width=width)
         except Exception as e:  # no GL platform on this machine
@@ -136,15 +179,70 @@ class WorldVideo:
         self.framing = None if camera is not None else FramingCamera(model, width / height, azimuth, elevation)
         self.option = mujoco.MjvOption()
         self.option.geomgroup[:] = 1  # colliders (group 3) are the robot's only shapes
+        self.option.geomgroup[HIDDEN_GROUP] = 0
         self.frames: list[np.ndarray] = []
+        self._writer = None
 
-    def render(self, data: mujoco.MjData) -> np.ndarray:
-        """One RGB frame of `data` (which must have been through mj_kinematics or a step)."""
+    def _ground_near(self, radius: float) -> None:
+        """Draw only the heightfield pieces within `radius` of the camera (software OpenGL).
+
+        MuJoCo draws every cell of a heightfield each pass: the training grid is millions of
+        triangles, seconds a frame on a CPU. The far plane moves in so that the sky (drawn at 0.7 of
+        it) covers the ground where pieces were left out.
+        """
+        m = self.model
+        pieces = np.flatnonzero((m.geom_type == mujoco.mjtGeom.mjGEOM_HFIELD) & (m.geom_bodyid == 0))
+        if pieces.size == 0:
+            return
+        self._pieces, self._piece_group = pieces, m.geom_group[pieces].copy()
+        self._piece_centre = m.geom_pos[pieces, :2].copy()
+        self._piece_half = m.hfield_size[m.geom_dataid[pieces], :2]
+        self._radius = radius
+        self._zfar = radius / 0.7
+
+    def _show_ground_near(self, head: np.ndarray) -> None:
+        gap = np.maximum(np.abs(head[:2] - self._piece_centre) - self._piece_half, 0.0)
+        far = np.linalg.norm(gap, axis=1) > self._radius
+        self.model.geom_group[self._pieces] = np.where(far, HIDDEN_GROUP, self._piece_group)
+
+    def _camera_position(self, data: mujoco.MjData) -> np.ndarray:
+        if self.framing is None:
+            return data.cam_xpos[mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_CAMERA, self.camera)]
+        cam = self.framing.cam
+        az, el = math.radians(cam.azimuth), math.radians(cam.elevation)
+        forward = np.array([math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el)])
+        return cam.lookat - cam.distance * forward
+
+    def render(self, data: mujoco.MjData, markers: np.ndarray | None = None) -> np.ndarray:
+        """One RGB frame of `data` (which must have been through mj_kinematics or a step), with a
+        red sphere at each world point of `markers` (k, 3), the env's goals."""
         camera = self.camera if self.framing is None else self.framing.update(data)
+        head = self._camera_position(data)
+        # MuJoCo's clip planes are multiples of the scene's extent, which a terrain grid makes a few
+        # hundred metres: the near plane stood metres out, in front of the robot. The robot's
+        # bounding sphere, fitted into the view, begins past 0.6 of the camera's distance from it,
+        # so a near plane at a twentieth of that distance cuts nothing of it
+        extent = self.model.stat.extent
+        self.model.vis.map.znear = 0.05 * np.linalg.norm(head - data.xpos[1]) / extent
+        self.model.vis.map.zfar = self._zfar / extent
+        if self._pieces.size:
+            self._show_ground_near(head)
         self.renderer.update_scene(data, camera=camera, scene_option=self.option)
         if self.framing is not None:
             self._aim_lights(data, self.framing.cam.azimuth)
+        if markers is not None:
+            self._add_markers(markers)
         return self.renderer.render().copy()
+
+    def _add_markers(self, points: np.ndarray) -> None:
+        scene = self.renderer.scene
+        for p in np.asarray(points, dtype=np.float64).reshape(-1, 3)[: scene.maxgeom - scene.ngeom]:
+            geom = scene.geoms[scene.ngeom]
+            mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_SPHERE, np.full(3, MARKER_RADIUS), p,
+                                np.eye(3).ravel(), MARKER_RGBA)
+            geom.category = mujoco.mjtCatBit.mjCAT_DECOR  # casts no shadow: it is not in the world
+            geom.segid = -1  # and not in a segmentation frame
+            scene.ngeom += 1
 
     def _aim_lights(self, data: mujoco.MjData, azimuth: float, side: float = 45.0, elevation: float = 55.0) -> None:
         """Turn the scene's lamps to shine from above the camera's left shoulder.
@@ -166,12 +264,35 @@ class WorldVideo:
                 lamp.pos[:] = com + np.linalg.norm(lamp.pos - com) * towards_lamp
             lamp.dir[:] = -towards_lamp
 
-    def capture(self, beside: np.ndarray | None = None) -> None:
-        """One frame; `beside` (h, w, 3 uint8, e.g. the head camera's view) is drawn right of the scene."""
-        frame = self.render(self.sim.host_state(self.world))
+    def frame_stride(self, dt: float) -> int:
+        """Steps of `dt` seconds per kept frame: every step on a GPU, about SOFTWARE_FPS on a CPU."""
+        return max(1, round(1.0 / (dt * SOFTWARE_FPS))) if self.software else 1
+
+    def capture(self, beside: np.ndarray | None = None, markers: np.ndarray | None = None) -> None:
+        """One frame; `beside` (h, w, 3 uint8, e.g. the head camera's view) is drawn right of the
+        scene, `markers` (k, 3) as in render()."""
+        frame = self.render(self.sim.host_state(self.world), markers)
         if beside is not None:
             frame = np.concatenate([frame, upscale(beside, frame.shape[0])], axis=1)
-        self.frames.append(frame)
+        if self._writer is not None:
+            self._writer.append_data(frame)
+        else:
+            self.frames.append(frame)
+
+    def record(self, path: str, fps: float) -> None:
+        """Write the frames captured from now on to the mp4 `path`, as they come."""
+        import imageio
+
+        # imageio starts ffmpeg in a process group of its own: Ctrl-C reaches only this process,
+        # which can then close the file properly
+        self._writer = imageio.get_writer(path, fps=fps, macro_block_size=1)
+
+    def close(self) -> None:
+        """Finish the mp4 being recorded (a valid file of the frames so far) and free the renderer."""
+        if self._writer is not None:
+            self._writer.close()
+            self._writer = None
+        self.renderer.close()
 
     def save(self, path: str, fps: float) -> None:
         import imageio

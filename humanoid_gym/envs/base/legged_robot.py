@@ -600,5 +600,10 @@ class LeggedRobot(VecEnv):
         """The goal that comes first in the policy observation (relative, heading frame)."""
         return torch.zeros(self.num_envs, 0, device=self.device)
 
+    def goal_markers(self) -> torch.Tensor:
+        """(n, k, 3) world points of each env's current goal, which videos and the viewer draw;
+        k = 0 where the goal is no point (walking's velocity command)."""
+        return torch.zeros(self.num_envs, 0, 3, device=self.device)
+
     def _critic_extras(self) -> torch.Tensor:
         return torch.zeros(self.num_envs, 0, device=self.device)

@@ -78,6 +78,9 @@ class WristGoals:
     def _goal_obs(self) -> torch.Tensor:
         return obs_fn.wrist_goal(self.wrist_pos, self.wrist_targets, self.heading)
 
+    def goal_markers(self) -> torch.Tensor:
+        return self.wrist_targets
+
     def _reward_wrist_pos(self):
         return self.kernel(self.wrist_error())
 

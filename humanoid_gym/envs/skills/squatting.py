@@ -60,6 +60,13 @@ class SquattingEnv(GoalSkillEnv):
     def _goal_obs(self) -> torch.Tensor:
         return obs_fn.height_goal(self.root_pos[:, 2], self.height_target)
 
+    def goal_markers(self) -> torch.Tensor:
+        """The target height as two points 0.3 m either side of the pelvis: one in it would be hidden."""
+        left = self.heading_to_world(torch.tensor([0.0, 0.3, 0.0], device=self.device).expand(self.num_envs, 3))
+        points = self.root_pos[:, None] + torch.stack((left, -left), dim=1)
+        points[..., 2] = self.height_target[:, None]
+        return points
+
     def _critic_extras(self) -> torch.Tensor:
         return torch.cat((self.root_pos[:, 2:3], self.height_target[:, None], self._goal_phase()), dim=1)
 

@@ -64,6 +64,9 @@ class SteppingEnv(GoalSkillEnv):
     def _goal_obs(self) -> torch.Tensor:
         return obs_fn.foot_goal(self.foot_pos, self.foot_targets, self.heading)
 
+    def goal_markers(self) -> torch.Tensor:
+        return self.foot_targets
+
     def _critic_extras(self) -> torch.Tensor:
         root = self.root_pos[:, None]
         feet = self.to_heading(self.foot_pos - root)[..., :2].reshape(self.num_envs, 4)

@@ -69,6 +69,9 @@ class ButtonPressEnv(TaskEnv):
     def _goal_obs(self) -> torch.Tensor:
         return self.to_heading(self.left_wrist_error())
 
+    def goal_markers(self) -> torch.Tensor:
+        return self.button[:, None]
+
     def _critic_extras(self) -> torch.Tensor:
         return self.to_heading(self.button - self.root_pos)
 

@@ -123,6 +123,9 @@ class CabinetCloseEnv(TaskEnv):
         wrists = self.to_heading(self.wrist_error()).reshape(self.num_envs, 6)
         return torch.cat((self.door_angles, wrists), dim=1)
 
+    def goal_markers(self) -> torch.Tensor:
+        return self.wrist_targets.expand(self.num_envs, 2, 3)
+
     def _critic_extras(self) -> torch.Tensor:
         return torch.cat((self.sim.qvel[:, self.door_dadr] * 0.05, self.to_heading(self.wrist_targets - self.root_pos[:, None]).reshape(self.num_envs, 6)), dim=1)
 

@@ -112,6 +112,9 @@ class FootballShootEnv(TaskEnv):
     def _goal_obs(self) -> torch.Tensor:
         return torch.cat((self.to_heading(self.ball_pos - self.ball_goal), self.to_heading(self.torso_pos - self.ball_pos)), dim=1)
 
+    def goal_markers(self) -> torch.Tensor:
+        return self.ball_goal[:, None]
+
     def _critic_extras(self) -> torch.Tensor:
         ball_vel = self.sim.qvel[:, self.ball_dadr : self.ball_dadr + 3]
         return torch.cat((self.to_heading(self.ball_goal - self.root_pos), self.to_heading(ball_vel), self.ball_mass), dim=1)

@@ -232,6 +232,9 @@ class BoxTaskEnv(TaskEnv):
     def wrist_box_error(self) -> torch.Tensor:
         return self.wrist_pos - self.box_pos[:, None]  # (n, 2, 3), world
 
+    def goal_markers(self) -> torch.Tensor:
+        return self.box_goal[:, None]
+
     def _goal_obs(self) -> torch.Tensor:
         box_goal = self.to_heading(self.box_pos - self.box_goal)
         wrists_box = self.to_heading(self.wrist_box_error()).reshape(self.num_envs, 6)
