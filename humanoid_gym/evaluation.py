@@ -22,7 +22,7 @@ def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_
                  skip_first_steps: int = 0):
     """Step `env` with `policy` until `rollouts` rollouts have ended (after the skipped ones, see
     metrics.RolloutCollector); returns them (metrics.Rollout)."""
-    import torch
+    import torch  # torch only once an env steps: see the module's docstring
 
     from humanoid_gym.utils.metrics import RolloutCollector, step_quantities
 
@@ -78,7 +78,7 @@ def terrain_label(env_cfg) -> str:
 
 def write_tables(out_dir: str, name: str, rows) -> None:
     """`rows` of (label, metrics.summarize(...)) as <name>.md, .csv and .tex in `out_dir`."""
-    from humanoid_gym.utils import metrics
+    from humanoid_gym.utils import metrics  # torch only once a table is written: see the module's docstring
 
     os.makedirs(out_dir, exist_ok=True)
     for ext, text in (("md", metrics.markdown_table(rows)), ("csv", metrics.csv_table(rows)),

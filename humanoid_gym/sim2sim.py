@@ -26,8 +26,10 @@ from humanoid_gym.envs.skills.goal_skill import place_in_heading_frame
 from humanoid_gym.envs.skills.reaching import sample_sphere_in_box
 from humanoid_gym.envs.skills.squatting import sample_heights
 from humanoid_gym.envs.skills.stepping import sample_step_offsets
+from humanoid_gym.sim.plain import PlainWorld
 from humanoid_gym.utils.errors import UserError
 from humanoid_gym.utils.math import heading_yaw, quat_rotate_inverse, quat_to_euler_xyz, yaw_quat
+from humanoid_gym.utils.metrics import RolloutCollector, step_quantities
 
 SUPPORTED_SKILLS = ("walking", "reaching", "squatting", "stepping")
 
@@ -56,8 +58,6 @@ class PlainRobot:
     resets and action processing as LeggedRobot does them (evaluation settings)."""
 
     def __init__(self, env_cfg, sim_cfg: Sim2SimCfg) -> None:
-        from humanoid_gym.sim.plain import PlainWorld
-
         self.cfg = env_cfg
         policy_dt = env_cfg.sim.dt * env_cfg.control.decimation
         substeps = policy_dt / sim_cfg.sim.dt if sim_cfg.sim.dt > 0 else 0.5
@@ -227,9 +227,7 @@ def observation(robot: PlainRobot, goals) -> torch.Tensor:
 def run_plain_rollouts(robot: PlainRobot, goals, onnx_path: str, rollouts: int, video=None, video_steps: int = 0):
     """Roll the ONNX policy out in `robot`'s world until `rollouts` rollouts have ended, cut and
     scored by the same collector evaluate.py uses; returns them (metrics.Rollout)."""
-    import onnxruntime
-
-    from humanoid_gym.utils.metrics import RolloutCollector, step_quantities
+    import onnxruntime  # an extra (setup.py: onnx), needed only here
 
     session = onnxruntime.InferenceSession(onnx_path, providers=["CPUExecutionProvider"])
     input_name = session.get_inputs()[0].name

@@ -13,14 +13,14 @@ import time
 import numpy as np
 import torch
 
+from humanoid_gym.sim.web_scene import WebScene
+
 SKILL_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b")
 
 
 class PolicyViewer:
     def __init__(self, env, policy, env_index: int = 0, host: str = "127.0.0.1", port: int = 8080) -> None:
-        import viser
-
-        from humanoid_gym.sim.web_scene import WebScene
+        import viser  # an extra (setup.py: viewer); scripts/view.py says how to install it when missing
 
         self.env, self.policy, self.i = env, policy, env_index
         self.server = viser.ViserServer(host=host, port=port, verbose=False)

@@ -16,6 +16,7 @@ from rsl_rl.utils.utils import resolve_callable
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.vision import IMAGE_GROUPS
 from humanoid_gym.rl.logger import CompactLogger
+from humanoid_gym.rl.skills import resolve_skills
 from humanoid_gym.sim.memory import check_fits
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
@@ -37,8 +38,6 @@ def rsl_rl_config(train_cfg, env=None) -> dict:
         "distribution_cfg": {"class_name": "GaussianDistribution", "init_std": p.init_noise_std, "std_type": "scalar"},
     }
     if getattr(p, "skills", None):
-        from humanoid_gym.rl.skills import resolve_skills
-
         if env is None:
             raise UserError("a blended task's PPO config needs its env to resolve policy.skills")
         actor["skills"] = resolve_skills(p.skills, env.cfg.asset.name, env.num_actions)

@@ -27,6 +27,7 @@ from torch import nn
 
 from humanoid_gym import RESOURCES_DIR, logs_dir
 from humanoid_gym.envs.skills.contract import SKILL_GOALS, proprio_dim
+from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
 
 SKILL_FORMAT = "humanoid_gym.skill/1"
@@ -79,8 +80,6 @@ def how_to_make(robot: str, skill: str) -> str:
 
 def skill_source(spec: dict, robot: str, skill: str) -> str:
     """The file a spec points at (a skill file or a run's model_<it>.pt); UserError if it is missing."""
-    from humanoid_gym.utils import runs
-
     if spec.get("file") and spec.get("run"):
         raise UserError(f"skill '{skill}': give either 'file' or 'run', not both")
     if spec.get("run"):
@@ -97,8 +96,6 @@ def skill_source(spec: dict, robot: str, skill: str) -> str:
 
 def read_skill(path: str, skill: str) -> tuple[dict, dict]:
     """(arch, state_dict of a FrozenSkill) from a skill file or from a run's model_<it>.pt."""
-    from humanoid_gym.utils import runs
-
     return _skill_from(path, runs.load_checkpoint(path, map_location="cpu"), skill)
 
 
@@ -111,8 +108,6 @@ def _skill_from(path: str, loaded: dict, skill: str) -> tuple[dict, dict]:
 
 
 def _read_run_checkpoint(path: str, loaded: dict, skill: str) -> tuple[dict, dict]:
-    from humanoid_gym.utils import runs
-
     run_dir = os.path.dirname(path)
     saved = runs.load_config(run_dir)
     policy = saved["train"]["policy"]
@@ -149,8 +144,6 @@ def _read_run_checkpoint(path: str, loaded: dict, skill: str) -> tuple[dict, dic
 
 def read_action_std(path: str) -> torch.Tensor | None:
     """The learned action std (d,) a skill file or run checkpoint stores, else None (MCP's Gaussians)."""
-    from humanoid_gym.utils import runs
-
     return _action_std_from(runs.load_checkpoint(path, map_location="cpu"))
 
 
@@ -222,8 +215,6 @@ def load_skill(name: str, entry: dict, robot: str, num_actions: int) -> FrozenSk
 
 def write_skill_file(run_dir: str, checkpoint: int = -1, out: str | None = None, skill: str | None = None) -> str:
     """Write a run's actor as a self-contained skill file (default resources/checkpoints/<robot>/<skill>.pt)."""
-    from humanoid_gym.utils import runs
-
     saved = runs.load_config(run_dir)
     robot = saved["env"]["asset"]["name"]
     task = saved.get("task", "")

@@ -18,7 +18,10 @@ import subprocess
 import sys
 import time
 
+from humanoid_gym.envs.base.base_config import update_from_dict
+from humanoid_gym.envs.robots.robot import DYNAMICS
 from humanoid_gym.utils.cli import get_args, run_main
+from humanoid_gym.utils.errors import UserError
 
 FLAGS = ("task", "num_envs", "device", "verbose")
 EXAMPLE = "python humanoid_gym/scripts/benchmark.py --task=h1_walking --num_envs_list=1024,4096,8192"
@@ -40,40 +43,29 @@ EXTRA = [
 ]
 
 
-def _sync(device) -> None:
-    import torch
-    import warp as wp
-
-    if device.type == "cuda":
-        wp.synchronize()
-        torch.cuda.synchronize(device)
-
-
-def _rate(fn, steps: int, num_envs: int, device) -> float:
+def _rate(fn, steps: int, num_envs: int, sync) -> float:
     for _ in range(max(steps // 10, 5)):  # warm-up
         fn()
-    _sync(device)
+    sync()
     start = time.perf_counter()
     for _ in range(steps):
         fn()
-    _sync(device)
+    sync()
     return num_envs * steps / (time.perf_counter() - start)
 
 
 def measure(args) -> dict:
+    # torch, warp and mujoco load here, after the flags are parsed: a bad flag answers at once
     import torch
 
+    from humanoid_gym.envs.base.vision import parse_groups
+    from humanoid_gym.sim import synchronize
     from humanoid_gym.utils import task_registry
 
     t0 = time.perf_counter()
     env_cfg, _ = task_registry.get_cfgs(args.task)
-    from humanoid_gym.envs.base.base_config import update_from_dict
-    from humanoid_gym.envs.robots.robot import DYNAMICS
-
     update_from_dict(env_cfg, DYNAMICS[args.variant])
     if args.vision:
-        from humanoid_gym.envs.base.vision import parse_groups
-
         env_cfg.vision.groups = parse_groups(args.vision)
     if args.terrain:
         env_cfg.terrain.mesh_type = args.terrain
@@ -85,6 +77,10 @@ def measure(args) -> dict:
     runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, log_root=None)
     setup_s = time.perf_counter() - t0
     n, dev = env.num_envs, env.device
+
+    def sync():
+        synchronize(dev)
+
     policy = runner.get_inference_policy(device=str(dev))
     actions = torch.zeros(n, env.num_actions, device=dev)
     obs = [env.get_observations()]
@@ -101,20 +97,20 @@ def measure(args) -> dict:
         "graph": bool(env_cfg.sim.capture_env_step),
         "device": str(dev),
         "setup_s": setup_s,
-        "physics": _rate(env.sim.step, args.steps, n, dev),
+        "physics": _rate(env.sim.step, args.steps, n, sync),
         "vision": ",".join(env_cfg.vision.groups),
         "terrain": env_cfg.terrain.mesh_type if env_cfg.terrain.mesh_type == "plane" else
         f"{env_cfg.terrain.mesh_type} {env_cfg.terrain.num_rows}x{env_cfg.terrain.num_cols} tiles, {env.sim.mj_model.ngeom} geoms",
-        "renders": _rate(env.vision.cameras.render, args.steps, n, dev) if env.vision is not None else None,
-        "env_step": _rate(env_step, args.steps, n, dev),
-        "env_policy": _rate(env_and_policy, args.steps, n, dev),
+        "renders": _rate(env.vision.cameras.render, args.steps, n, sync) if env.vision is not None else None,
+        "env_step": _rate(env_step, args.steps, n, sync),
+        "env_policy": _rate(env_and_policy, args.steps, n, sync),
     }
     runner.alg.train_mode()
     runner.learn(1)  # warm-up (allocations, autotuning)
-    _sync(dev)
+    sync()
     start = time.perf_counter()
     runner.learn(args.ppo_iterations)
-    _sync(dev)
+    sync()
     per_iteration = (time.perf_counter() - start) / args.ppo_iterations
     result["ppo_iteration_s"] = per_iteration
     result["variant"] = args.variant
@@ -155,8 +151,6 @@ def table(results: list[dict], task: str) -> str:
 
 
 def parse_tiles(text: str) -> tuple[int, int]:
-    from humanoid_gym.utils.errors import UserError
-
     parts = text.lower().split("x")
     if len(parts) != 2 or not all(p.strip().isdigit() and int(p) > 0 for p in parts):
         raise UserError(f"--terrain_tiles is ROWSxCOLS with positive integers, like 4x10 (got '{text}')")
@@ -164,8 +158,6 @@ def parse_tiles(text: str) -> tuple[int, int]:
 
 
 def parse_counts(text: str) -> list[int]:
-    from humanoid_gym.utils.errors import UserError
-
     try:
         counts = [int(c) for c in text.split(",") if c.strip()]
     except ValueError:

@@ -30,7 +30,9 @@ import os
 
 from humanoid_gym.evaluation import (PROTOCOLS, TERRAINS, apply_evaluation_overrides, parse_command, run_rollouts,
                                      terrain_label, write_tables)
+from humanoid_gym.rl.methods import method_label
 from humanoid_gym.utils.cli import RUN_FLAGS, check_task, get_args, run_main
+from humanoid_gym.utils.errors import UserError
 
 EXTRA = [
     {"name": "--rollouts", "type": int, "default": 20, "min": 1, "help": "rollouts per run (default: 20, as the paper)"},
@@ -51,11 +53,10 @@ EXAMPLE = ("python humanoid_gym/scripts/evaluate.py --task=h1_reaching --load_ru
 
 def evaluate_run(args) -> tuple[str, dict]:
     """Evaluate --task/--load_run/--checkpoint; writes its tables, returns (label, summary)."""
+    # torch, warp and mujoco (and numpy) load here, after the flags are parsed: a bad flag answers at once
+    from humanoid_gym.registry import load_run, print_run_config
     from humanoid_gym.utils import metrics
-    from humanoid_gym.utils.errors import UserError
-    from humanoid_gym.registry import load_run
-
-    from humanoid_gym.rl.methods import method_label
+    from humanoid_gym.utils.plots import BlendWeightRecorder
 
     protocol = getattr(args, "protocol", None) or "paper"
     terrain = getattr(args, "terrain", None)
@@ -65,16 +66,12 @@ def evaluate_run(args) -> tuple[str, dict]:
         apply_evaluation_overrides(cfg, protocol, terrain, command)
 
     if getattr(args, "print_config", False):  # the config load_run would build, by layer; nothing is built
-        from humanoid_gym.registry import print_run_config
-
         print_run_config(args, DEFAULT_NUM_ENVS, protocol_overrides, f"evaluation protocol: {protocol}")
         return "", {}
     env, env_cfg, runner, train_cfg, run_dir, checkpoint = load_run(
         args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=protocol_overrides)
     rules = getattr(env_cfg.evaluation, protocol)
     policy = runner.get_inference_policy(device=str(env.device))
-    from humanoid_gym.utils.plots import BlendWeightRecorder
-
     if BlendWeightRecorder.applies(policy):  # a blended task: keep env 0's per-joint skill weights
         policy = BlendWeightRecorder(policy)
     try:
@@ -111,8 +108,6 @@ def evaluate_run(args) -> tuple[str, dict]:
 
 def run_specs(args) -> list[tuple[str, str, int | None]]:
     """(task, load_run, checkpoint) from --runs, or from --task with a comma list in --load_run."""
-    from humanoid_gym.utils.errors import UserError
-
     if args.runs:
         specs = []
         for item in filter(None, (s.strip() for s in args.runs.split(","))):
@@ -127,7 +122,8 @@ def run_specs(args) -> list[tuple[str, str, int | None]]:
 
 
 def evaluate(args) -> list[tuple[str, dict]]:
-    from humanoid_gym.utils import metrics
+    # torch loads here, after the flags are parsed
+    from humanoid_gym.utils import comparison, metrics
 
     rows = []
     for task, run, checkpoint in run_specs(args):
@@ -140,8 +136,6 @@ def evaluate(args) -> list[tuple[str, dict]]:
     if args.out:
         write_tables(args.out, f"evaluation_{getattr(args, 'protocol', None) or 'paper'}", rows)
     if len(rows) > 1:  # the paper's Table 1: methods x tasks
-        from humanoid_gym.utils import comparison
-
         print("\n" + comparison.markdown(rows), end="")
         if args.out:
             for ext, text in (("md", comparison.markdown(rows)), ("csv", comparison.csv_text(rows)),

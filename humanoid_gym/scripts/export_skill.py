@@ -8,7 +8,7 @@ and check it), which every task that names the skill picks up.
 
 from __future__ import annotations
 
-
+from humanoid_gym.utils import runs
 from humanoid_gym.utils.cli import get_args, run_main
 
 FLAGS = ("task", "load_run", "checkpoint", "experiment_name", "verbose")
@@ -18,8 +18,8 @@ EXTRA = [{"name": "--out", "type": str, "default": None, "help": "file to write 
 
 
 def export_skill(args) -> str:
+    # torch, warp and mujoco load here, after the flags are parsed: a bad flag answers at once
     from humanoid_gym.rl.skills import write_skill_file
-    from humanoid_gym.utils import runs
     from humanoid_gym.utils import task_registry
 
     _, train_cfg = task_registry.get_cfgs(args.task)

@@ -11,6 +11,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 
 from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main  # noqa: E402
+from humanoid_gym.utils.progress import Progress  # noqa: E402
 
 EXTRA = [
     {"name": "--steps", "type": int, "default": 500, "min": 1, "help": "policy steps to run (default: %(default)s)"},
@@ -21,10 +22,13 @@ EXAMPLE = "python humanoid_gym/scripts/play.py --task=h1_walking --load_run=-1"
 
 
 def play(args) -> dict:
+    # torch, warp and mujoco load here, after the flags are parsed: a bad flag answers at once
     import torch
 
-    from humanoid_gym.rl.export import export_policy
     from humanoid_gym.registry import load_run, print_run_config
+    from humanoid_gym.rl.export import export_policy
+    from humanoid_gym.sim.render import WorldVideo
+    from humanoid_gym.utils.plots import plot_blend_weights
 
     if getattr(args, "print_config", False):  # the config load_run would build, by layer; nothing is built
         print_run_config(args, default_num_envs=1)
@@ -39,9 +43,6 @@ def play(args) -> dict:
 
     video, frames = None, 0
     if not args.no_video:
-        from humanoid_gym.sim.render import WorldVideo
-        from humanoid_gym.utils.progress import Progress
-
         video = WorldVideo(env.sim)
         stride = video.frame_stride(env.dt)
         written["video"] = os.path.join(out_dir, f"{tag}.mp4")
@@ -76,8 +77,6 @@ def play(args) -> dict:
         video.close()
         progress.finish(frames)
     if blend_weights:
-        from humanoid_gym.utils.plots import plot_blend_weights
-
         written["blend_weights"] = plot_blend_weights(
             torch.stack(blend_weights), policy.skill_names, env.dof_names, env.dt,
             os.path.join(out_dir, f"{tag}_blend_weights.png"))

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 
+from humanoid_gym.evaluation import apply_evaluation_overrides, run_rollouts, write_tables
 from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main
 
 EXTRA = [
@@ -26,7 +27,7 @@ DEFAULT_NUM_ENVS = 4
 
 
 def sim_config(args):
-    from humanoid_gym.sim2sim import Sim2SimCfg
+    from humanoid_gym.sim2sim import Sim2SimCfg  # torch, warp and mujoco: after the flags are parsed
 
     cfg = Sim2SimCfg()
     for flag in ("dt", "integrator", "cone", "iterations"):
@@ -36,11 +37,11 @@ def sim_config(args):
 
 
 def sim2sim(args) -> dict:
+    # torch, warp and mujoco load here, after the flags are parsed: a bad flag answers at once
     from humanoid_gym import sim2sim as s2s
-    from humanoid_gym.registry import load_run
-    from humanoid_gym.registry import task_registry
+    from humanoid_gym.registry import load_run, task_registry
     from humanoid_gym.rl.export import export_onnx
-    from humanoid_gym.evaluation import apply_evaluation_overrides, run_rollouts, write_tables
+    from humanoid_gym.sim.render import WorldVideo
     from humanoid_gym.utils import metrics
 
     skill = s2s.check_supported(args.task, task_registry.get_task_class(args.task))
@@ -57,8 +58,6 @@ def sim2sim(args) -> dict:
     robot = s2s.PlainRobot(env_cfg, cfg)
     video = None
     if args.video:
-        from humanoid_gym.sim.render import WorldVideo
-
         video = WorldVideo(robot.world)
     plain = s2s.run_plain_rollouts(robot, s2s.make_goals(robot, skill), onnx_path, args.rollouts, video, args.video_steps)
 

@@ -4,7 +4,11 @@ from __future__ import annotations
 
 import os
 
+from humanoid_gym.rl.distributed import local_device_and_seed
+from humanoid_gym.rl.methods import method_label, parse_skills, saved_method
+from humanoid_gym.utils import runs
 from humanoid_gym.utils.cli import TRAIN_FLAGS, check_seed, get_args, run_main
+from humanoid_gym.utils.config_check import check_values
 from humanoid_gym.utils.errors import UserError
 
 EXAMPLE = ("python humanoid_gym/scripts/train.py --task=h1_walking --num_envs=4096\n"
@@ -26,13 +30,11 @@ EXTRA = [
 
 def train(args) -> str | None:
     """Returns the run folder (None for --print_config, which builds nothing)."""
+    # torch, warp and mujoco load here, after the flags are parsed: a bad flag answers at once
     from humanoid_gym.envs.base.vision import parse_groups
     from humanoid_gym.registry import (config_dicts, config_layers, locate_run, run_folder_name, task_registry,
                                        update_cfg_from_args)
-    from humanoid_gym.rl.distributed import local_device_and_seed
-    from humanoid_gym.rl.methods import method_label, parse_skills, saved_method
-    from humanoid_gym.utils import runs
-    from humanoid_gym.utils.config_check import check_values
+    from humanoid_gym.rl.skills import check_skill_sources
 
     if not args.resume and (args.load_run is not None or args.checkpoint is not None):
         raise UserError("--load_run and --checkpoint choose what to continue: add --resume "
@@ -81,8 +83,6 @@ def train(args) -> str | None:
     train_cfg.seed = check_seed(train_cfg.seed, "seed")  # a config's -1 draws one, as --seed=-1 does
     args.device, args.seed, is_main_rank = local_device_and_seed(args.device, train_cfg.seed)
     if getattr(train_cfg.policy, "skills", None):  # a blended task: its skills must exist first
-        from humanoid_gym.rl.skills import check_skill_sources
-
         check_skill_sources(train_cfg.policy.skills, env_cfg.asset.name)
 
     run_dir = runs.new_run_dir(train_cfg.runner.experiment_name, run_folder_name(env_cfg, train_cfg)) \

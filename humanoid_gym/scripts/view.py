@@ -6,8 +6,9 @@ walking command or a new goal, and the blend weights per joint of a blended task
 
 from __future__ import annotations
 
-
+from humanoid_gym.evaluation import apply_evaluation_overrides
 from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main
+from humanoid_gym.utils.errors import UserError
 
 EXTRA = [
     {"name": "--env", "type": int, "default": 0, "min": 0, "help": "which env to show (default: %(default)s)"},
@@ -20,9 +21,8 @@ EXAMPLE = "python humanoid_gym/scripts/view.py --task=h1_walking --load_run=-1 -
 
 
 def open_viewer(args):
+    # torch, warp, mujoco and viser load here, after the flags are parsed and viser is checked for
     from humanoid_gym.registry import load_run
-    from humanoid_gym.evaluation import apply_evaluation_overrides
-    from humanoid_gym.utils.errors import UserError
     from humanoid_gym.viewer import PolicyViewer
 
     env, _, runner, _, run_dir, checkpoint = load_run(args, default_num_envs=1, edit_env_cfg=apply_evaluation_overrides)
@@ -37,8 +37,6 @@ def open_viewer(args):
 
 def check_viewer_installed() -> None:
     """viser is an extra (setup.py): say how to get it before a run is loaded, not after."""
-    from humanoid_gym.utils.errors import UserError
-
     try:
         import viser  # noqa: F401
     except ImportError:

@@ -7,7 +7,8 @@ the registry, so a legged_gym user's scripts run with only the package name chan
 from humanoid_gym.utils.cli import get_args  # noqa: F401
 
 # The registry lives above envs/ and rl/ (humanoid_gym/registry.py), which import utils: it is
-# loaded on first use of these names (PEP 562), so no module of utils ever imports it.
+# loaded on first use of these names (PEP 562). This is the one import that goes up the layers, for
+# users' scripts; .importlinter names it, and forbids the package below the scripts to use this address.
 _REGISTRY_NAMES = ("task_registry", "set_seed")
 
 

@@ -14,11 +14,11 @@ from __future__ import annotations
 
 import math
 
-import mujoco  # MjSpec building only
 import torch
 
 from humanoid_gym.envs.skills.contract import skill_set
 from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv
+from humanoid_gym.sim.objects import add_box, add_hinge
 
 CARCASS = dict(contype=4, conaffinity=1)  # touches the robot (contype 1) but not the doors
 DOOR = dict(contype=2, conaffinity=1)  # touches the robot but not the carcass or the other door
@@ -59,7 +59,6 @@ class CabinetCloseEnv(TaskEnv):
         c = self.cfg.cabinet
         dx, dy, dz = (0.5 * s for s in c.size)
         t = c.wall
-        box = mujoco.mjtGeom.mjGEOM_BOX
         colour = [0.6, 0.45, 0.3, 1.0]
         carcass = spec.worldbody.add_body(name="cabinet", pos=list(c.centre))
         panels = {  # name: (half sizes, centre relative to the carcass centre)
@@ -70,29 +69,16 @@ class CabinetCloseEnv(TaskEnv):
             "bottom": ([dx, dy, 0.5 * t], [0, 0, -dz + 0.5 * t]),
         }
         for name, (half, pos) in panels.items():
-            carcass.add_geom(name=f"cabinet_{name}", type=box, size=half, pos=pos, rgba=colour, **CARCASS)
+            add_box(carcass, f"cabinet_{name}", half, pos, colour, **CARCASS)
         # doors: in front of the face, hinged at the outer edges; each axis is chosen so that a
         # positive angle swings the free edge towards the robot (−x)
         door_width = dy - 0.002  # a 4 mm gap between the closed doors
         for side, sign in (("left", 1.0), ("right", -1.0)):
             door = carcass.add_body(name=f"cabinet_{side}_door", pos=[-dx - 0.001, sign * dy, 0])
-            door.add_joint(
-                name=f"cabinet_{side}_door_hinge",
-                type=mujoco.mjtJoint.mjJNT_HINGE,
-                axis=[0, 0, -sign],
-                range=list(c.door_range),
-                limited=mujoco.mjtLimited.mjLIMITED_TRUE,
-                damping=c.door_damping,
-            )
-            door.add_geom(
-                name=f"cabinet_{side}_door_panel",
-                type=box,
-                size=[0.5 * t, 0.5 * door_width, dz - 0.005],
-                pos=[-0.5 * t, -sign * 0.5 * door_width, 0],
-                mass=c.door_mass,
-                rgba=[0.7, 0.55, 0.35, 1.0],
-                **DOOR,
-            )
+            add_hinge(door, f"cabinet_{side}_door_hinge", axis=[0, 0, -sign], limits=c.door_range,
+                      damping=c.door_damping)
+            add_box(door, f"cabinet_{side}_door_panel", [0.5 * t, 0.5 * door_width, dz - 0.005],
+                    [-0.5 * t, -sign * 0.5 * door_width, 0], [0.7, 0.55, 0.35, 1.0], mass=c.door_mass, **DOOR)
 
     def _find_indices(self) -> None:
         super()._find_indices()

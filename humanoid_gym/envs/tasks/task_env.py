@@ -14,11 +14,11 @@ coordinates with the robot starting at the origin, facing +x.
 
 from __future__ import annotations
 
-import mujoco  # MjSpec building only
 import torch
 
 from humanoid_gym.envs.base.legged_robot import LeggedRobot
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
+from humanoid_gym.sim import objects
 from humanoid_gym.utils.math import yaw_quat
 
 
@@ -64,39 +64,9 @@ class TaskEnv(LeggedRobot):
     cfg: TaskCfg
 
     # =============================================================================== scene
-    @staticmethod
-    def add_fixed_box(spec, name: str, size, pos, rgba=(0.55, 0.45, 0.35, 1.0), friction=1.0) -> None:
-        """A static box collider (size = full lengths x, y, z) welded to the world."""
-        spec.worldbody.add_geom(
-            name=name,
-            type=mujoco.mjtGeom.mjGEOM_BOX,
-            size=[0.5 * s for s in size],
-            pos=list(pos),
-            rgba=list(rgba),
-            friction=[friction, 0.005, 0.0001],
-            condim=3,
-        )
-
-    @staticmethod
-    def add_free_body(spec, name: str, geom_type: str, size, pos, mass: float, rgba, friction=1.0) -> None:
-        """A free-floating box or sphere; its free joint is named `<name>_free`."""
-        body = spec.worldbody.add_body(name=name, pos=list(pos))
-        body.add_freejoint(name=f"{name}_free")
-        if geom_type == "box":
-            kind, half = mujoco.mjtGeom.mjGEOM_BOX, [0.5 * s for s in size]
-        elif geom_type == "sphere":
-            kind, half = mujoco.mjtGeom.mjGEOM_SPHERE, [float(size), 0.0, 0.0]
-        else:
-            raise ValueError(f"free bodies are boxes or spheres, not {geom_type}")
-        body.add_geom(
-            name=f"{name}_geom",
-            type=kind,
-            size=half,
-            mass=mass,
-            rgba=list(rgba),
-            friction=[friction, 0.005, 0.0001],
-            condim=3,
-        )
+    # the tasks' objects, written into the MjSpec by sim/objects.py
+    add_fixed_box = staticmethod(objects.add_fixed_box)
+    add_free_body = staticmethod(objects.add_free_body)
 
     def _free_joint(self, name: str) -> tuple[int, int]:
         """(qpos address, dof address) of the free joint of object `name`."""
