@@ -6,12 +6,9 @@
 from __future__ import annotations
 
 import os
-import sys
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
-
-from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main  # noqa: E402
-from humanoid_gym.utils.progress import Progress  # noqa: E402
+from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main
+from humanoid_gym.utils.progress import Progress
 
 EXTRA = [
     {"name": "--steps", "type": int, "default": 500, "min": 1, "help": "policy steps to run (default: %(default)s)"},
