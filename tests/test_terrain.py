@@ -3,6 +3,7 @@ evaluation terrain switch."""
 
 import copy
 
+import mujoco
 import numpy as np
 import pytest
 import torch
@@ -157,3 +158,49 @@ def test_bad_terrain_config_is_one_user_error():
     cfg.terrain.mesh_type, cfg.terrain.proportions = "heightfield", [1.0, 0.0]
     with pytest.raises(UserError, match="terrain.proportions"):
         task_registry.make_env("h1_walking", None, cfg)
+
+
+@pytest.mark.parametrize("task", ["g1_walking", "h1_2_walking"])
+def test_random_actions_on_the_rough_grid_make_no_bogus_contacts(task):
+    """The heightfield blow-up (README): 32 worlds x 2 s of random targets over the whole action
+    clip on the task's 20 x 20 grid. With the grid as one heightfield G1 and H1-2 lost 4 and 15
+    worlds per 1,000 world-seconds, each after a contact metres deep, and such contacts came in most
+    worlds within 2 s: this test failed for both (-21 m, -31 m). 128 world-seconds cannot show a
+    rate under 1 per 1,000 by counting failures, so it asserts that their precursor never comes (no
+    contact deeper than 0.5 m, twice a foot's length), and that no world goes bad."""
+    cfg, _ = task_registry.get_cfgs(task)
+    cfg.env.num_envs = 32
+    env, _ = task_registry.make_env(task, None, cfg)  # seeded with the task's PPO seed
+    torch.manual_seed(0)
+    clip = cfg.normalization.clip_actions
+    deepest, bad = np.inf, 0
+    for _ in range(200):
+        env.step(clip * (2 * torch.rand(env.num_envs, env.num_actions) - 1))
+        deepest = min(deepest, float(env.sim.deepest_contact().min()))
+        bad += int(env.bad_world_count)
+    assert deepest > -0.5 and bad == 0, f"deepest contact {deepest:.2f} m, {bad} bad worlds"
+
+
+def test_heightfield_pieces_hold_the_height_map_edge_to_edge():
+    """Pieces of at most 16 m along tile edges (README, the heightfield blow-up): together they hold
+    every sample at its height and place, neighbours sharing their edge samples."""
+    cfg = small_grid(WalkingCfg(), rows=3, cols=5)
+    grid = T.generate(cfg.terrain)
+    spec = mujoco.MjSpec()
+    T.add_terrain(spec, grid, "heightfield", [1.0, 0.005, 0.0001])
+    m = spec.compile()
+    h, hs = grid.heights, grid.horizontal_scale
+    lx, ly = grid.length
+    seen = np.zeros(h.shape, dtype=int)
+    for g in range(m.ngeom):
+        k = m.geom_dataid[g]
+        ncol, nrow = m.hfield_ncol[k], m.hfield_nrow[k]
+        sx, sy, sz = m.hfield_size[k][:3]
+        assert 2 * max(sx, sy) <= T.HEIGHTFIELD_PIECE + 1e-9
+        x0 = round((m.geom_pos[g][0] - sx + lx / 2) / hs)
+        y0 = round((m.geom_pos[g][1] - sy + ly / 2) / hs)
+        assert np.isclose(2 * sx, (ncol - 1) * hs) and np.isclose(2 * sy, (nrow - 1) * hs)
+        data = m.hfield_data[m.hfield_adr[k]:m.hfield_adr[k] + nrow * ncol].reshape(nrow, ncol).T
+        assert np.allclose(m.geom_pos[g][2] + data * sz, h[x0:x0 + ncol, y0:y0 + nrow], atol=1e-6)
+        seen[x0:x0 + ncol, y0:y0 + nrow] += 1
+    assert seen.min() >= 1 and seen.max() <= 4  # edge samples in two pieces, corners in four

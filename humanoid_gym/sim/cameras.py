@@ -23,7 +23,8 @@ RENDERED_GEOM_GROUPS = [0, 1, 2, 3]
 def segment_classes(model: mujoco.MjModel, root_body: int = 1) -> tuple[np.ndarray, list[str]]:
     """(class of each geom (ngeom,), name of each class): background, ground, robot, then one class
     per task object. An object is a body under the world with all its children (a cabinet and its
-    doors), or one geom fixed to the world (a table, a wall); planes fixed to the world are ground."""
+    doors), or one geom fixed to the world (a table, a wall); planes and heightfields (the rough
+    ground's pieces) fixed to the world are ground."""
     names = ["background", "ground", "robot"]
     classes = np.full(model.ngeom, BACKGROUND, dtype=np.int64)
     objects: dict[tuple[str, int], int] = {}
@@ -32,7 +33,7 @@ def segment_classes(model: mujoco.MjModel, root_body: int = 1) -> tuple[np.ndarr
         root = int(model.body_rootid[body])
         if root == root_body:
             classes[g] = ROBOT
-        elif body == 0 and model.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE:
+        elif body == 0 and int(model.geom_type[g]) in (mujoco.mjtGeom.mjGEOM_PLANE, mujoco.mjtGeom.mjGEOM_HFIELD):
             classes[g] = GROUND
         else:
             key = ("geom", g) if body == 0 else ("body", root)

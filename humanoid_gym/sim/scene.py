@@ -13,7 +13,7 @@ from typing import Callable
 import mujoco
 import numpy as np
 
-from humanoid_gym.sim.terrain import add_terrain
+from humanoid_gym.sim.terrain import GROUND, add_terrain
 
 INTEGRATORS = {
     "euler": mujoco.mjtIntegrator.mjINT_EULER,
@@ -65,7 +65,7 @@ def build_scene(
         add_terrain(spec, grid, mesh_type, [ground_friction, 0.005, 0.0001], boxes_cell)
     else:
         world.add_geom(
-            name="ground",
+            name=GROUND,
             type=mujoco.mjtGeom.mjGEOM_PLANE,
             size=[0, 0, 0.05],
             friction=[ground_friction, 0.005, 0.0001],
@@ -177,8 +177,9 @@ def _dress(spec: mujoco.MjSpec, root: mujoco.MjsBody) -> None:
     )
     floor = spec.add_material(name="floor", texrepeat=[1, 1], texuniform=True)
     floor.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "checker"
-    ground = spec.geom("ground")
-    ground.material, ground.rgba = "floor", [1, 1, 1, 1]  # rgba tints the texture; white shows it as is
+    for geom in spec.geoms:
+        if geom.name == GROUND or geom.name.startswith(f"{GROUND}_"):  # a plane, or heightfield pieces
+            geom.material, geom.rgba = "floor", [1, 1, 1, 1]  # rgba tints the texture; white shows it as is
 
     robot_skin = spec.add_material(name="robot", specular=0.4, shininess=0.4)
     for geom in spec.geoms:

@@ -109,6 +109,8 @@ class Simulator:
         for name in DATA_VIEWS:
             setattr(self, name, wp.to_torch(getattr(self.data, name)))
         self.reset_mask = wp.to_torch(self._reset_mask_wp)
+        self._contact_dist = wp.to_torch(self.data.contact.dist)
+        self._contact_world = wp.to_torch(self.data.contact.worldid)
         self.body_mass = wp.to_torch(self.model.body_mass)
         self.geom_friction = wp.to_torch(self.model.geom_friction)
 
@@ -230,6 +232,15 @@ class Simulator:
         """Worlds whose state is non-finite or whose contact/constraint buffers overflowed."""
         finite = torch.isfinite(self.qpos).all(dim=1) & torch.isfinite(self.qvel).all(dim=1)
         return ~finite | ((self.overflow & BUFFER_OVERFLOWS) != 0)
+
+    def deepest_contact(self) -> torch.Tensor:
+        """(num_worlds,) the most negative contact distance [m] of each world's contacts of the last
+        physics step (+inf without contacts). No host sync: the live contacts are masked, not sliced."""
+        live = torch.arange(self._contact_dist.shape[0], device=self.device) < self.nacon[0]
+        dist = torch.where(live, self._contact_dist, torch.inf)
+        world = torch.where(live, self._contact_world, 0).long()
+        deepest = torch.full((self.num_worlds,), torch.inf, device=self.device)
+        return deepest.scatter_reduce(0, world, dist, "amin")
 
     def set_const(self) -> None:
         """Recompute model constants after editing batched mass fields."""

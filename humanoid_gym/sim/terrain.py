@@ -1,9 +1,14 @@
 """Rough terrain as the reference's walking grid: tiles of plane, obstacles, uniform noise, slopes
-(and stairs, an extra), harder row by row, added to the MjSpec as one heightfield or as boxes.
+(and stairs, an extra), harder row by row, added to the MjSpec as heightfields or as boxes.
 
 `generate(cfg)` draws the height map (numpy only, seeded) and the tile centres the envs spawn on;
 `add_terrain(spec, grid, ...)` puts it into the scene. Both colliders see the same heights: the
 boxes are the height map at `boxes_cell` resolution, so the two can be timed against each other.
+
+The heightfield is many MuJoCo heightfields, pieces of at most HEIGHTFIELD_PIECE on a side cut
+along tile edges, not one for the whole grid: MuJoCo Warp collides in float32 in a heightfield's
+own frame, centred on it, and its contacts come out metres deep 50-100 m from that centre (README,
+"The heightfield blow-up"; tools/heightfield_contact_repro.py).
 """
 
 from __future__ import annotations
@@ -14,6 +19,12 @@ import mujoco
 import numpy as np
 
 MESH_TYPES = ("plane", "heightfield", "boxes")
+GROUND = "ground"  # the ground geom, or the prefix of the heightfield pieces' names
+# [m] the longest side of one heightfield piece. Within 10 m of a piece's centre MuJoCo Warp's
+# contacts are no deeper than at the centre (its float32 error grows with the cube of the distance:
+# 6 cm at 12 m, 1.2 m at 39 m); every piece is one more broadphase candidate of every robot geom:
+# 16 m pieces cost the 20 x 20 grid 25-40 % of CPU physics throughput, 8 m ones 60 %
+HEIGHTFIELD_PIECE = 16.0
 # the reference's order of `proportions`
 TILE_TYPES = ("plane", "obstacles", "uniform", "slope_up", "slope_down", "stairs_up", "stairs_down")
 
@@ -115,25 +126,48 @@ def generate(cfg) -> TerrainGrid:
     return TerrainGrid(heights, hs, cfg.tile_size, cfg.border_size, types, difficulty, origins)
 
 
+def piece_edges(samples: int, first: int, last: int, step: int) -> list[int]:
+    """Sample indices where neighbouring heightfield pieces meet (each piece holds both of its edge
+    samples, so neighbours share them): every `step` from `first` to `last` (tile edges), then
+    `last`, and the border before `first` and after `last` cut into equal pieces of at most `step`."""
+    inner = range(first, last + 1, step)
+    before = np.linspace(0, first, -(-first // step) + 1)
+    after = np.linspace(last, samples - 1, -(-(samples - 1 - last) // step) + 1)
+    return sorted({int(round(e)) for e in (*before, *inner, *after)})
+
+
 def add_terrain(spec: mujoco.MjSpec, grid: TerrainGrid, mesh_type: str, friction: list[float],
-                boxes_cell: float = 0.2) -> None:
-    """The grid as the geom "ground" (a heightfield) or as a plane "ground" at its lowest point
-    under one box per run of equal height (`boxes`)."""
+                boxes_cell: float = 0.2, piece_size: float = HEIGHTFIELD_PIECE) -> None:
+    """The grid as heightfield geoms "ground_<i>_<j>", pieces of whole tiles at most `piece_size`
+    on a side and of the border (`heightfield`), or as a plane "ground" at its lowest point under
+    one box per run of equal height (`boxes`)."""
     h, hs = grid.heights, grid.horizontal_scale
     lx, ly = grid.length
-    low, high = float(h.min()), float(h.max())
+    low = float(h.min())
     common = {"friction": friction, "condim": 3, "rgba": [0.35, 0.4, 0.45, 1]}
     if mesh_type == "heightfield":
-        span = max(high - low, 1e-3)
-        spec.add_hfield(name="terrain", size=[lx / 2, ly / 2, span, 0.5], nrow=h.shape[1], ncol=h.shape[0],
-                        userdata=((h - low) / span).T.ravel().tolist())  # MuJoCo's rows run along y
-        spec.worldbody.add_geom(name="ground", type=mujoco.mjtGeom.mjGEOM_HFIELD, hfieldname="terrain",
-                                pos=[0, 0, low], **common)
+        tile = int(round(grid.tile_size / hs))
+        step = tile * max(int(piece_size // grid.tile_size), 1)
+        border = int(round(grid.border_size / hs))
+        rows, cols = grid.tile_types.shape
+        xs = piece_edges(h.shape[0], border, border + rows * tile, step)
+        ys = piece_edges(h.shape[1], border, border + cols * tile, step)
+        for a, (x0, x1) in enumerate(zip(xs[:-1], xs[1:])):
+            for b, (y0, y1) in enumerate(zip(ys[:-1], ys[1:])):
+                piece = h[x0:x1 + 1, y0:y1 + 1]
+                # MuJoCo rescales heightfield data to [0, 1]: each piece keeps its heights by its own range
+                base, span = float(piece.min()), max(float(piece.max() - piece.min()), 1e-3)
+                spec.add_hfield(name=f"terrain_{a}_{b}", size=[(x1 - x0) * hs / 2, (y1 - y0) * hs / 2, span, 0.5],
+                                nrow=y1 - y0 + 1, ncol=x1 - x0 + 1,
+                                userdata=((piece - base) / span).T.ravel().tolist())  # MuJoCo's rows run along y
+                spec.worldbody.add_geom(name=f"{GROUND}_{a}_{b}", type=mujoco.mjtGeom.mjGEOM_HFIELD,
+                                        hfieldname=f"terrain_{a}_{b}",
+                                        pos=[(x0 + x1) / 2 * hs - lx / 2, (y0 + y1) / 2 * hs - ly / 2, base], **common)
         return
     if mesh_type != "boxes":
         raise ValueError(f"terrain mesh_type is one of {', '.join(MESH_TYPES)}, not {mesh_type!r}")
     floor = low - 0.05  # every box is at least 5 cm thick: thinner ones let feet tunnel through
-    spec.worldbody.add_geom(name="ground", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 0.05],
+    spec.worldbody.add_geom(name=GROUND, type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 0.05],
                             pos=[0, 0, floor], **common)
     step = max(int(round(boxes_cell / hs)), 1)
     nx, ny = h.shape[0] // step, h.shape[1] // step
