@@ -64,6 +64,20 @@ def test_nan_in_one_world_resets_that_world_only(h1_walking_env):
     assert torch.isfinite(rew).all()
 
 
+def test_a_world_reset_as_bad_stays_out_of_the_logged_error_and_rewards(h1_walking_env):
+    """A blown-up world runs up absurd sums before it is caught: they must not reach the log."""
+    env = h1_walking_env
+    env.reset_idx(torch.ones(env.num_envs, dtype=torch.bool))
+    for _ in range(3):
+        env.step(torch.zeros(env.num_envs, env.num_actions))
+    env.velocity_error_sum[2] = 1e4  # the velocity error of a world spinning at ~2,000 rad/s
+    env.sim.qvel[2, 8] = float("nan")
+    _, _, dones, extras = env.step(torch.zeros(env.num_envs, env.num_actions))
+    assert dones.tolist() == [0, 0, 1, 0] and extras["log"]["Sim/bad_world_resets"].item() == 1
+    logged = {k: v.item() for k, v in extras["log"].items() if k.startswith(("Task/", "Episode_Reward/"))}
+    assert logged and all(abs(v) < 10 for v in logged.values()), logged
+
+
 def test_physics_timestep_is_stable_under_random_actions_at_full_gains(h1_walking_env):
     """Random joint targets across the whole action clip for 3 s: no world may blow up."""
     env = h1_walking_env

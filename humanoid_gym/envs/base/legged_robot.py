@@ -243,7 +243,7 @@ class LeggedRobot(VecEnv):
         self.reset_buf |= bad
         self.time_out_buf &= ~bad
         self.extras["time_outs"] = self.time_out_buf
-        self._log_episode_sums(self.reset_buf)
+        self._log_episode_sums(self.reset_buf, bad)
         self.reset_idx(self.reset_buf)
         self._compute_observations()
         if self.vision is not None:
@@ -338,13 +338,17 @@ class LeggedRobot(VecEnv):
         if self.critic_history is not None:
             self._critic_history_reset = mask.clone()
 
-    def _log_episode_sums(self, mask: torch.Tensor) -> None:
+    def _log_episode_sums(self, mask: torch.Tensor, bad: torch.Tensor | None = None) -> None:
+        # a world reset as bad (non-finite, overflowed) spent its last steps in a blown-up state: its
+        # sums are garbage (one such world once logged a walking Error of 43 m/s among ~1) and stay
+        # out of the logged means; Sim/bad_world_resets counts it
+        good = ~bad if bad is not None else torch.ones_like(mask)
         for name, total in self.episode_sums.items():
             self.extras["log"][f"Episode_Reward/{name}"] = self._mean_of_ended(
-                f"reward/{name}", total / self.cfg.env.episode_length_s, mask)
+                f"reward/{name}", total / self.cfg.env.episode_length_s, mask & good)
         if type(self).evaluation_error is not LeggedRobot.evaluation_error:
             # at each rollout's end, and where an episode ends early (a fall ends the rollout too)
-            ended = self.rollout_boundary() | mask
+            ended = (self.rollout_boundary() | mask) & good
             self.extras["log"]["Task/error"] = self._mean_of_ended("error", self.evaluation_error(), ended)
 
     def _mean_of_ended(self, key: str, values: torch.Tensor, ended: torch.Tensor) -> torch.Tensor:
