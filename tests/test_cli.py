@@ -397,3 +397,29 @@ def test_a_world_count_that_cannot_fit_is_one_line_before_anything_is_allocated(
                      "the simulation of 100,000,000 worlds", "of cpu memory, but", "is free", "--num_envs")
     assert " TB " in line  # ~66 kB a world
     assert not (logs_root / "h1_walking").exists()
+
+
+def test_sigint_stops_and_saves_a_run_started_with_sigint_ignored(tmp_path):
+    """A background run (`cmd &` in a script, nohup, setsid) inherits SIGINT ignored; `kill -INT` and
+    `timeout --signal=INT` must still stop it with its checkpoint saved."""
+    import signal
+    import time
+
+    logs = tmp_path / "logs"
+    env = dict(os.environ, HUMANOID_GYM_LOGS=str(logs), PYTHONUNBUFFERED="1")
+    proc = subprocess.Popen([sys.executable, os.path.join(SCRIPTS, "train.py"), "--task=h1_reaching", *CPU],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
+    try:
+        for line in proc.stdout:  # the first compact line: an iteration is done
+            if line.startswith("it "):
+                break
+        proc.send_signal(signal.SIGINT)
+        out, _ = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 130, out[-2000:]
+    assert "interrupted: saved" in out
+    run = next((logs / "h1_reaching").iterdir())
+    assert any(f.name.startswith("model_") for f in run.iterdir())

@@ -13,6 +13,7 @@ import difflib
 import os
 import re
 import secrets
+import signal
 import sys
 
 from humanoid_gym.utils.errors import UserError
@@ -204,6 +205,10 @@ def is_verbose() -> bool:
 def run_main(main) -> None:
     """Run a script's main(); a UserError becomes one line on stderr and exit status 2, Ctrl-C exit
     status 130 without a traceback."""
+    # a process started in the background by a non-interactive shell (`cmd &`, nohup, setsid) inherits
+    # SIGINT ignored: a stop by `kill -INT` or `timeout --signal=INT` would then never reach
+    # KeyboardInterrupt, and a run would neither stop nor save
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     try:
         main()
     except UserError as e:
