@@ -19,9 +19,10 @@ TERRAINS = ("rough", "flat")
 
 
 def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_first_rollouts: int = 0,
-                 skip_first_steps: int = 0):
+                 skip_first_steps: int = 0, on_step=None):
     """Step `env` with `policy` until `rollouts` rollouts have ended (after the skipped ones, see
-    metrics.RolloutCollector); returns them (metrics.Rollout)."""
+    metrics.RolloutCollector); returns them (metrics.Rollout). `on_step(step)`, if given, runs after
+    each env step (a video's frame)."""
     import torch  # torch only once an env steps: see the module's docstring
 
     from humanoid_gym.utils.metrics import RolloutCollector, step_quantities
@@ -38,6 +39,8 @@ def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_
             obs, _, dones, extras = env.step(policy(obs))
             quantities = step_quantities(env.base_euler, env.root_pos[:, 2], env.torques, env.dof_vel)
             collector.record(quantities, env.evaluation_error(), env.rollout_boundary(), dones, extras["time_outs"])
+            if on_step is not None:
+                on_step(collector.step)
     return collector.rollouts[:rollouts]
 
 

@@ -1,7 +1,6 @@
 """The command line a new user meets: one error line (exit 2) for bad input, nothing left behind,
 per-script help, quiet output, runs that can be moved, and -1 as the newest run."""
 
-import importlib
 import os
 import re
 import shutil
@@ -12,25 +11,11 @@ import pytest
 import torch
 import yaml
 
+from helpers import run_script
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCRIPTS = os.path.join(ROOT, "humanoid_gym", "scripts")
 CPU = ["--device=cpu", "--num_envs=2"]
-
-
-def run_script(name, *argv, monkeypatch, capsys):
-    """(exit status, stdout, stderr lines) of scripts/<name>.py's main(), run in this process."""
-    module = importlib.import_module(f"humanoid_gym.scripts.{name}")
-    from humanoid_gym.utils.cli import run_main
-
-    monkeypatch.setattr(sys, "argv", [f"{name}.py", *argv])
-    capsys.readouterr()
-    try:
-        run_main(module.main)
-        code = 0
-    except SystemExit as e:
-        code = e.code
-    out, err = capsys.readouterr()
-    return code, out, [line for line in err.splitlines() if line.strip()]
 
 
 def one_error(result, *expected):
@@ -403,7 +388,6 @@ def test_sigint_stops_and_saves_a_run_started_with_sigint_ignored(tmp_path):
     """A background run (`cmd &` in a script, nohup, setsid) inherits SIGINT ignored; `kill -INT` and
     `timeout --signal=INT` must still stop it with its checkpoint saved."""
     import signal
-    import time
 
     logs = tmp_path / "logs"
     env = dict(os.environ, HUMANOID_GYM_LOGS=str(logs), PYTHONUNBUFFERED="1")

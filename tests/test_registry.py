@@ -4,7 +4,6 @@ user's train and play scripts run as written; one config resolution per run, who
 `--print_config` shows; misspelt keys refused wherever a config is written."""
 
 import dataclasses
-import importlib
 import os
 import pkgutil
 import re
@@ -19,6 +18,8 @@ import humanoid_gym.utils
 from humanoid_gym import ROOT_DIR
 from humanoid_gym.utils.errors import UserError
 
+from helpers import run_script
+
 UP_IMPORT = re.compile(r"^\s*(from|import) humanoid_gym(\.registry| import registry|\.utils import .*task_registry)",
                        re.M)
 CPU = ["--device=cpu", "--num_envs=2"]
@@ -27,22 +28,6 @@ CPU = ["--device=cpu", "--num_envs=2"]
 def run_python(code: str) -> subprocess.CompletedProcess:
     env = dict(os.environ, PYTHONPATH=ROOT_DIR)
     return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, cwd="/", timeout=300)
-
-
-def run_script(name, *argv, monkeypatch, capsys):
-    """(exit status, stdout, stderr) of scripts/<name>.py's main(), run in this process."""
-    module = importlib.import_module(f"humanoid_gym.scripts.{name}")
-    from humanoid_gym.utils.cli import run_main
-
-    monkeypatch.setattr(sys, "argv", [f"{name}.py", *argv])
-    capsys.readouterr()
-    try:
-        run_main(module.main)
-        code = 0
-    except SystemExit as e:
-        code = e.code
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 # ------------------------------------------------------------------------------- one address

@@ -1,4 +1,6 @@
-"""sim2sim: the plain-MuJoCo observation equals the env's for the same state, and the script runs."""
+"""sim2sim: the env on plain MuJoCo (sim.backend "mujoco") draws the same goals, builds the same
+observation, ends the same episodes and scores the same Error as on MuJoCo Warp for the same state;
+physics agrees at the training settings; the script runs."""
 
 import os
 from types import SimpleNamespace
@@ -10,53 +12,90 @@ import torch
 from humanoid_gym.utils.cli import get_args
 
 
-def _env(task):
+def _env_pair(task, seed=3):
+    """(Warp env, plain-MuJoCo env) of `task` from one config, two worlds each, seeded alike."""
     import humanoid_gym.envs  # noqa: F401
     from humanoid_gym.utils import task_registry
 
-    env_cfg, _ = task_registry.get_cfgs(task)
-    env_cfg.noise.add_noise = False  # the policy observation itself, not a noisy copy of it
-    env_cfg.init_state.random_yaw = True  # so the heading frame is not the world frame
-    env, _ = task_registry.make_env(task, SimpleNamespace(num_envs=2, device="cpu", seed=1), env_cfg)
-    return env
+    def make(backend):
+        cfg, _ = task_registry.get_cfgs(task)
+        cfg.sim.backend = backend
+        cfg.noise.add_noise = False  # the policy observation itself, not a noisy copy of it
+        cfg.init_state.random_yaw = True  # so the heading frame is not the world frame
+        cfg.terrain.mesh_type = "plane"
+        if hasattr(cfg, "commands"):  # a yaw-rate command from the heading would follow the state
+            cfg.commands.heading_command = False
+        return task_registry.make_env(task, SimpleNamespace(num_envs=2, device="cpu", seed=seed), cfg)[0]
+
+    return make("warp"), make("mujoco")
 
 
-@pytest.mark.parametrize("task", ["h1_walking", "h1_reaching", "h1_squatting", "h1_stepping"])
-def test_plain_mujoco_observation_equals_the_env_observation(task):
-    from humanoid_gym import sim2sim as s2s
+def _copy_state(src, dst):
+    """Warp's state into the plain env, derived quantities recomputed there."""
+    dst.sim.qpos[:] = src.sim.qpos
+    dst.sim.qvel[:] = src.sim.qvel
+    dst.sim.ctrl[:] = src.sim.ctrl
+    dst.sim.forward()
+    src.sim.forward()  # contact forces of the state as written, on both sides
+    for env in (src, dst):
+        env._update_state()
+        env._compute_observations()
 
-    env = _env(task)
-    if task == "h1_walking":
-        env.cfg.commands.fixed = [0.6, -0.2, 0.3]
+
+@pytest.mark.parametrize("task", ["h1_walking", "h1_reaching", "h1_squatting", "h1_stepping", "h1_boxpush"])
+def test_plain_mujoco_env_equals_the_warp_env(task):
+    warp, plain = _env_pair(task)
+    # the same code drew the same goals from the same seed
+    np.testing.assert_allclose(plain.get_observations()["policy"].numpy(), warp.get_observations()["policy"].numpy(),
+                               atol=2e-5, rtol=1e-5)
+    actions = [0.3 * torch.randn(2, warp.num_actions) for _ in range(6)]
+    rng = torch.get_rng_state()  # action delay and noise draw the same numbers in both envs
     with torch.no_grad():
-        for _ in range(5):  # a state away from the reset pose, with a non-zero last action
-            obs, *_ = env.step(0.5 * torch.randn(env.num_envs, env.num_actions))
-    robot = s2s.PlainRobot(env.cfg, s2s.Sim2SimCfg())
-    skill = s2s.check_supported(task, type(env))
-    goals = s2s.make_goals(robot, skill)
-    robot.world.set_state(env.sim.qpos[1].double().numpy(), env.sim.qvel[1].double().numpy(), env.sim.ctrl[1].numpy())
-    robot.read()
-    robot.actions = env.actions[1:2].clone()
-    if skill == "walking":
-        goals.command = env.commands[1:2, :3].clone()
-    else:
-        goals.target = {"reaching": lambda: env.wrist_targets, "squatting": lambda: env.height_target,
-                        "stepping": lambda: env.foot_targets}[skill]()[1:2].clone()
-    expected = obs["policy"][1].numpy()
-    got = s2s.observation(robot, goals)[0].numpy()
-    assert got.shape == expected.shape
-    np.testing.assert_allclose(got, expected, atol=2e-5, rtol=1e-5)
-    if skill != "walking":  # walking's Error is a mean over the episode, not a function of the state
-        np.testing.assert_allclose(goals.error().numpy(), env.evaluation_error()[1:2].numpy(), atol=2e-5)
+        for a in actions:
+            warp.step(a)
+        torch.set_rng_state(rng)
+        for a in actions:
+            plain.step(a)
+    # the two engines at the training physics: same motion to within a few millimetres
+    np.testing.assert_allclose(plain.root_pos.numpy(), warp.root_pos.numpy(), atol=5e-3)
+
+    _copy_state(warp, plain)
+    np.testing.assert_allclose(plain.policy_obs.numpy(), warp.policy_obs.numpy(), atol=2e-5, rtol=1e-5)
+    frame = warp.critic_obs.shape[1] // warp.cfg.env.critic_frame_stack  # older frames: each engine's own past
+    np.testing.assert_allclose(plain.critic_obs[:, -frame:].numpy(), warp.critic_obs[:, -frame:].numpy(),
+                               atol=2e-5, rtol=1e-5)
+    np.testing.assert_allclose(plain.evaluation_error().numpy(), warp.evaluation_error().numpy(), atol=2e-5)
+
+    # termination: world 1 lies on its side (torso and shoulder on the floor), world 0 stands
+    lying = warp.sim.qpos.clone()
+    lying[1, 2] = 0.15
+    lying[1, 3:7] = torch.tensor([0.7071068, 0.7071068, 0.0, 0.0])
+    warp.sim.qpos[:] = lying
+    warp.sim.qvel.zero_()
+    _copy_state(warp, plain)
+    for env in (warp, plain):
+        env._check_termination()
+    assert plain.reset_buf.tolist() == warp.reset_buf.tolist() == [False, True]
 
 
-def test_unsupported_task_is_one_clear_error():
+def test_bad_input_is_one_clear_error():
     from humanoid_gym import sim2sim as s2s
+    from humanoid_gym.sim import make_simulator
     from humanoid_gym.registry import task_registry
     from humanoid_gym.utils.errors import UserError
 
-    with pytest.raises(UserError, match="primitive skills"):
-        s2s.check_supported("h1_farreach", task_registry.get_task_class("h1_farreach"))
+    cfg, _ = task_registry.get_cfgs("h1_squatting")
+    with pytest.raises(UserError, match="must divide the policy step"):
+        check = s2s.Sim2SimCfg()
+        check.sim.dt = 0.003
+        s2s.plain_mujoco_cfg(cfg, check)
+    cfg.vision.groups = ["rgb"]
+    with pytest.raises(UserError, match="state-based"):
+        s2s.plain_mujoco_cfg(cfg, s2s.Sim2SimCfg())
+    with pytest.raises(UserError, match="sim.backend is one of warp, mujoco, not 'bullet'"):
+        make_simulator("bullet", None, 1, "cpu")
+    plain = s2s.plain_mujoco_cfg(task_registry.get_cfgs("h1_squatting")[0], s2s.Sim2SimCfg())
+    assert plain.sim.backend == "mujoco" and plain.control.decimation * plain.sim.dt == pytest.approx(cfg.sim.dt * cfg.control.decimation)
 
 
 def test_sim2sim_script_reports_both_simulators(logs_root):

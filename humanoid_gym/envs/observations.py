@@ -1,6 +1,6 @@
-"""The policy observation as pure functions of named state: the one definition that the envs
-(LeggedRobot and the skills) and the sim-to-sim runner (humanoid_gym/sim2sim.py) both call, so the
-observation a policy sees in another simulator cannot drift from the one it was trained on.
+"""The policy observation as pure functions of named state, which LeggedRobot and the skills call:
+the observation's definition in one place, apart from any simulator (sim2sim runs the same env on
+plain MuJoCo, sim/plain.py).
 
 Torch only, no simulator: inputs are batched tensors (n, ...) in MuJoCo's conventions (quaternions
 w, x, y, z; the free joint's angular velocity in the body frame), outputs (n, k).

@@ -1,12 +1,13 @@
-"""Check a trained policy in another simulator: its ONNX export in plain MuJoCo on the CPU (one
-world, 1 ms physics, elliptic cones, more solver iterations by default), beside the same policy's
-numbers in the training simulator.
+"""Check a trained policy in another simulator: its ONNX export driving the same env on plain MuJoCo
+on the CPU (one world, 1 ms physics, elliptic cones, more solver iterations by default), beside the
+same policy's numbers in the training simulator.
 
     python humanoid_gym/scripts/sim2sim.py --task=h1_walking --load_run=-1 [--rollouts=10] [--video]
 """
 
 from __future__ import annotations
 
+import copy
 import os
 
 from humanoid_gym.evaluation import apply_evaluation_overrides, run_rollouts, write_tables
@@ -26,7 +27,7 @@ EXAMPLE = "python humanoid_gym/scripts/sim2sim.py --task=h1_walking --load_run=-
 DEFAULT_NUM_ENVS = 4
 
 
-def sim_config(args):
+def check_config(args):
     from humanoid_gym.sim2sim import Sim2SimCfg  # torch, warp and mujoco: after the flags are parsed
 
     cfg = Sim2SimCfg()
@@ -44,10 +45,10 @@ def sim2sim(args) -> dict:
     from humanoid_gym.sim.render import WorldVideo
     from humanoid_gym.utils import metrics
 
-    skill = s2s.check_supported(args.task, task_registry.get_task_class(args.task))
-    cfg = sim_config(args)
+    check = check_config(args)
     env, env_cfg, runner, _, run_dir, checkpoint = load_run(
         args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=apply_evaluation_overrides)
+    plain_cfg = s2s.plain_mujoco_cfg(env_cfg, check)  # refuses a bad --dt before anything runs
     tag = os.path.splitext(os.path.basename(checkpoint))[0]
     out_dir = os.path.join(run_dir, "exported")
     onnx_path = os.path.join(out_dir, f"{tag}_policy.onnx")
@@ -55,18 +56,21 @@ def sim2sim(args) -> dict:
         export_onnx(runner.alg.get_policy(), onnx_path)
 
     warp = run_rollouts(env, runner.get_inference_policy(device=str(env.device)), args.rollouts)
-    robot = s2s.PlainRobot(env_cfg, cfg)
-    video = None
-    if args.video:
-        video = WorldVideo(robot.world)
-    plain = s2s.run_plain_rollouts(robot, s2s.make_goals(robot, skill), onnx_path, args.rollouts, video, args.video_steps)
+    # the same env class on plain MuJoCo: one world on the CPU (stepping is sequential there anyway)
+    plain_env, _ = task_registry.make_env(args.task, _one_cpu_world(args), plain_cfg)
+    video = WorldVideo(plain_env.sim) if args.video else None
+
+    def film(step):
+        if video is not None and step <= args.video_steps:
+            video.capture(markers=plain_env.goal_markers()[0].cpu().numpy())
+    plain = run_rollouts(plain_env, s2s.OnnxPolicy(onnx_path), args.rollouts, on_step=film)
 
     threshold = env_cfg.evaluation.success_threshold
-    train, check = env_cfg.sim, cfg.sim
+    train, other = env_cfg.sim, plain_cfg.sim
     rows = [
         (f"MuJoCo Warp (training): dt {train.dt * 1000:g} ms, {train.cone}, {train.iterations} it",
          metrics.summarize(warp, threshold)),
-        (f"MuJoCo (CPU, ONNX): dt {check.dt * 1000:g} ms, {check.cone}, {check.iterations} it",
+        (f"MuJoCo (CPU, ONNX): dt {other.dt * 1000:g} ms, {other.cone}, {other.iterations} it",
          metrics.summarize(plain, threshold)),
     ]
     written = {}
@@ -75,13 +79,19 @@ def sim2sim(args) -> dict:
     written["tables"] = os.path.join(eval_dir, f"{tag}.md")
     if video is not None:
         written["video"] = os.path.join(out_dir, f"{tag}_sim2sim.mp4")
-        video.save(written["video"], fps=1.0 / robot.dt)
+        video.save(written["video"], fps=1.0 / plain_env.dt)
     print(f"{args.task} {os.path.basename(run_dir)} {tag}: {args.rollouts} rollouts in each simulator "
           f"(Warp: {env.num_envs} envs on {env.device}; plain MuJoCo: one world on the CPU)")
     print(metrics.markdown_table(rows), end="")
     for kind, path in written.items():
         print(f"  {kind}: {path}")
     return {"warp": rows[0][1], "plain": rows[1][1], **written}
+
+
+def _one_cpu_world(args):
+    plain = copy.copy(args)
+    plain.num_envs, plain.device = 1, "cpu"
+    return plain
 
 
 def main() -> None:

@@ -1,60 +1,149 @@
-"""One world in MuJoCo's own C engine on the CPU: the second simulator a policy is checked in.
+"""The second simulator a policy is checked in: MuJoCo's own C engine on the CPU, one MjData per
+world, with no MuJoCo Warp anywhere.
 
-Same scene as training (`build_scene`: robot MJCF, ground, position actuators with the same gains),
-but stepped by `mujoco.mj_step` at its own timestep and solver settings, with no MuJoCo Warp
-anywhere. State is handed out as numpy arrays of the one MjData; the caller turns them into the
-observation with the same functions the envs use (envs/observations.py).
+`PlainSimulator` answers the env exactly as `Simulator` does (the same torch views, `step()`,
+`forward()`, `refresh_kinematics()`, `reset_worlds()`, `bad_worlds()`, ...), so an env built with
+`sim.backend = "mujoco"` runs its own observation, action, reward, termination and goal code on the
+plain engine's state: one implementation of the robot's logic, two simulators (sim2sim.py).
+
+The torch views are float32 copies of the float64 MjData arrays, so the env's arithmetic is the
+same as under Warp. Between calls they are the truth: each call first writes into MjData what the
+env changed (only the changed entries of qpos and qvel, so untouched state keeps its float64
+precision), runs the engine, then reads everything back.
 """
 
 from __future__ import annotations
 
+import copy
+
 import mujoco
 import numpy as np
+import torch
 
-from humanoid_gym.sim.scene import build_scene
+from humanoid_gym.sim.lookup import ModelLookup
+from humanoid_gym.utils.errors import UserError
+
+# the Data fields the envs read or write (simulator.DATA_VIEWS less Warp's overflow bookkeeping)
+STATE_VIEWS = ("qpos", "qvel", "ctrl", "xpos", "site_xpos", "cfrc_ext", "actuator_force")
+
+# MuJoCo resets a world whose acceleration blew up (and warns); a full arena drops contacts. Either
+# leaves a state that must not be learnt from or scored, as an overflow under Warp.
+_BAD_WARNINGS = tuple(int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL,
+                                       mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_CONTACTFULL,
+                                       mujoco.mjtWarning.mjWARN_CNSTRFULL))
 
 
-class PlainWorld:
-    def __init__(self, robot_file: str, timestep: float, substeps: int, integrator: str, cone: str,
-                 iterations: int, ls_iterations: int, ground_friction: float, root_height: float) -> None:
-        self.mj_model = build_scene(robot_file, timestep=timestep, integrator=integrator, cone=cone,
-                                    iterations=iterations, ls_iterations=ls_iterations,
-                                    ground_friction=ground_friction, root_height=root_height)
-        self.data = mujoco.MjData(self.mj_model)
-        self.substeps = substeps
-        m = self.mj_model
-        joint_ids = [int(m.actuator_trnid[i, 0]) for i in range(m.nu)]
-        self.dof_names = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, j) for j in joint_ids]
-        self.dof_qpos_idx = m.jnt_qposadr[joint_ids].copy()
-        self.dof_qvel_idx = m.jnt_dofadr[joint_ids].copy()
-        self.body_names = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, i) or "" for i in range(m.nbody)]
+class PlainSimulator(ModelLookup):
+    """`num_worlds` copies of one MjModel, each with its own MjModel (per-world friction and masses)
+    and MjData, stepped one after the other by `mujoco.mj_step` on the CPU."""
 
-    def site_id(self, name: str) -> int:
-        i = mujoco.mj_name2id(self.mj_model, mujoco.mjtObj.mjOBJ_SITE, name)
-        if i < 0:
-            raise KeyError(f"no site '{name}' in the model")
-        return i
+    use_graphs = False
 
-    def set_state(self, qpos: np.ndarray, qvel: np.ndarray, ctrl: np.ndarray) -> None:
-        d = self.data
-        mujoco.mj_resetData(self.mj_model, d)
-        d.qpos[:], d.qvel[:], d.ctrl[:] = qpos, qvel, ctrl
-        mujoco.mj_forward(self.mj_model, d)
-        mujoco.mj_rnePostConstraint(self.mj_model, d)
+    def __init__(self, mj_model: mujoco.MjModel, num_worlds: int, device: str, decimation: int,
+                 batched_fields: tuple[str, ...] = ("geom_friction", "body_mass"), **_warp_only) -> None:
+        self.device = torch.device(device)
+        if self.device.type != "cpu":
+            raise UserError(f"sim.backend 'mujoco' (plain MuJoCo) steps on the CPU: use --device=cpu, not {device}")
+        self.mj_model, self.num_worlds, self.decimation = mj_model, num_worlds, decimation
+        self.models = [copy.deepcopy(mj_model) for _ in range(num_worlds)]
+        self.datas = [mujoco.MjData(m) for m in self.models]
+        n = num_worlds
+        shapes = {"qpos": (mj_model.nq,), "qvel": (mj_model.nv,), "ctrl": (mj_model.nu,), "xpos": (mj_model.nbody, 3),
+                  "site_xpos": (mj_model.nsite, 3), "cfrc_ext": (mj_model.nbody, 6), "actuator_force": (mj_model.nu,)}
+        for name in STATE_VIEWS:
+            setattr(self, name, torch.zeros(n, *shapes[name]))
+        self.body_mass = torch.as_tensor(mj_model.body_mass, dtype=torch.float32).repeat(n, 1)
+        self.geom_friction = torch.as_tensor(mj_model.geom_friction, dtype=torch.float32).repeat(n, 1, 1)
+        self._written = {}  # qpos / qvel as last read back: what the env changed since differs from it
+        self._bad = torch.zeros(n, dtype=torch.bool)
+        for d in self.datas:
+            mujoco.mj_forward(mj_model, d)
+        self._read()
 
-    def step(self, ctrl: np.ndarray) -> None:
-        """One policy step: `substeps` physics steps at the PD targets `ctrl`."""
-        d = self.data
-        d.ctrl[:] = ctrl
-        for _ in range(self.substeps):
-            mujoco.mj_step(self.mj_model, d)
-        # per-body contact forces (cfrc_ext) are not part of mj_step's outputs; training reads them
-        # to end an episode on a forbidden contact, so they are computed the same way here
-        mujoco.mj_rnePostConstraint(self.mj_model, d)
+    # ----------------------------------------------------------------------- torch <-> MjData
+    def _write(self) -> None:
+        for i, (m, d) in enumerate(zip(self.models, self.datas)):
+            for name in ("qpos", "qvel"):
+                now = getattr(self, name)[i].numpy()
+                changed = now != self._written[name][i]
+                if changed.any():
+                    getattr(d, name)[changed] = now[changed]
+            d.ctrl[:] = self.ctrl[i].numpy()
+            m.geom_friction[:] = self.geom_friction[i].numpy()
 
-    def is_finite(self) -> bool:
-        return bool(np.isfinite(self.data.qpos).all() and np.isfinite(self.data.qvel).all())
+    def _read(self) -> None:
+        for name in STATE_VIEWS:
+            getattr(self, name).copy_(torch.from_numpy(np.stack([getattr(d, name) for d in self.datas])))
+        self._written = {name: getattr(self, name).numpy().copy() for name in ("qpos", "qvel")}
+
+    def _run(self, engine_call) -> None:
+        self._write()
+        for m, d in zip(self.models, self.datas):
+            engine_call(m, d)
+        self._read()
+
+    # ------------------------------------------------------------------------------------- API
+    def step(self) -> None:
+        """`decimation` physics steps with the current `ctrl` (the PD lives in the actuators)."""
+        def steps(m, d):
+            before = [d.warning[w].number for w in _BAD_WARNINGS]
+            for _ in range(self.decimation):
+                mujoco.mj_step(m, d)
+            # per-body contact forces (cfrc_ext) are not an output of mj_step; the env ends an
+            # episode on them, so they are computed as Warp's step does (run_rne_postconstraint)
+            mujoco.mj_rnePostConstraint(m, d)
+            return [d.warning[w].number for w in _BAD_WARNINGS] != before
+
+        self._write()
+        for i, (m, d) in enumerate(zip(self.models, self.datas)):
+            if steps(m, d):
+                self._bad[i] = True
+        self._read()
+
+    def forward(self) -> None:
+        """Recompute derived quantities (xpos, site_xpos, contact forces, ...) after writing qpos/qvel."""
+        def forward(m, d):
+            mujoco.mj_forward(m, d)
+            mujoco.mj_rnePostConstraint(m, d)
+
+        self._run(forward)
+
+    def refresh_kinematics(self) -> None:
+        """Body and site poses from qpos only (as Simulator.refresh_kinematics)."""
+        self._run(mujoco.mj_kinematics)
+
+    def reset_worlds(self, mask: torch.Tensor) -> None:
+        """Reset the masked worlds to qpos0 / zero velocity; the caller writes its own initial state
+        and calls `forward()` (or `refresh_kinematics()`)."""
+        self._write()
+        for i in torch.nonzero(mask.cpu()).flatten().tolist():
+            mujoco.mj_resetData(self.models[i], self.datas[i])
+            self._bad[i] = False
+        self._read()
+
+    def bad_worlds(self) -> torch.Tensor:
+        """Worlds whose state is non-finite, or that MuJoCo reset or cut short in the last step."""
+        finite = torch.isfinite(self.qpos).all(dim=1) & torch.isfinite(self.qvel).all(dim=1)
+        return ~finite | self._bad
+
+    def deepest_contact(self) -> torch.Tensor:
+        """(num_worlds,) the most negative contact distance [m] of each world (+inf without contacts)."""
+        return torch.tensor([float(d.contact.dist[:d.ncon].min()) if d.ncon else float("inf") for d in self.datas])
+
+    def set_const(self) -> None:
+        """Recompute model constants after editing the per-world masses."""
+        self._write()
+        for i, (m, d) in enumerate(zip(self.models, self.datas)):
+            m.body_mass[:] = self.body_mass[i].numpy()
+            qpos, qvel = d.qpos.copy(), d.qvel.copy()
+            mujoco.mj_setConst(m, d)
+            d.qpos[:], d.qvel[:] = qpos, qvel
+            mujoco.mj_forward(m, d)
+        self._read()
 
     def host_state(self, world: int = 0) -> mujoco.MjData:
-        """The MjData itself, so render.WorldVideo can film this world as it films a Simulator's."""
-        return self.data
+        """The world's MjData itself (videos, the viewer)."""
+        return self.datas[world]
+
+    def add_stage(self, name: str, fn) -> None:
+        raise UserError("the head camera renders with MuJoCo Warp: vision observations need sim.backend 'warp'")

@@ -15,10 +15,10 @@ from contextlib import contextmanager
 
 import mujoco
 import mujoco_warp as mjw
-import numpy as np
 import torch
 import warp as wp
 
+from humanoid_gym.sim.lookup import ModelLookup
 from humanoid_gym.sim.memory import check_fits, size_text, world_bytes
 from humanoid_gym.utils.cli import is_verbose
 
@@ -72,7 +72,7 @@ def _gc_paused():
             gc.enable()
 
 
-class Simulator:
+class Simulator(ModelLookup):
     """`num_worlds` copies of one MjModel stepped together on `device` ("cpu" or "cuda[:i]")."""
 
     def __init__(
@@ -249,32 +249,6 @@ class Simulator:
         if self.use_graphs:
             self._graphs.clear()
             self._capture_all()
-
-    # --------------------------------------------------------------------------------- lookup
-    def names(self, obj: mujoco.mjtObj, count: int) -> list[str]:
-        return [mujoco.mj_id2name(self.mj_model, obj, i) or "" for i in range(count)]
-
-    def body_names(self) -> list[str]:
-        return self.names(mujoco.mjtObj.mjOBJ_BODY, self.mj_model.nbody)
-
-    def body_id(self, name: str) -> int:
-        i = mujoco.mj_name2id(self.mj_model, mujoco.mjtObj.mjOBJ_BODY, name)
-        if i < 0:
-            raise KeyError(f"no body named '{name}' in the model")
-        return i
-
-    def site_id(self, name: str) -> int:
-        i = mujoco.mj_name2id(self.mj_model, mujoco.mjtObj.mjOBJ_SITE, name)
-        if i < 0:
-            raise KeyError(f"no site named '{name}' in the model")
-        return i
-
-    def actuated_joints(self) -> tuple[list[str], np.ndarray, np.ndarray]:
-        """Names, qpos addresses and dof addresses of the joints driven by actuators, in ctrl order."""
-        m = self.mj_model
-        joint_ids = [int(m.actuator_trnid[i, 0]) for i in range(m.nu)]
-        names = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, j) for j in joint_ids]
-        return names, m.jnt_qposadr[joint_ids].copy(), m.jnt_dofadr[joint_ids].copy()
 
     def host_state(self, world: int = 0) -> mujoco.MjData:
         """A host MjData copy of one world (video, debugging); not for the training loop."""

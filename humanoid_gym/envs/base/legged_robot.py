@@ -21,7 +21,7 @@ from humanoid_gym.envs import observations as obs_fn
 from humanoid_gym.envs.base.terrain import TerrainLevels
 from humanoid_gym.envs.base.vision import VisionObservations, check_vision_cfg
 from humanoid_gym.envs.skills.contract import SKILL_GOALS
-from humanoid_gym.sim import CapturedStep, Simulator, build_scene
+from humanoid_gym.sim import CapturedStep, build_scene, make_simulator
 from humanoid_gym.sim import terrain as terrain_grid
 from humanoid_gym.utils.errors import UserError
 from humanoid_gym.utils.math import heading_yaw, quat_rotate_inverse, quat_to_euler_xyz, world_to_heading, yaw_quat
@@ -62,7 +62,10 @@ class LeggedRobot(VecEnv):
             head_camera=cfg.asset.head_camera,
             terrain=None if grid is None else (grid, cfg.terrain.mesh_type, cfg.terrain.boxes_cell),
         )
-        self.sim = Simulator(
+        if vision_groups and cfg.sim.backend != "warp":
+            raise UserError("vision observations render with MuJoCo Warp: they need sim.backend 'warp'")
+        self.sim = make_simulator(
+            cfg.sim.backend,
             mj_model,
             self.num_envs,
             str(self.device),

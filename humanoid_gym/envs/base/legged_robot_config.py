@@ -160,6 +160,9 @@ class LeggedRobotCfg(BaseConfig):
             skip_first_steps = 0
 
     class sim:
+        # "warp": MuJoCo Warp, every world at once (training); "mujoco": MuJoCo's C engine, one world
+        # after the other on the CPU, the second simulator sim2sim.py checks a policy in
+        backend = "warp"
         dt = 0.005
         integrator = "implicitfast"
         cone = "pyramidal"

@@ -26,7 +26,7 @@ from humanoid_gym.utils.math import world_to_heading
 
 def place_in_heading_frame(anchor_pos: torch.Tensor, anchor_yaw: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
     """World positions (n, k, 3) of `points` (n, k, 3) given in the heading frame of a robot whose
-    root was at `anchor_pos` (n, 3) with heading `anchor_yaw` (n,); sim2sim places its targets so too."""
+    root was at `anchor_pos` (n, 3) with heading `anchor_yaw` (n,)."""
     return anchor_pos[:, None] + world_to_heading(-anchor_yaw[:, None], points)
 
 

@@ -1,0 +1,21 @@
+"""What several test modules share that is not a fixture."""
+
+import importlib
+import sys
+
+
+def run_script(name, *argv, monkeypatch, capsys):
+    """(exit status, stdout, non-blank stderr lines) of scripts/<name>.py's main(), run in this
+    process as the command line would run it (run_main: one error line, exit status)."""
+    module = importlib.import_module(f"humanoid_gym.scripts.{name}")
+    from humanoid_gym.utils.cli import run_main
+
+    monkeypatch.setattr(sys, "argv", [f"{name}.py", *argv])
+    capsys.readouterr()
+    try:
+        run_main(module.main)
+        code = 0
+    except SystemExit as e:
+        code = e.code
+    out, err = capsys.readouterr()
+    return code, out, [line for line in err.splitlines() if line.strip()]
