@@ -7,41 +7,18 @@ imported only by the functions that step an env or write a table: a bad flag fai
 
 from __future__ import annotations
 
-import copy
 import math
 import os
 
-from humanoid_gym.envs.base.base_config import update_from_dict
+from humanoid_gym.envs.base.protocol import PROTOCOLS, TERRAINS, apply_evaluation_overrides  # noqa: F401 (re-exported)
 from humanoid_gym.utils.errors import UserError
 
-PROTOCOLS = ("paper", "strict")  # the config groups evaluation.paper / evaluation.strict
-TERRAINS = ("rough", "flat")
 
+def run_rollouts(env, policy, rollouts: int, **options):
+    """utils/metrics.run_rollouts (imported here, when an env steps: see the module's docstring)."""
+    from humanoid_gym.utils.metrics import run_rollouts as collect
 
-def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_first_rollouts: int = 0,
-                 skip_first_steps: int = 0, on_step=None):
-    """Step `env` with `policy` until `rollouts` rollouts have ended (after the skipped ones, see
-    metrics.RolloutCollector); returns them (metrics.Rollout). `on_step(step)`, if given, runs after
-    each env step (a video's frame)."""
-    import torch  # torch only once an env steps: see the module's docstring
-
-    from humanoid_gym.utils.metrics import RolloutCollector, step_quantities
-
-    collector = RolloutCollector(env.num_envs, device=env.device, skip_first_rollouts=skip_first_rollouts,
-                                 skip_first_steps=skip_first_steps)
-    if max_steps is None:  # every env ends a rollout at least once an episode
-        per_env = math.ceil(rollouts / env.num_envs) + skip_first_rollouts + 1
-        max_steps = skip_first_steps + per_env * env.max_episode_length
-    obs = env.get_observations()
-    # no_grad, not inference_mode: buffers the env re-creates here must stay usable outside
-    with torch.no_grad():
-        while len(collector.rollouts) < rollouts and collector.step < max_steps:
-            obs, _, dones, extras = env.step(policy(obs))
-            quantities = step_quantities(env.base_euler, env.root_pos[:, 2], env.torques, env.dof_vel)
-            collector.record(quantities, env.evaluation_error(), env.rollout_boundary(), dones, extras["time_outs"])
-            if on_step is not None:
-                on_step(collector.step)
-    return collector.rollouts[:rollouts]
+    return collect(env, policy, rollouts, **options)
 
 
 def parse_command(flag: str | None) -> list[float] | None:
@@ -55,23 +32,6 @@ def parse_command(flag: str | None) -> list[float] | None:
     if len(values) != 3 or not all(math.isfinite(v) for v in values):
         raise UserError(f"--command={flag}: give three numbers v_x,v_y,yaw_rate, e.g. --command=0,0.5,0")
     return values
-
-
-def apply_evaluation_overrides(env_cfg, protocol: str = "paper", terrain: str | None = None,
-                               command: list[float] | None = None) -> None:
-    """The task's evaluation overrides, then the protocol's (`evaluation.paper` / `.strict`), then
-    --terrain: `flat` a plane, `rough` the evaluation tiles (`evaluation.rough_terrain`), then
-    --command: walking's fixed (v_x, v_y, yaw rate), the yaw rate given, not a heading held."""
-    update_from_dict(env_cfg, copy.deepcopy(env_cfg.evaluation.overrides or {}))
-    update_from_dict(env_cfg, copy.deepcopy(getattr(env_cfg.evaluation, protocol).overrides or {}))
-    if terrain == "flat":
-        env_cfg.terrain.mesh_type = "plane"
-    elif terrain == "rough":
-        update_from_dict(env_cfg, {"terrain": copy.deepcopy(env_cfg.evaluation.rough_terrain)})
-    if command is not None:
-        if not hasattr(getattr(env_cfg, "commands", None), "fixed"):
-            raise UserError("--command is for the walking skill, whose goal is a velocity command")
-        env_cfg.commands.fixed, env_cfg.commands.heading_command = list(command), False
 
 
 def terrain_label(env_cfg) -> str:

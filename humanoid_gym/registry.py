@@ -24,7 +24,10 @@ import torch
 from humanoid_gym.envs import catalog
 from humanoid_gym.envs.base.base_config import to_dict, update_from_dict
 from humanoid_gym.envs.base.config_layers import ConfigLayers, source_of
+from humanoid_gym.envs.base.legged_robot import LeggedRobot
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
+from humanoid_gym.envs.base.protocol import apply_evaluation_overrides
+from humanoid_gym.rl.evaluator import STOP_RULES, Evaluator, StopRule
 from humanoid_gym.rl.methods import apply_method, run_tag, saved_method
 from humanoid_gym.rl.runner import Runner, rsl_rl_config
 from humanoid_gym.utils import runs
@@ -44,13 +47,15 @@ def set_seed(seed: int) -> None:
 # settings runs saved before they were removed (nothing read them): dropped when such a run is rebuilt.
 # (terrain.mesh_type was retired once and is read again since rough terrain came: it is kept.)
 RETIRED_ENV_KEYS = (("env", "send_timeouts"),)
+# the stop on the training log's Task/error, replaced by runner.stop_rule (rl/evaluator.py)
+RETIRED_TRAIN_KEYS = (("runner", "stop_at_threshold"), ("runner", "stop_at_error"), ("runner", "stop_patience"))
 
 
-def _without_retired(saved_env: dict) -> dict:
-    saved_env = copy.deepcopy(saved_env)
-    for group, key in RETIRED_ENV_KEYS:
-        saved_env.get(group, {}).pop(key, None)
-    return saved_env
+def _without_retired(saved: dict, retired=RETIRED_ENV_KEYS) -> dict:
+    saved = copy.deepcopy(saved)
+    for group, key in retired:
+        saved.get(group, {}).pop(key, None)
+    return saved
 
 
 def config_layers() -> ConfigLayers:
@@ -104,7 +109,7 @@ class TaskRegistry:
             check_saved_types(train_cfg, saved["train"], where, "train.")
             try:
                 update_from_dict(env_cfg, _without_retired(saved["env"]), "env.")
-                update_from_dict(train_cfg, saved["train"], "train.")
+                update_from_dict(train_cfg, _without_retired(saved["train"], RETIRED_TRAIN_KEYS), "train.")
             except UserError as e:
                 raise UserError(f"{where}: {e}") from None
             check_values(*config_dicts(env_cfg, train_cfg), where)
@@ -146,7 +151,7 @@ class TaskRegistry:
             experiment = r.experiment_name if log_root == "default" else log_root
             log_dir = runs.new_run_dir(experiment, run_folder_name(env.cfg, train_cfg))
             runs.save_config(log_dir, name, *config_dicts(env.cfg, train_cfg))
-        runner = build_runner(env, train_cfg, log_dir)
+        runner = build_runner(env, train_cfg, log_dir, *make_evaluator(env, train_cfg))
         if made_here:  # train.py marks its runs itself; a script of legged_gym's kind cannot
             weakref.finalize(runner, _close_run, log_dir)
         if resume_path is not None:
@@ -182,10 +187,28 @@ def update_cfg_from_args(env_cfg, train_cfg, args):
     return env_cfg, train_cfg
 
 
-def build_runner(env, train_cfg, log_dir: str | None = None) -> Runner:
+def build_runner(env, train_cfg, log_dir: str | None = None, evaluator=None, stop_rule=None) -> Runner:
     return Runner(env, rsl_rl_config(train_cfg, env), log_dir=log_dir, device=str(env.device),
                   full_log_interval=train_cfg.runner.full_log_interval, verbose=is_verbose(),
-                  stop_at_error=stop_level(train_cfg, env.cfg), stop_patience=train_cfg.runner.stop_patience)
+                  evaluator=evaluator, stop_rule=stop_rule, eval_interval=train_cfg.runner.eval_interval)
+
+
+def make_evaluator(env, train_cfg) -> tuple[Evaluator | None, StopRule | None]:
+    """A training run's periodic evaluation (rl/evaluator.py): the paper protocol on
+    runner.eval_worlds worlds of `env`'s class and config, and the stop rule that reads it; (None,
+    None) for the fixed budget (stop_rule "none") or an env without an Error."""
+    r = train_cfg.runner
+    if r.stop_rule not in STOP_RULES:
+        raise UserError(f"runner.stop_rule is one of {', '.join(STOP_RULES)}, not {r.stop_rule!r}")
+    if r.stop_rule == "none" or type(env).evaluation_error is LeggedRobot.evaluation_error:
+        return None, None
+    cfg = copy.deepcopy(env.cfg)
+    apply_evaluation_overrides(cfg, "paper")
+    cfg.env.num_envs = int(r.eval_worlds)
+    paper, threshold = cfg.evaluation.paper, cfg.evaluation.success_threshold
+    evaluator = Evaluator(type(env)(cfg=cfg, device=str(env.device)), int(r.eval_rollouts), threshold,
+                          paper.falls_in_error, paper.skip_first_rollouts, paper.skip_first_steps)
+    return evaluator, StopRule(r.plateau_patience, r.plateau_min_improvement, threshold, r.threshold_evaluations)
 
 
 def _close_run(run_dir: str) -> None:
@@ -194,15 +217,6 @@ def _close_run(run_dir: str) -> None:
     runs.remove_if_unfinished(run_dir)
     if os.path.isdir(run_dir) and runs.ended_how(run_dir) is None:
         runs.mark_ended(run_dir, "process exited")
-
-
-def stop_level(train_cfg, env_cfg) -> float | None:
-    """The logged Task/error below which training may stop early (None: never)."""
-    r = train_cfg.runner
-    if r.stop_at_error is not None:
-        return float(r.stop_at_error)
-    threshold = env_cfg.evaluation.success_threshold
-    return float(threshold) if r.stop_at_threshold and threshold is not None else None
 
 
 def config_dicts(env_cfg, train_cfg) -> tuple[dict, dict]:

@@ -1,12 +1,18 @@
-"""runner.stop_at_threshold / stop_at_error: training ends once the logged Task/error is below the stop level."""
+"""runner.stop_rule: training is judged on periodic paper-protocol evaluations (Eval/* in
+TensorBoard) and stops on a plateau, or for tasks under the threshold; "none" trains the budget."""
 
+import glob
+import math
 import os
+
+import pytest
+import yaml
 
 from humanoid_gym.envs.catalog import H1SquattingCfg, H1SquattingCfgPPO
 from humanoid_gym.envs.skills.squatting import SquattingEnv
-from humanoid_gym.registry import stop_level
-from humanoid_gym.utils.cli import get_args
+from humanoid_gym.rl.evaluator import StopRule
 from humanoid_gym.utils import task_registry
+from humanoid_gym.utils.cli import get_args
 
 
 class ShortSquattingCfg(H1SquattingCfg):
@@ -14,38 +20,72 @@ class ShortSquattingCfg(H1SquattingCfg):
         episode_length_s = 0.24  # every iteration (24 steps per env) ends episodes
 
 
-class StopEarlyPPO(H1SquattingCfgPPO):
+class EvaluateEveryIterationPPO(H1SquattingCfgPPO):
     class runner(H1SquattingCfgPPO.runner):
-        stop_at_error = 100.0  # any Error is below it
-        stop_patience = 3
+        eval_interval = 1
+        eval_worlds = 2
+        eval_rollouts = 2
+        plateau_patience = 1
+        plateau_min_improvement = 1.0  # nothing after the first evaluation counts as an improvement
 
 
-class NoStopPPO(StopEarlyPPO):
-    class runner(StopEarlyPPO.runner):
-        stop_at_error = None
-        stop_at_threshold = False
+class FixedBudgetPPO(EvaluateEveryIterationPPO):
+    class runner(EvaluateEveryIterationPPO.runner):
+        stop_rule = "none"
 
 
-def test_the_stop_level_is_the_threshold_by_default_or_a_number_or_none():
-    env_cfg, train_cfg = task_registry.get_cfgs("h1_reaching")
-    assert stop_level(train_cfg, env_cfg) == 0.05
-    assert stop_level(StopEarlyPPO(), env_cfg) == 100.0
-    assert stop_level(NoStopPPO(), env_cfg) is None
+def test_plateau_rule_stops_after_patience_evaluations_without_a_relative_improvement():
+    rule = StopRule(plateau_patience=3, plateau_min_improvement=0.05)
+    # 0.100 -> 0.090 improves (below 0.095); 0.089, 0.088, 0.087 are gains under 5 %: three in a row
+    assert [rule.update(e) for e in (0.1, 0.09, 0.089, 0.088)] == [None] * 4
+    assert "plateaued at 0.087" in rule.update(0.087)
+    rule = StopRule(plateau_patience=2, plateau_min_improvement=0.05)
+    assert all(rule.update(0.1 * 0.9 ** k) is None for k in range(20))  # 10 % better every time: never
+    assert rule.update(math.nan) is None and rule.update(math.nan) is not None  # no completed rollout twice
 
 
-def test_training_stops_once_the_error_has_stayed_below_the_stop_level(logs_root):
+def test_threshold_rule_needs_k_evaluations_in_a_row_under_the_threshold():
+    rule = StopRule(plateau_patience=100, plateau_min_improvement=0.05, threshold=0.1, threshold_evaluations=3)
+    assert [rule.update(e) for e in (0.5, 0.09, 0.2, 0.09, 0.08)] == [None] * 5  # the 0.2 broke the run of three
+    assert "under the threshold 0.1 for 3 evaluations" in rule.update(0.07)
+    skill = StopRule(plateau_patience=100, plateau_min_improvement=0.05, threshold=0.1, threshold_evaluations=None)
+    assert all(skill.update(e) is None for e in (0.05 * 0.9 ** k for k in range(10)))  # skills: no threshold stop
+
+
+def test_tasks_stop_on_the_threshold_and_skills_do_not():
+    _, skill = task_registry.get_cfgs("h1_reaching")
+    _, task = task_registry.get_cfgs("h1_buttonpress")
+    assert skill.runner.stop_rule == task.runner.stop_rule == "evaluation"
+    assert skill.runner.threshold_evaluations is None and task.runner.threshold_evaluations == 3
+
+
+def test_training_evaluates_logs_eval_and_stops_on_the_plateau(logs_root, capsys):
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
     from humanoid_gym.scripts.train import train
 
-    task_registry.register("h1_squatting_stop_early", SquattingEnv, ShortSquattingCfg(), StopEarlyPPO())
-    task_registry.register("h1_squatting_no_stop", SquattingEnv, ShortSquattingCfg(), NoStopPPO())
-    run = train(get_args(argv=["--task=h1_squatting_stop_early", "--num_envs=4", "--device=cpu", "--max_iterations=20"]))
-    checkpoints = sorted(f for f in os.listdir(run) if f.startswith("model_"))
-    assert checkpoints == ["model_0.pt", "model_2.pt"]  # stopped after its 3rd iteration, saved there
-    run = train(get_args(argv=["--task=h1_squatting_no_stop", "--num_envs=4", "--device=cpu", "--max_iterations=4"]))
+    task_registry.register("h1_squatting_eval_stop", SquattingEnv, ShortSquattingCfg(), EvaluateEveryIterationPPO())
+    task_registry.register("h1_squatting_budget", SquattingEnv, ShortSquattingCfg(), FixedBudgetPPO())
+    run = train(get_args(argv=["--task=h1_squatting_eval_stop", "--num_envs=4", "--device=cpu", "--max_iterations=20"]))
+    # evaluations after iterations 1 and 2; the second is no improvement: stop, saved there
+    assert sorted(f for f in os.listdir(run) if f.startswith("model_")) == ["model_0.pt", "model_1.pt"]
+    out = capsys.readouterr().out
+    assert out.count("evaluation after iteration") == 2
+    assert "stopped after iteration 2 (192 env-steps): evaluation Error plateaued" in out
+    ended = yaml.safe_load(open(os.path.join(run, "config.yaml")))["ended"]
+    assert ended["how"].startswith("stopped: evaluation Error plateaued") and ended["env_steps"] == 2 * 4 * 24
+    events = EventAccumulator(glob.glob(os.path.join(run, "events.out.tfevents.*"))[0])
+    events.Reload()
+    errors = [e.value for e in events.Scalars("Eval/error")]
+    assert len(errors) == 2 and all(e >= 0 for e in errors)  # squatting's Error: |Δz| in metres
+    assert len(events.Scalars("Eval/success_rate")) == 2
+
+    run = train(get_args(argv=["--task=h1_squatting_budget", "--num_envs=4", "--device=cpu", "--max_iterations=4"]))
     assert "model_3.pt" in os.listdir(run)
+    assert yaml.safe_load(open(os.path.join(run, "config.yaml")))["ended"]["how"] == "completed"
 
 
-def test_the_stop_returns_from_learn_after_saving_and_closes_the_writer_normally(tmp_path, monkeypatch, capsys):
+def test_the_stop_returns_from_learn_after_saving_and_closes_the_writer_normally(tmp_path, monkeypatch):
     from types import SimpleNamespace
 
     from humanoid_gym.rl.logger import CompactLogger
@@ -53,11 +93,25 @@ def test_the_stop_returns_from_learn_after_saving_and_closes_the_writer_normally
     closed = []
     monkeypatch.setattr(CompactLogger, "stop_logging_writer", lambda self: closed.append("stopped"))
     monkeypatch.setattr(CompactLogger, "abort_logging_writer", lambda self: closed.append("aborted"))
-    task_registry.register("h1_squatting_stop_in_learn", SquattingEnv, ShortSquattingCfg(), StopEarlyPPO())
+    task_registry.register("h1_squatting_stop_in_learn", SquattingEnv, ShortSquattingCfg(), EvaluateEveryIterationPPO())
     env, _ = task_registry.make_env("h1_squatting_stop_in_learn", SimpleNamespace(num_envs=4, device="cpu", seed=0))
     runner, _ = task_registry.make_alg_runner(env, "h1_squatting_stop_in_learn", log_dir=str(tmp_path))
     assert runner.learn(20) is None
-    assert runner.stopped_at == 2 and runner.current_learning_iteration == 2 and runner.iterations_below == 3
-    assert sorted(f for f in os.listdir(tmp_path) if f.startswith("model_")) == ["model_0.pt", "model_2.pt"]
+    assert runner.stopped_at == 1 and len(runner.evaluations) == 2
+    assert runner.alg.actor.training  # back in training mode after each evaluation
     assert closed == ["stopped"]  # a finished run for the writer, not an aborted one
-    assert "stopped after iteration 3: Task/error below 100 for 3 iterations" in capsys.readouterr().out
+
+
+def test_an_unknown_stop_rule_is_one_clear_error():
+    from types import SimpleNamespace
+
+    from humanoid_gym.utils.errors import UserError
+
+    class Typo(EvaluateEveryIterationPPO):
+        class runner(EvaluateEveryIterationPPO.runner):
+            stop_rule = "plateau"
+
+    task_registry.register("h1_squatting_typo_rule", SquattingEnv, ShortSquattingCfg(), Typo())
+    env, _ = task_registry.make_env("h1_squatting_typo_rule", SimpleNamespace(num_envs=2, device="cpu", seed=0))
+    with pytest.raises(UserError, match="runner.stop_rule is one of evaluation, none, not 'plateau'"):
+        task_registry.make_alg_runner(env, "h1_squatting_typo_rule", log_root=None)

@@ -1,5 +1,5 @@
 """rsl_rl 5 glue: our PPO config classes as rsl_rl's dict, and a runner that resumes cleanly and
-stops at its threshold."""
+stops by its evaluations (rl/evaluator.py)."""
 
 from __future__ import annotations
 
@@ -103,12 +103,13 @@ def rollout_bytes(env, num_steps: int) -> int:
 
 class Runner(OnPolicyRunner):
     """OnPolicyRunner whose `load` checks shapes first and continues the iteration count, whose
-    console is rl/logger.py's CompactLogger, and whose `learn` may end early: once the logged Error
-    has stayed below `stop_at_error` for `stop_patience` iterations (`stopped_at` says after which)."""
+    console is rl/logger.py's CompactLogger, and whose `learn` evaluates the policy every
+    `eval_interval` iterations with `evaluator` (logged as Eval/*) and ends early when `stop_rule`
+    says so (`stopped_at` says after which iteration, `stop_reason` why)."""
 
     def __init__(self, env, train_cfg: dict, log_dir: str | None = None, device: str = "cpu",
-                 full_log_interval: int = 50, verbose: bool = False, stop_at_error: float | None = None,
-                 stop_patience: int = 50) -> None:
+                 full_log_interval: int = 50, verbose: bool = False, evaluator=None, stop_rule=None,
+                 eval_interval: int = 100) -> None:
         steps = train_cfg["num_steps_per_env"]
         check_fits(rollout_bytes(env, steps), torch.device(device),
                    f"PPO's rollout storage for {env.num_envs:,} worlds x {steps} steps",
@@ -123,10 +124,11 @@ class Runner(OnPolicyRunner):
             is_distributed=self.is_distributed, gpu_world_size=self.gpu_world_size,
             gpu_global_rank=self.gpu_global_rank, device=self.device,
             full_log_interval=full_log_interval, verbose=verbose)
-        self.stop_at_error = stop_at_error
-        self.stop_patience = max(int(stop_patience), 1)
-        self.iterations_below = 0  # consecutive iterations whose logged Error was below stop_at_error
-        self.stopped_at: int | None = None  # the iteration after which a threshold stop ended learn()
+        self.evaluator, self.stop_rule = evaluator, stop_rule
+        self.eval_interval = max(int(eval_interval), 1)
+        self.evaluations: list[tuple[int, dict]] = []  # (iteration, metrics.summarize dict) of this learn()
+        self.stopped_at: int | None = None  # the iteration after which the stop rule ended learn()
+        self.stop_reason: str | None = None
         # the run records this project's commit and diff (rsl_rl's git/ folder), as legged_gym's do
         self.add_git_repo_to_log(os.path.dirname(os.path.abspath(__file__)))
 
@@ -138,7 +140,7 @@ class Runner(OnPolicyRunner):
         iteration; so its loop is written out here, where the stop is a `break` followed by the
         usual final checkpoint and closing of the writer.
         """
-        self.iterations_below, self.stopped_at = 0, None
+        self.stopped_at, self.stop_reason, self.evaluations = None, None, []
         if init_at_random_ep_len:  # spread the episodes' ends for exploration
             self.env.episode_length_buf = torch.randint_like(
                 self.env.episode_length_buf, high=int(self.env.max_episode_length))
@@ -174,7 +176,7 @@ class Runner(OnPolicyRunner):
                                 learn_time=learn_time, loss_dict=loss_dict, learning_rate=self.alg.learning_rate,
                                 action_std=self.alg.get_policy().output_std,
                                 rnd_weight=self.alg.rnd.weight if rnd else None)
-                if self._stop_level_held():
+                if self.evaluator is not None and (it + 1) % self.eval_interval == 0 and self._evaluate_and_judge(it):
                     self.stopped_at = it
                     break
                 if self.logger.writer is not None and it % self.cfg["save_interval"] == 0:
@@ -186,23 +188,28 @@ class Runner(OnPolicyRunner):
             raise
         self.logger.stop_logging_writer()
         if self.stopped_at is not None:
-            print(f"stopped after iteration {self.stopped_at + 1}: Task/error below {self.stop_at_error:g} "
-                  f"for {self.stop_patience} iterations", flush=True)
+            print(f"stopped after iteration {self.stopped_at + 1} ({self.logger.tot_timesteps:,} env-steps): "
+                  f"{self.stop_reason}", flush=True)
 
-    def _stop_level_held(self) -> bool:
-        """Counts the iterations in a row whose logged Error was below stop_at_error; True once
-        there have been stop_patience of them."""
-        if self.stop_at_error is None:
-            return False
-        below = self.logger.error is not None and self.logger.error < self.stop_at_error
+    def _evaluate_and_judge(self, it: int) -> bool:
+        """The paper-protocol evaluation of the current policy, logged at iteration `it`; True when
+        the stop rule ends training here."""
+        result = self.evaluator(self.get_inference_policy(device=str(self.env.device)))
+        self.alg.train_mode()  # get_inference_policy switched the models to evaluation mode
+        self.evaluations.append((it, result))
+        if self.logger.writer is not None:
+            for key in ("error_mean", "success_rate", "falls"):
+                self.logger.writer.add_scalar(f"Eval/{key.removesuffix('_mean')}", result[key], it)
+        print(f"evaluation after iteration {it + 1}: Error {result['error_mean']:.4g}, success "
+              f"{result['success_rate']:.0%}, falls {result['falls']}/{result['rollouts']}", flush=True)
+        reason = self.stop_rule.update(result["error_mean"]) if self.stop_rule is not None else None
+        stop, self.stop_reason = reason is not None, reason
         if self.is_distributed:
-            # only rank 0 logs episodes (rsl_rl's other ranks have no writer, hence no Error): its
-            # decision is every rank's, so all leave the loop at the same iteration
-            flag = torch.tensor([1.0 if below else 0.0], device=self.device)
+            # rank 0's decision is every rank's, so all leave the loop at the same iteration
+            flag = torch.tensor([1.0 if stop else 0.0], device=self.device)
             torch.distributed.broadcast(flag, src=0)
-            below = flag.item() == 1.0
-        self.iterations_below = self.iterations_below + 1 if below else 0
-        return self.iterations_below >= self.stop_patience
+            stop = flag.item() == 1.0
+        return stop
 
     def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None) -> dict:
         loaded = runs.load_checkpoint(path, map_location=map_location or self.device)

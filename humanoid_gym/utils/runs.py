@@ -125,13 +125,16 @@ def save_config(run_dir: str, task: str, env_cfg: dict, train_cfg: dict) -> None
         yaml.safe_dump(record, f, sort_keys=False)
 
 
-def mark_ended(run_dir: str, how: str) -> None:
-    """Record in config.yaml how a run ended ('completed', 'stopped at its threshold', 'interrupted'),
-    so -1 can tell a run that ended from one that was killed."""
+def mark_ended(run_dir: str, how: str, env_steps: int | None = None) -> None:
+    """Record in config.yaml how a run ended ('completed', 'stopped: <the stop rule's reason>',
+    'interrupted') and after how many env-steps (of this process), so -1 can tell a run that ended
+    from one that was killed."""
     path = os.path.join(run_dir, CONFIG_FILE)
     with open(path) as f:
         record = yaml.safe_load(f)
     record["ended"] = {"how": how, "at": datetime.now().isoformat(timespec="seconds")}
+    if env_steps is not None:
+        record["ended"]["env_steps"] = int(env_steps)
     tmp = path + ".tmp"
     with open(tmp, "w") as f:  # written whole, then swapped in: a kill now leaves the old file
         yaml.safe_dump(record, f, sort_keys=False)

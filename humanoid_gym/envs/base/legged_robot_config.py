@@ -182,7 +182,7 @@ class LeggedRobotCfgPPO(BaseConfig):
 
     class runner:
         num_steps_per_env = 24
-        # a cap (see stop_at_threshold): the reference's budget of a skill in env-steps,
+        # a cap (see stop_rule): the reference's budget of a skill in env-steps,
         # 15,001 iterations x 60 steps = 37,503 x 24 steps per env (3.69e9 transitions at 4096 envs)
         max_iterations = 37503
         save_interval = 100
@@ -193,13 +193,19 @@ class LeggedRobotCfgPPO(BaseConfig):
         checkpoint = -1
         logger = "tensorboard"
         full_log_interval = 50  # rsl_rl's full block every N iterations; one line per iteration between
-        # max_iterations is a cap: a run ends as soon as the logged Task/error (the env's Error at
-        # each rollout's end, falls included, with training noise and pushes on) has stayed below
-        # the stop level for stop_patience iterations in a row; the skill has then learned what the
-        # paper asks of it, and more iterations only spend the budget
-        stop_at_threshold = True  # stop level = the env's evaluation.success_threshold
-        stop_at_error = None  # a number: this stop level instead (the env's Error units)
-        stop_patience = 50  # [iterations]
+        # max_iterations is a cap. stop_rule "evaluation": every eval_interval iterations the
+        # policy (deterministic) runs the paper protocol on eval_worlds worlds of its own for
+        # eval_rollouts rollouts (TensorBoard Eval/*), and the run stops once that Error has
+        # stopped improving (plateau_*) or, where threshold_evaluations is set (tasks), has been
+        # under the paper's success threshold that many evaluations in a row (rl/evaluator.py).
+        # "none": the fixed budget max_iterations, the reference's way.
+        stop_rule = "evaluation"
+        eval_interval = 100  # [iterations]
+        eval_worlds = 20
+        eval_rollouts = 20
+        plateau_patience = 5  # [evaluations] without an improvement
+        plateau_min_improvement = 0.05  # an improvement: Error below best x (1 - this)
+        threshold_evaluations = None  # [evaluations]; None: no threshold stop (skills)
 
     class algorithm:
         class_name = "PPO"

@@ -54,6 +54,7 @@ class TaskCfgPPO(LeggedRobotCfgPPO):
     class runner(LeggedRobotCfgPPO.runner):
         max_iterations = 15001
         save_interval = 500
+        threshold_evaluations = 3  # a task is done once it keeps meeting the paper's threshold
 
     class policy(LeggedRobotCfgPPO.policy):
         actor_class_name = "humanoid_gym.rl.blend:BlendActorCritic"

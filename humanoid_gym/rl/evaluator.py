@@ -1,0 +1,74 @@
+"""When training stops: judged on the evaluation the README tables report, not on the training log.
+
+Every `runner.eval_interval` iterations the current policy (deterministic actions) runs the paper
+protocol on evaluation worlds of its own (`Evaluator`), and the result goes to TensorBoard as
+Eval/error, Eval/success_rate, Eval/falls. `StopRule` reads those evaluations:
+
+- plateau (skills and tasks): the best Error so far improves when an evaluation is below
+  best · (1 − plateau_min_improvement); after `plateau_patience` evaluations in a row without an
+  improvement the run stops (its Error has stopped improving);
+- threshold (tasks, `threshold_evaluations` set): the run stops once that many evaluations in a row
+  had a mean Error under the task's paper success threshold.
+
+The training log's Task/error (noise, pushes and randomisation on, sampled actions, 8 s episodes)
+never decides. `runner.stop_rule = "none"` trains the fixed budget `max_iterations` (the reference's
+way).
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+
+from humanoid_gym.utils.metrics import run_rollouts, summarize
+
+STOP_RULES = ("evaluation", "none")
+
+
+class StopRule:
+    def __init__(self, plateau_patience: int, plateau_min_improvement: float, threshold: float | None = None,
+                 threshold_evaluations: int | None = None) -> None:
+        self.plateau_patience = max(int(plateau_patience), 1)
+        self.min_improvement = float(plateau_min_improvement)
+        self.threshold = threshold if threshold_evaluations else None
+        self.threshold_evaluations = int(threshold_evaluations or 0)
+        self.best = math.inf
+        self.without_improvement = 0
+        self.under_threshold = 0
+
+    def update(self, error: float) -> str | None:
+        """One evaluation's mean Error; the reason to stop now, or None. A NaN Error (no rollout
+        completed) counts as no improvement and not under the threshold."""
+        first = math.isinf(self.best)  # (inf x 0 would be NaN)
+        if math.isfinite(error) and (first or error < self.best * (1.0 - self.min_improvement)):
+            self.best, self.without_improvement = error, 0
+        else:
+            self.without_improvement += 1
+            if error < self.best:  # a small gain still moves the best, not the patience
+                self.best = error
+        under = self.threshold is not None and error < self.threshold
+        self.under_threshold = self.under_threshold + 1 if under else 0
+        if self.threshold is not None and self.under_threshold >= self.threshold_evaluations:
+            return (f"evaluation Error under the threshold {self.threshold:g} for "
+                    f"{self.threshold_evaluations} evaluations in a row")
+        if self.without_improvement >= self.plateau_patience:
+            return (f"evaluation Error plateaued at {self.best:.4g} (no {self.min_improvement:.0%} improvement "
+                    f"in {self.plateau_patience} evaluations)")
+        return None
+
+
+class Evaluator:
+    """The paper protocol on `env` (built with the protocol's overrides): every call resets all its
+    worlds and collects `rollouts` rollouts with `policy`, returning metrics.summarize()'s dict."""
+
+    def __init__(self, env, rollouts: int, threshold: float | None, falls_in_error: bool,
+                 skip_first_rollouts: int = 0, skip_first_steps: int = 0) -> None:
+        self.env, self.rollouts, self.threshold, self.falls_in_error = env, rollouts, threshold, falls_in_error
+        self.skip = {"skip_first_rollouts": skip_first_rollouts, "skip_first_steps": skip_first_steps}
+
+    def __call__(self, policy) -> dict:
+        env = self.env
+        env.reset_envs(torch.ones(env.num_envs, dtype=torch.bool, device=env.device))
+        rollouts = run_rollouts(env, policy, self.rollouts, **self.skip)
+        return summarize(rollouts, self.threshold, falls_in_error=self.falls_in_error, protocol="paper")
