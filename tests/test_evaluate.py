@@ -6,6 +6,7 @@ import os
 import pytest
 import torch
 
+from humanoid_gym.envs.base.legged_robot import LeggedRobot
 from humanoid_gym.evaluation import apply_evaluation_overrides, parse_command, run_rollouts
 from humanoid_gym.scripts.evaluate import EXTRA, evaluate, run_specs
 from humanoid_gym.utils.cli import get_args
@@ -64,6 +65,11 @@ def test_walking_error_is_the_mean_velocity_error_of_the_episode(h1_walking_env)
         total += (env.base_lin_vel[:, :2] - env.commands[:, :2]).abs().mean(dim=1)
     assert torch.allclose(env.evaluation_error(), total / 5, atol=1e-5)
     assert env.cfg.evaluation.success_threshold == 0.2
+    # beside it, the reference logger's per-step errors, v_x and v_y apart
+    per_step = env.evaluation_step_errors()
+    assert torch.allclose(per_step["v_x"], (env.base_lin_vel[:, 0] - env.commands[:, 0]).abs())
+    assert torch.allclose(per_step["v_y"], (env.base_lin_vel[:, 1] - env.commands[:, 1]).abs())
+    assert env.evaluation_step_errors() and not LeggedRobot.evaluation_step_errors(env)
     env.reset_idx(torch.ones(env.num_envs, dtype=torch.bool))
 
 

@@ -80,3 +80,27 @@ def test_tables_show_the_summary():
     parsed = list(csv.DictReader(io.StringIO(csv_table(rows))))
     assert [r["run"] for r in parsed] == ["h1_reaching run_a", "h1_stepping run_b"]
     assert float(parsed[0]["power_ref"]) == pytest.approx(s["power_ref"])
+
+
+def test_per_step_errors_are_pooled_over_every_live_step_and_shown_in_every_table():
+    # env 0 lives all six steps with |Δv_x| = 0.1 * t; env 1's reset steps (3, 5) do not count
+    collector = RolloutCollector(2)
+    for t in range(6):
+        step_errors = {"v_x": torch.tensor([0.1 * t, 1.0]), "v_y": torch.tensor([0.0, 0.5])}
+        collector.record(step_quantities(*_state(t)), torch.tensor(ERRORS[t]), torch.tensor(BOUNDARY[t]),
+                         torch.tensor(DONE[t]), torch.tensor(TIME_OUT[t]), step_errors)
+    s = summarize(collector.rollouts, success_threshold=0.05)
+    # live steps: env 0 all six (0 .. 0.5), env 1 four (1.0 each): mean (1.5 + 4) / 10
+    v_x_mean, v_x_std = s["step_errors"]["v_x"]
+    values = [0.1 * t for t in range(6)] + [1.0] * 4
+    assert v_x_mean == pytest.approx(sum(values) / 10)
+    assert v_x_std == pytest.approx(float(torch.tensor(values, dtype=torch.float64).std(unbiased=False)))
+    assert s["step_errors"]["v_y"] == pytest.approx((0.2, math.sqrt(0.4 * 0.6) * 0.5))  # 0 six times, 0.5 four times
+    rows = [("h1_walking run", s)]
+    md = markdown_table(rows).splitlines()
+    assert md[0].endswith("| per step |Δ| |") and md[2].endswith(f"| v_x {v_x_mean:.3f} ± {v_x_std:.3f}, v_y 0.200 ± 0.245 |")
+    assert r"v\_x" in latex_table(rows) and r"per step $|\Delta|$" in latex_table(rows)
+    parsed = list(csv.DictReader(io.StringIO(csv_table(rows))))[0]
+    assert float(parsed["step_error_v_x_mean"]) == pytest.approx(v_x_mean)
+    # a table without per-step errors keeps its columns
+    assert "per step" not in markdown_table([("h1_reaching run", summarize(_collect(), 0.05))])

@@ -54,6 +54,14 @@ def test_paper_counts_a_fall_in_the_error_strict_leaves_it_out():
     assert [_cfg("h1_boxpush", p).evaluation.__getattribute__(p).falls_in_error for p in PROTOCOLS] == [True, False]
 
 
+@pytest.mark.parametrize("robot", ["h1", "g1", "h1_2"])
+def test_paper_skips_reaching_and_stepping_goals_a_fall_cut_and_scores_squatting_ones(robot):
+    # the reference's evaluate.py: RESET_FLAG for reaching and stepping, none for squatting
+    falls_in_error = {s: _cfg(f"{robot}_{s}", "paper").evaluation.paper.falls_in_error
+                      for s in ("reaching", "stepping", "squatting")}
+    assert falls_in_error == {"reaching": False, "stepping": False, "squatting": True}
+
+
 def test_protocol_is_a_column_of_the_table():
     rows = [("h1_boxpush run", summarize(_two_rollouts_one_fall(), 0.05, True, "paper"))]
     header, _, row = markdown_table(rows).splitlines()

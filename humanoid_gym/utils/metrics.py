@@ -8,6 +8,8 @@ step; the tests feed it synthetic ones.
   ends the rollout as a failure. Its Error (the last one before the reset) counts in the Error
   statistics when `falls_in_error` (the paper's protocol: the reference's Error is the last value
   before any reset) and is left out otherwise (the strict protocol); the fall count stands beside it.
+- Per-step errors (`env.evaluation_step_errors()`, e.g. walking's |v_x − command| and |v_y − command|):
+  mean ± std pooled over every step of the collected rollouts, as the reference's logger printed them.
 - Over every step of the collected rollouts: Tilt = mean (|roll| + |pitch|) / 2 [rad], h = mean root
   height [m], τ = mean |joint torque| [N·m], P = mean |τ · q̇| per joint [W] (true mean joint power),
   and P_ref = mean |q̇| · mean |τ|, the product of means the reference implementation reported as
@@ -25,6 +27,7 @@ import numpy as np
 import torch
 
 STEP_QUANTITIES = ("tilt", "height", "torque", "power", "joint_speed")
+STEP_ERROR = "step_error/"  # prefix of a per-step error's sums in Rollout.sums (and of its squares, + "^2")
 
 
 def step_quantities(base_euler: torch.Tensor, root_height: torch.Tensor, torques: torch.Tensor,
@@ -67,7 +70,7 @@ class RolloutCollector:
         self.step = 0
 
     def record(self, quantities: dict[str, torch.Tensor], error: torch.Tensor, boundary: torch.Tensor,
-               done: torch.Tensor, time_out: torch.Tensor) -> None:
+               done: torch.Tensor, time_out: torch.Tensor, step_errors: dict[str, torch.Tensor] | None = None) -> None:
         """One env step, with everything read after `env.step()` returned.
 
         A reset env already shows its next episode, so its step is not counted: a fall ends the
@@ -75,8 +78,14 @@ class RolloutCollector:
         done, time_out, boundary = done.bool(), time_out.bool(), boundary.bool()
         error = error.to(torch.float64)
         live = ~done
-        for k in STEP_QUANTITIES:
-            self.sums[k] += torch.where(live, quantities[k].to(torch.float64), 0.0)
+        values = dict(quantities)
+        for name, value in (step_errors or {}).items():
+            value = value.to(torch.float64)
+            values[STEP_ERROR + name], values[STEP_ERROR + name + "^2"] = value, value**2
+        for k, value in values.items():
+            if k not in self.sums:  # a per-step error's sums start with its first step
+                self.sums[k] = torch.zeros_like(self.sums["tilt"])
+            self.sums[k] += torch.where(live, value.to(torch.float64), 0.0)
         self.steps += live.long()
         fell = done & ~time_out
         self._close(fell, self.prev_error, fell=True)
@@ -87,14 +96,14 @@ class RolloutCollector:
 
     def _close(self, mask: torch.Tensor, error: torch.Tensor, fell: bool) -> None:
         for i in torch.nonzero(mask).flatten().tolist():
-            sums = {k: float(self.sums[k][i]) for k in STEP_QUANTITIES}
+            sums = {k: float(total[i]) for k, total in self.sums.items()}
             self.ended[i] += 1
             if self.ended[i] <= self.skip_first_rollouts or self.step < self.skip_first_steps:
                 self.skipped += 1
             else:
                 self.rollouts.append(Rollout(i, self.step, float(error[i]), fell, int(self.steps[i]), sums))
-            for k in STEP_QUANTITIES:
-                self.sums[k][i] = 0.0
+            for total in self.sums.values():
+                total[i] = 0.0
             self.steps[i] = 0
 
 
@@ -114,7 +123,8 @@ def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_
         while len(collector.rollouts) < rollouts and collector.step < max_steps:
             obs, _, dones, extras = env.step(policy(obs))
             quantities = step_quantities(env.base_euler, env.root_pos[:, 2], env.torques, env.dof_vel)
-            collector.record(quantities, env.evaluation_error(), env.rollout_boundary(), dones, extras["time_outs"])
+            collector.record(quantities, env.evaluation_error(), env.rollout_boundary(), dones, extras["time_outs"],
+                             env.evaluation_step_errors())
             if on_step is not None:
                 on_step(collector.step)
     return collector.rollouts[:rollouts]
@@ -134,6 +144,12 @@ def summarize(rollouts: list[Rollout], success_threshold: float | None = None, f
     else:
         success = sum((not r.fell) and r.error < success_threshold for r in rollouts) / len(rollouts)
     error_mean = float(completed.mean()) if completed.size else math.nan
+    step_errors = {}
+    for key in sorted({k for r in rollouts for k in r.sums if k.startswith(STEP_ERROR) and not k.endswith("^2")}):
+        total = sum(r.sums.get(key, 0.0) for r in rollouts)
+        squares = sum(r.sums.get(key + "^2", 0.0) for r in rollouts)
+        m = total / steps if steps else math.nan
+        step_errors[key.removeprefix(STEP_ERROR)] = (m, math.sqrt(max(squares / steps - m * m, 0.0)) if steps else math.nan)
     return {
         "protocol": protocol,
         "falls_in_error": falls_in_error,
@@ -150,6 +166,7 @@ def summarize(rollouts: list[Rollout], success_threshold: float | None = None, f
         "power": mean["power"],
         "power_ref": mean["joint_speed"] * mean["torque"],
         "steps": steps,
+        "step_errors": step_errors,  # name -> (mean, std) over every step
     }
 
 
@@ -198,28 +215,51 @@ def _cells(label: str, s: dict, pm: str) -> list[str]:
     ]
 
 
+STEP_ERRORS_HEADER = "per step |Δ|"
+
+
+def _step_errors_cell(s: dict, pm: str) -> str:
+    """e.g. "v_x 0.123 ± 0.050, v_y 0.041 ± 0.030" (the reference logger's per-step means)."""
+    return ", ".join(f"{name} {_num(m, 3)} {pm} {_num(sd, 3)}" for name, (m, sd) in s.get("step_errors", {}).items()) or "–"
+
+
+def _with_step_errors(rows, header: list[str], cells: list[list[str]], pm: str, title: str):
+    """The table's header and cells, with a last column of per-step errors where any row has them."""
+    if any(s.get("step_errors") for _, s in rows):
+        header = header + [title]
+        cells = [c + [_step_errors_cell(s, pm)] for c, (_, s) in zip(cells, rows)]
+    return header, cells
+
+
 def markdown_table(rows: list[tuple[str, dict]]) -> str:
-    return markdown_grid(list(HEADERS), [_cells(label, s, "±") for label, s in rows])
+    return markdown_grid(*_with_step_errors(rows, list(HEADERS), [_cells(label, s, "±") for label, s in rows], "±",
+                                            STEP_ERRORS_HEADER))
 
 
 def latex_table(rows: list[tuple[str, dict]]) -> str:
     def esc(text: str) -> str:
         return text.replace("\\", r"\textbackslash{}").replace("_", r"\_").replace("%", r"\%").replace("&", r"\&")
 
+    header, cells = _with_step_errors(rows, list(LATEX_HEADERS), [_cells(label, s, r"$\pm$") for label, s in rows],
+                                      r"$\pm$", r"per step $|\Delta|$")
     body = []
-    for label, s in rows:
-        cells = _cells(label, s, r"$\pm$")
-        cells = [esc(cells[0])] + [c.replace("%", r"\%").replace("–", "--") for c in cells[1:]]
-        body.append(" & ".join(cells) + r" \\")
-    return "\n".join(latex_tabular(list(LATEX_HEADERS), body)) + "\n"
+    for row in cells:
+        # cells after the label hold $\pm$: their backslashes stay
+        row = [esc(row[0])] + [c.replace("_", r"\_").replace("%", r"\%").replace("–", "--") for c in row[1:]]
+        body.append(" & ".join(row) + r" \\")
+    return "\n".join(latex_tabular(header, body)) + "\n"
 
 
 def csv_table(rows: list[tuple[str, dict]]) -> str:
+    names = sorted({name for _, s in rows for name in s.get("step_errors", {})})
+    extra = [f"step_error_{n}_{stat}" for n in names for stat in ("mean", "std")]
     out = io.StringIO()
-    writer = csv.DictWriter(out, fieldnames=CSV_FIELDS, extrasaction="ignore", lineterminator="\n")
+    writer = csv.DictWriter(out, fieldnames=[*CSV_FIELDS, *extra], extrasaction="ignore", lineterminator="\n")
     writer.writeheader()
     for label, s in rows:
-        writer.writerow({"run": label, **s})
+        per_step = {f"step_error_{n}_{stat}": v for n, (m, sd) in s.get("step_errors", {}).items()
+                    for stat, v in (("mean", m), ("std", sd))}
+        writer.writerow({"run": label, **s, **per_step})
     return out.getvalue()
 
 

@@ -554,6 +554,11 @@ class LeggedRobot(VecEnv):
         at the steps where `rollout_boundary()` is True."""
         raise NotImplementedError(f"{type(self).__name__} defines no evaluation_error()")
 
+    def evaluation_step_errors(self) -> dict[str, torch.Tensor]:
+        """Errors (num_envs,) of this step that evaluate.py averages over every step beside the
+        Error (walking: the reference's per-step velocity errors); none by default."""
+        return {}
+
     def rollout_boundary(self) -> torch.Tensor:
         """(num_envs,) True on the step after which a rollout ends: by default the last step of an
         episode (the next step times out)."""

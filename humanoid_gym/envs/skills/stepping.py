@@ -39,6 +39,12 @@ class SteppingCfg(GoalSkillCfg):
             feet_pos = 5.0
             upper_body_pos = 0.5  # torso and arms
 
+    class evaluation(GoalSkillCfg.evaluation):
+        class paper(GoalSkillCfg.evaluation.paper):
+            # the reference's evaluate.py skipped a stepping goal that a reset cut short (its
+            # RESET_FLAG, as for reaching); squatting's it scored, so squatting keeps the default
+            falls_in_error = False
+
 
 class SteppingEnv(GoalSkillEnv):
     cfg: SteppingCfg

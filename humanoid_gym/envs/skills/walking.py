@@ -88,7 +88,9 @@ class WalkingCfg(LeggedRobotCfg):
             collision = -1.0
 
     class evaluation(LeggedRobotCfg.evaluation):
-        success_threshold = 0.2  # [m/s] mean |v_xy - command| over the episode
+        # [m/s] mean |v_xy - command| over the episode: this project's skill threshold (the paper
+        # sets none for skills; 0.2 m/s is a fifth of the 1 m/s evaluation command)
+        success_threshold = 0.2
         # on the reference's rough evaluation tiles, as the paper (evaluate.py --terrain=flat: a plane)
         overrides = {"terrain": dict(LeggedRobotCfg.evaluation.rough_terrain)}
 
@@ -215,6 +217,12 @@ class WalkingEnv(LeggedRobot):
     def evaluation_error(self) -> torch.Tensor:
         """Mean |v_xy − command_xy| (base frame, m/s) over the episode so far."""
         return self.velocity_error_sum / self.velocity_error_steps.clamp(min=1)
+
+    def evaluation_step_errors(self) -> dict[str, torch.Tensor]:
+        """|v_x − command_x| and |v_y − command_y| (base frame, m/s) now: the reference logger's
+        vel_x_err and vel_y_err, which it averaged over every step."""
+        d = (self.base_lin_vel[:, :2] - self.commands[:, :2]).abs()
+        return {"v_x": d[:, 0], "v_y": d[:, 1]}
 
     # ------------------------------------------------------------------------------------ gait
     def _gait_phase(self) -> torch.Tensor:
