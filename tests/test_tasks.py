@@ -197,3 +197,37 @@ def test_object_masses_are_drawn_per_world():
     masses = env.sim.body_mass[:, env.box_body]
     assert ((masses >= 0.1) & (masses <= 2.0)).all() and masses[0] != masses[1]
     torch.testing.assert_close(masses, env.box_mass[:, 0])
+
+
+def test_farreach_paper_targets_stay_anchored_at_the_reset_pose_as_the_reference():
+    from humanoid_gym.evaluation import apply_evaluation_overrides
+
+    env_cfg, _ = task_registry.get_cfgs("h1_farreach")
+    assert env_cfg.goals.anchor == "current"  # training: goals around where the robot stands
+    apply_evaluation_overrides(env_cfg, "paper")
+    assert env_cfg.goals.anchor == "reset" and env_cfg.goals.centre_sampler == "reference"
+    env_cfg.noise.add_noise, env_cfg.domain_rand.push_robots = False, False
+    env, _ = task_registry.make_env("h1_farreach", SimpleNamespace(num_envs=2, device="cpu", seed=0), env_cfg)
+    start = env.sim.qpos.clone()
+    start_pos, start_yaw = env.root_pos.clone(), env.heading.clone()
+
+    def targets_with_the_robot(moved: bool, seed: int = 1) -> torch.Tensor:
+        env.sim.qpos[:] = start
+        if moved:  # 1.5 m further and turned by 90 degrees since its reset
+            env.sim.qpos[:, 0] += 1.5
+            env.sim.qpos[:, 3:7] = torch.tensor([0.7071068, 0.0, 0.0, 0.7071068])
+        env.sim.forward()
+        env._update_state()
+        torch.manual_seed(seed)
+        env._resample_goals(torch.ones(2, dtype=torch.bool))
+        return env.wrist_targets.clone()
+
+    moved = targets_with_the_robot(True)
+    torch.testing.assert_close(moved, targets_with_the_robot(False))  # where the robot went plays no part
+    local = world_to_heading(start_yaw[:, None], moved - start_pos[:, None]) - env.wrist_home
+    g, reach = env.cfg.goals, env.cfg.goals.wrist_max_radius + 0.25
+    # the reference sampler: the centre in [0, d) ahead and to the left of the reset pose, plus the hand's offset
+    assert ((local[..., :2] > -reach) & (local[..., :2] < g.max_center_distance + reach)).all()
+    env.cfg.goals.anchor = "current"  # the training anchor follows the robot: 1.5 m further
+    shift = targets_with_the_robot(True) - targets_with_the_robot(False)
+    assert (shift[..., 0] > 1.0).all() or (shift.norm(dim=-1) > 1.0).all()

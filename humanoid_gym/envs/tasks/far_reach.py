@@ -1,7 +1,9 @@
 """FarReach (easy): reach two distant 3-D points with both wrists. Skills: walking + reaching.
 
-Targets are drawn around the robot where it stands when they are drawn: a centre offset shared by
-both hands (xy up to `max_center_distance` in any direction, z up to `center_height`) plus, per
+Targets are drawn around the robot where it stands when they are drawn (`goals.anchor = "current"`),
+or, as the reference drew them (`"reset"`, the paper protocol), around where it stood after its last
+reset, never re-anchored (the reference added every goal to the wrists' initial world position): a
+centre offset shared by both hands (xy up to `max_center_distance` in any direction, z up to `center_height`) plus, per
 hand, reaching's offset on a sphere inside the hand's box; they stay fixed in the world for
 `goals.resampling_time` (10 s in training, 5 s in evaluation, as the reference's human.freq 1 / 2).
 Goal (6, heading frame): [left wrist − left target, right wrist − right target], as reaching's.
@@ -12,7 +14,7 @@ from __future__ import annotations
 import torch
 
 from humanoid_gym.envs.skills.contract import skill_set
-from humanoid_gym.envs.skills.goal_skill import TimedGoals
+from humanoid_gym.envs.skills.goal_skill import TimedGoals, place_in_heading_frame
 from humanoid_gym.envs.skills.reaching import WristGoals
 from humanoid_gym.envs.tasks.task_env import TaskCfg, TaskCfgPPO, TaskEnv, uniform
 from humanoid_gym.utils.errors import UserError
@@ -29,6 +31,9 @@ class FarReachCfg(TaskCfg):
         # rand(0, 1) · d per axis, z clamped to center_height: only ahead and to the left, and the
         # centre at the top of its height range 3/4 of the time (H1; G1 4/5).
         centre_sampler = "all_around"
+        # "current": around the robot's xy and heading when a goal is drawn; "reset": around its
+        # pose after the last reset, for every goal of the episode (the reference's ori_wrist_pos)
+        anchor = "current"
         max_center_distance = 2.0  # d [m]
         center_height = [0.0, 0.5]  # [m]
         wrist_max_radius = 0.25
@@ -47,7 +52,7 @@ class FarReachCfg(TaskCfg):
         class paper(TaskCfg.evaluation.paper):
             # the reference: one 2000 s episode with a goal every 5 s, its targets drawn as in training
             # there; a goal cut short by a reset is skipped, not counted
-            overrides = {"env": {"episode_length_s": 2000.0}, "goals": {"centre_sampler": "reference"}}
+            overrides = {"env": {"episode_length_s": 2000.0}, "goals": {"centre_sampler": "reference", "anchor": "reset"}}
             falls_in_error = False
 
 
@@ -58,22 +63,35 @@ class FarReachCfgPPO(TaskCfgPPO):
 
 class FarReachEnv(WristGoals, TimedGoals, TaskEnv):
     """Reaching's wrist goals and goal clock; the targets are drawn around where the robot stands
-    when they are drawn, not where it was reset."""
+    when they are drawn, or where it was reset (goals.anchor)."""
 
     cfg: FarReachCfg
 
     def _init_buffers(self) -> None:
-        if self.cfg.goals.centre_sampler not in ("all_around", "reference"):
-            raise UserError(f"goals.centre_sampler is 'all_around' or 'reference', not {self.cfg.goals.centre_sampler!r}")
+        g = self.cfg.goals
+        if g.centre_sampler not in ("all_around", "reference"):
+            raise UserError(f"goals.centre_sampler is 'all_around' or 'reference', not {g.centre_sampler!r}")
+        if g.anchor not in ("current", "reset"):
+            raise UserError(f"goals.anchor is 'current' or 'reset', not {g.anchor!r}")
         super()._init_buffers()
+        self.reset_pos = torch.zeros(self.num_envs, 3, device=self.device)  # root after the last reset
+        self.reset_yaw = torch.zeros(self.num_envs, device=self.device)
+
+    def _reset_goals(self, mask: torch.Tensor) -> None:
+        self.reset_pos[:] = torch.where(mask[:, None], self.root_pos, self.reset_pos)
+        self.reset_yaw[:] = torch.where(mask, self.heading, self.reset_yaw)
+        super()._reset_goals(mask)
 
     def _resample_goals(self, mask: torch.Tensor) -> None:
-        """World targets around each robot's current xy and heading, at standing height."""
+        """World targets around each robot's xy and heading now, or after its last reset, at
+        standing height."""
         n = self.num_envs
         centre = self.sample_centres(n)
-        base = self.root_pos.clone()
+        at_reset = self.cfg.goals.anchor == "reset"
+        base = (self.reset_pos if at_reset else self.root_pos).clone()
         base[:, 2] = self.cfg.init_state.pos[2]
-        targets = base[:, None] + self.heading_to_world(self.wrist_home + centre[:, None] + self.sample_offsets(n))
+        yaw = self.reset_yaw if at_reset else self.heading
+        targets = place_in_heading_frame(base, yaw, self.wrist_home + centre[:, None] + self.sample_offsets(n))
         self.wrist_targets[:] = torch.where(mask[:, None, None], targets, self.wrist_targets)
 
     def sample_centres(self, n: int) -> torch.Tensor:
