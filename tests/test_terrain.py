@@ -76,7 +76,7 @@ def test_robot_stands_on_every_tile_type(mesh_type):
 
 def test_terrain_curriculum_moves_up_on_walking_far_and_down_on_falling_short():
     class Cfg:
-        curriculum, max_init_terrain_level, tile_size = True, 1, 8.0
+        curriculum, max_init_terrain_level, tile_size, respawn = True, 1, 8.0, "random_tile"
 
     origins = torch.arange(5 * 3 * 3, dtype=torch.float).reshape(5, 3, 3)
     levels = TerrainLevels(origins, Cfg, num_envs=6, device=torch.device("cpu"))
@@ -89,15 +89,6 @@ def test_terrain_curriculum_moves_up_on_walking_far_and_down_on_falling_short():
     assert levels.levels[:5].tolist() == [3, 1, 2, 2, 0]  # up (far beats short), down, stay, not reset, floor
     assert 0 <= levels.levels[5] < 5  # past the last row: a random row
     assert torch.equal(levels.env_origins[mask], origins[levels.levels, levels.types][mask])
-
-
-def test_without_curriculum_every_reset_draws_a_tile():
-    class Cfg:
-        curriculum, max_init_terrain_level, tile_size = False, 0, 8.0
-
-    levels = TerrainLevels(torch.zeros(5, 5, 3), Cfg, num_envs=64, device=torch.device("cpu"))
-    levels.update(torch.ones(64, dtype=torch.bool), torch.zeros(64), torch.zeros(64))
-    assert len(set(levels.levels.tolist())) > 1 and len(set(levels.types.tolist())) > 1
 
 
 def test_command_curriculum_widens_forward_range_and_g1_yaw_clip():
@@ -142,12 +133,48 @@ def test_evaluation_terrain_switch(protocol):
     apply_evaluation_overrides(rough, protocol)
     assert (rough.terrain.mesh_type, rough.terrain.num_rows, rough.terrain.num_cols) == ("heightfield", 5, 5)
     assert not rough.terrain.curriculum and terrain_label(rough) == "rough 5x5"
+    # as the reference: difficulty U(0, 1) (its XBotTerrain), each world on one tile throughout
+    assert (rough.terrain.random_difficulty, rough.terrain.respawn) == ("uniform", "same_tile")
     flat = copy.deepcopy(walking)
     apply_evaluation_overrides(flat, protocol, terrain="flat")
     assert flat.terrain.mesh_type == "plane" and terrain_label(flat) == "flat"
     task, _ = task_registry.get_cfgs("h1_boxpush")
     apply_evaluation_overrides(task, protocol)
     assert terrain_label(task) == "flat"
+
+
+def test_random_difficulty_is_uniform_or_the_three_levels():
+    cfg = small_grid(WalkingCfg(), rows=6, cols=6)
+    cfg.terrain.curriculum = False
+    uniform = T.generate(cfg.terrain).difficulty
+    assert len(np.unique(uniform)) == 36 and 0 <= uniform.min() and uniform.max() < 1
+    cfg.terrain.random_difficulty = "levels"
+    assert set(np.unique(T.generate(cfg.terrain).difficulty)) <= {0.5, 0.75, 0.9}
+    cfg.terrain.random_difficulty = "gaussian"
+    with pytest.raises(UserError, match="terrain.random_difficulty is one of uniform, levels"):
+        T.generate(cfg.terrain)
+
+
+def test_without_the_curriculum_a_world_keeps_its_tile_or_draws_a_new_one():
+    t = WalkingCfg().terrain
+    t.curriculum = False
+    origins = torch.arange(5 * 5 * 3, dtype=torch.float).reshape(5, 5, 3)
+    walked, expected, everyone = torch.zeros(64), torch.zeros(64), torch.ones(64, dtype=torch.bool)
+    t.respawn = "same_tile"
+    same = TerrainLevels(origins, t, 64, torch.device("cpu"))
+    assert same.levels.max() == 4  # any row to start with, as the reference without a curriculum
+    before = same.env_origins.clone()
+    for _ in range(5):
+        same.update(everyone, walked, expected)
+    torch.testing.assert_close(same.env_origins, before)
+    t.respawn = "random_tile"
+    moving = TerrainLevels(origins, t, 64, torch.device("cpu"))
+    before = moving.env_origins.clone()
+    moving.update(everyone, walked, expected)
+    assert (moving.env_origins != before).any(dim=1).sum() > 32
+    t.respawn = "teleport"
+    with pytest.raises(UserError, match="terrain.respawn is one of random_tile, same_tile"):
+        TerrainLevels(origins, t, 4, torch.device("cpu"))
 
 
 def test_bad_terrain_config_is_one_user_error():

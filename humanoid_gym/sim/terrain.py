@@ -18,6 +18,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from humanoid_gym.utils.errors import UserError
+
 MESH_TYPES = ("plane", "heightfield", "boxes")
 GROUND = "ground"  # the ground geom, or the prefix of the heightfield pieces' names
 # [m] the longest side of one heightfield piece. Within 10 m of a piece's centre MuJoCo Warp's
@@ -84,6 +86,10 @@ def _tile_heights(kind: str, difficulty: float, cfg, rng: np.random.Generator) -
     return h
 
 
+RANDOM_DIFFICULTIES = ("uniform", "levels")
+DIFFICULTY_LEVELS = (0.5, 0.75, 0.9)  # legged_gym's base Terrain without a curriculum
+
+
 def _choice_index(choice: float, proportions) -> int:
     cumulative = np.cumsum(proportions)
     return int(min(np.searchsorted(cumulative, choice, side="right"), len(proportions) - 1))
@@ -92,8 +98,10 @@ def _choice_index(choice: float, proportions) -> int:
 def generate(cfg) -> TerrainGrid:
     """The tile grid of config group `cfg` (an env's `terrain`). With `curriculum`, column j's type is
     the one whose share of `proportions` holds j / cols and row i has difficulty i / rows (the
-    reference's curriculum grid); without, every tile draws its type by the proportions and a
-    difficulty of 0.5, 0.75 or 0.9."""
+    reference's curriculum grid); without, every tile draws its type by the proportions and its
+    difficulty by `random_difficulty` (U(0, 1), or one of DIFFICULTY_LEVELS)."""
+    if cfg.random_difficulty not in RANDOM_DIFFICULTIES:
+        raise UserError(f"terrain.random_difficulty is one of {', '.join(RANDOM_DIFFICULTIES)}, not {cfg.random_difficulty!r}")
     rng = np.random.default_rng(cfg.seed)
     rows, cols, hs = int(cfg.num_rows), int(cfg.num_cols), cfg.horizontal_scale
     n = int(round(cfg.tile_size / hs))
@@ -110,7 +118,8 @@ def generate(cfg) -> TerrainGrid:
                 difficulty[i, j] = i / rows
             else:
                 types[i, j] = rng.choice(len(props), p=props)
-                difficulty[i, j] = rng.choice([0.5, 0.75, 0.9])
+                difficulty[i, j] = (rng.uniform(0.0, 1.0) if cfg.random_difficulty == "uniform"
+                                    else rng.choice(DIFFICULTY_LEVELS))
             tile = _tile_heights(TILE_TYPES[types[i, j]], difficulty[i, j], cfg, rng)
             heights[border + i * n:border + (i + 1) * n, border + j * n:border + (j + 1) * n] = tile
     heights = np.round(heights / cfg.vertical_scale) * cfg.vertical_scale

@@ -41,10 +41,17 @@ class LeggedRobotCfg(BaseConfig):
         boxes_cell = 0.2  # [m] box resolution of mesh_type "boxes"
         seed = 0  # the terrain is the same in every run with the same seed
         # move up a row after walking more than half a tile in an episode, down after less than
-        # half the commanded distance; past the last row, a random row. Off: tiles drawn at random
-        # (type by proportions, difficulty 0.5 / 0.75 / 0.9) and every reset spawns on a random one
+        # half the commanded distance; past the last row, a random row. Off: every tile draws its
+        # type by proportions and its difficulty by random_difficulty, envs start on any row, and a
+        # reset spawns as `respawn` says
         curriculum = True
-        max_init_terrain_level = 10  # envs start on rows 0..this
+        max_init_terrain_level = 10  # envs start on rows 0..this (with the curriculum; without, any row)
+        # without the curriculum: "uniform" U(0, 1), as the reference's walking terrain (its
+        # XBotTerrain); "levels": one of 0.5 / 0.75 / 0.9 (legged_gym's base Terrain)
+        random_difficulty = "uniform"
+        # without the curriculum: "same_tile" keeps each env on its tile (the reference: without
+        # the curriculum nothing moves an env); "random_tile" a random tile at every reset
+        respawn = "random_tile"
         spawn_xy_noise = 1.0  # [m] spawn U(-this, this) from the tile centre in x and y
 
     class init_state:
@@ -141,8 +148,10 @@ class LeggedRobotCfg(BaseConfig):
         success_threshold = None  # a rollout succeeds when its Error is below this (the env's units)
         overrides = {}  # nested config values evaluate.py sets on top of the run's, under either protocol
         # the reference's evaluation terrain (walking's under both protocols, any env's with
-        # evaluate.py --terrain=rough): 5 x 5 tiles drawn at random, no curriculum
-        rough_terrain = {"mesh_type": "heightfield", "num_rows": 5, "num_cols": 5, "curriculum": False}
+        # evaluate.py --terrain=rough): 5 x 5 tiles drawn at random (difficulty U(0, 1)), no
+        # curriculum, each world on one tile for the whole evaluation
+        rough_terrain = {"mesh_type": "heightfield", "num_rows": 5, "num_cols": 5, "curriculum": False,
+                         "random_difficulty": "uniform", "respawn": "same_tile"}
 
         # evaluate.py --protocol: `paper` measures what the reference's evaluate.py measured, so our
         # numbers sit next to the paper's; `strict` is this project's stricter reading. Each sets
