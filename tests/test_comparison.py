@@ -1,5 +1,5 @@
 """The paper's Table 1 (utils/comparison.py) from evaluation summaries: methods x tasks, success
-marked, feasibility averaged over a method's tasks."""
+marked, and the feasibility of each method on each task apart, the paper's P beside the true one."""
 
 from humanoid_gym.utils import comparison
 
@@ -16,10 +16,19 @@ ROWS = [("a", summary("h1_farreach", "skillblender", 0.03)), ("b", summary("h1_b
 
 def test_markdown_has_methods_as_rows_and_tasks_as_columns():
     lines = comparison.markdown(ROWS).splitlines()
-    assert lines[0] == "| method | h1_farreach | h1_buttonpress | Tilt [rad] | h [m] | τ [N·m] | P [W] |"
-    assert lines[2] == "| skillblender | 0.030 ± 0.010 ✓ | 0.080 ± 0.010 | 0.200 | 0.900 | 12.00 | 30.00 |"
-    assert lines[3] == "| ppo | 0.200 ± 0.010 | – | 0.100 | 0.900 | 12.00 | 30.00 |"
-    assert lines[4].startswith("| skillblender w/o walking | 0.040 ± 0.010 ✓ | – |")
+    assert lines[0] == "| method | h1_farreach | h1_buttonpress |"
+    assert lines[2] == "| skillblender | 0.030 ± 0.010 ✓ | 0.080 ± 0.010 |"
+    assert lines[3] == "| ppo | 0.200 ± 0.010 | – |"
+    assert lines[4] == "| skillblender w/o walking | 0.040 ± 0.010 ✓ | – |"
+
+
+def test_feasibility_is_per_task_with_the_papers_power_beside_the_true_one():
+    lines = comparison.markdown(ROWS).splitlines()
+    start = lines.index("| method | task | Tilt [rad] | h [m] | τ [N·m] | P paper [W] | P true [W] |")
+    # skillblender's two tasks keep their own Tilt (0.1 and 0.3), not their mean 0.2
+    assert lines[start + 2] == "| skillblender | h1_farreach | 0.100 | 0.900 | 12.00 | 40.00 | 30.00 |"
+    assert lines[start + 3] == "| skillblender | h1_buttonpress | 0.300 | 0.900 | 12.00 | 40.00 | 30.00 |"
+    assert len([l for l in lines[start + 2:] if l.startswith("|")]) == len(ROWS)
 
 
 def test_csv_and_latex_carry_the_same_cells():
@@ -27,9 +36,10 @@ def test_csv_and_latex_carry_the_same_cells():
     assert csv_lines[0].startswith("method,task,run,rollouts,falls,error_mean,error_std,success_threshold,success,")
     assert csv_lines[1].startswith("skillblender,h1_farreach,") and ",0.03,0.01,0.05,1," in csv_lines[1]
     tex = comparison.latex(ROWS)
-    assert r"method & h1\_farreach & h1\_buttonpress & Tilt [rad]" in tex
-    assert r"skillblender & 0.030 $\pm$ 0.010 \checkmark & 0.080 $\pm$ 0.010 & 0.200" in tex
-    assert r"ppo & 0.200 $\pm$ 0.010 & -- &" in tex
+    assert r"method & h1\_farreach & h1\_buttonpress \\" in tex
+    assert r"skillblender & 0.030 $\pm$ 0.010 \checkmark & 0.080 $\pm$ 0.010 \\" in tex
+    assert r"ppo & 0.200 $\pm$ 0.010 & -- \\" in tex
+    assert r"skillblender & h1\_buttonpress & 0.300 & 0.900 & 12.00 & 40.00 & 30.00 \\" in tex
 
 
 def test_a_second_run_of_the_same_method_and_task_gets_its_own_row():

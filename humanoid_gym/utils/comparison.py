@@ -1,7 +1,8 @@
 """The paper's Table 1: methods as rows, tasks as columns (Error mean ± std, ✓ when the mean Error
-is under the task's success threshold, the paper's success criterion), then the feasibility columns
-(Tilt, h, τ, P) averaged over the method's tasks. Built from utils/metrics.py summaries, each
-tagged with its `task` and `method` (scripts/evaluate.py).
+is under the task's success threshold, the paper's success criterion), and below it the feasibility
+of every method on every task (Tilt, h, τ, the paper's P = mean |q̇| · mean |τ| and the true mean
+joint power |τ · q̇|), each task apart: an average over tasks would mix a squat with a walk. Built
+from utils/metrics.py summaries, each tagged with its `task` and `method` (scripts/evaluate.py).
 """
 
 from __future__ import annotations
@@ -13,7 +14,9 @@ import math
 from humanoid_gym.utils.metrics import _num, error_cell, latex_tabular, markdown_grid
 
 FEASIBILITY = (("tilt", "Tilt [rad]", r"Tilt [rad]", 3), ("height", "h [m]", r"$h$ [m]", 3),
-               ("torque", "τ [N·m]", r"$\tau$ [N$\cdot$m]", 2), ("power", "P [W]", r"$P$ [W]", 2))
+               ("torque", "τ [N·m]", r"$\tau$ [N$\cdot$m]", 2),
+               ("power_ref", "P paper [W]", r"$P_\mathrm{paper}$ [W]", 2),  # mean |q̇| · mean |τ|, as the paper's
+               ("power", "P true [W]", r"$P$ [W]", 2))
 
 
 def _grid(rows: list[tuple[str, dict]]):
@@ -37,14 +40,9 @@ def succeeded(s: dict) -> bool:
     return threshold is not None and not math.isnan(error) and error < threshold
 
 
-def _feasibility(summaries: list[dict], key: str) -> float:
-    values = [s[key] for s in summaries if not math.isnan(s[key])]
-    return sum(values) / len(values) if values else math.nan
-
-
-def _table(rows, pm: str, mark: str, headers) -> list[list[str]]:
+def _table(rows, pm: str, mark: str) -> list[list[str]]:
     methods, tasks, cells = _grid(rows)
-    out = [["method", *tasks, *headers]]
+    out = [["method", *tasks]]
     for m in methods:
         line = [m]
         for t in tasks:
@@ -53,25 +51,40 @@ def _table(rows, pm: str, mark: str, headers) -> list[list[str]]:
                 line.append("–")
                 continue
             line.append(error_cell(s, pm) + (mark if succeeded(s) else ""))
-        mine = [s for (mm, _), s in cells.items() if mm == m]
-        line += [_num(_feasibility(mine, key), digits) for key, _, _, digits in FEASIBILITY]
         out.append(line)
     return out
 
 
+def _feasibility_table(rows, headers) -> list[list[str]]:
+    """One line per (method, task), as Table 1's rows and columns order them."""
+    methods, tasks, cells = _grid(rows)
+    out = [["method", "task", *headers]]
+    for m in methods:
+        for t in tasks:
+            if (m, t) in cells:
+                out.append([m, t, *(_num(cells[(m, t)][key], digits) for key, _, _, digits in FEASIBILITY)])
+    return out
+
+
 def markdown(rows: list[tuple[str, dict]]) -> str:
-    table = _table(rows, "±", " ✓", [h for _, h, _, _ in FEASIBILITY])
-    return markdown_grid(table[0], table[1:]) + "\n✓: mean Error below the task's success threshold\n"
+    table = _table(rows, "±", " ✓")
+    feasibility = _feasibility_table(rows, [h for _, h, _, _ in FEASIBILITY])
+    return (markdown_grid(table[0], table[1:]) + "\n✓: mean Error below the task's success threshold\n\n"
+            + markdown_grid(feasibility[0], feasibility[1:])
+            + "\nP paper: mean |q̇| · mean |τ| (the paper's); P true: mean |τ · q̇| per joint\n")
 
 
 def latex(rows: list[tuple[str, dict]]) -> str:
     def esc(text: str) -> str:
         return text.replace("_", r"\_").replace("%", r"\%").replace("&", r"\&").replace("–", "--")
 
-    table = _table(rows, r"$\pm$", r" \checkmark", [h for _, _, h, _ in FEASIBILITY])
-    head = [esc(c) for c in table[0][: len(table[0]) - len(FEASIBILITY)]] + table[0][len(table[0]) - len(FEASIBILITY):]
+    table = _table(rows, r"$\pm$", r" \checkmark")
     body = [" & ".join(esc(c) for c in line) + r" \\" for line in table[1:]]
-    return "\n".join([r"% \checkmark needs \usepackage{amssymb}", *latex_tabular(head, body)]) + "\n"
+    feasibility = _feasibility_table(rows, [h for _, _, h, _ in FEASIBILITY])
+    head = [esc(c) for c in feasibility[0][:2]] + feasibility[0][2:]
+    feasibility_body = [" & ".join(esc(c) for c in line) + r" \\" for line in feasibility[1:]]
+    return "\n".join([r"% \checkmark needs \usepackage{amssymb}", *latex_tabular([esc(c) for c in table[0]], body), "",
+                      *latex_tabular(head, feasibility_body)]) + "\n"
 
 
 def csv_text(rows: list[tuple[str, dict]]) -> str:
