@@ -78,8 +78,8 @@ def test_sequential_uses_exactly_one_skill_per_env_and_step(stand_ins, training)
         a, start = skill_actions(out, obs, nets)
     picks = []
     for _ in range(20 if training else 1):
-        with torch.no_grad():
-            action = actor(obs)
+        with torch.no_grad():  # each step's observations come fresh from the env, without a stored pick
+            action = actor(obs.exclude(baselines.PICK_GROUP))
         w = actor.blend_weights
         assert torch.equal(w.sum(dim=1), torch.ones(N, D))  # one-hot per env, the same for every joint
         assert torch.equal((w[:, :, 0] == 1).sum(dim=1), torch.ones(N, dtype=torch.long))
@@ -90,6 +90,57 @@ def test_sequential_uses_exactly_one_skill_per_env_and_step(stand_ins, training)
         assert len({tuple(p.tolist()) for p in picks}) > 1
     else:  # eval: the argmax of the selection logits
         assert torch.equal(picks[0], out[:, start:].argmax(dim=1))
+
+
+def test_sequential_ppo_scores_the_pick_the_rollout_made(stand_ins):
+    files, _, _ = stand_ins
+    actor, obs = make(baselines.SequentialActorCritic, files)
+    actor.train()
+    assert actor.transition_groups == {baselines.PICK_GROUP: 2}
+    rollout_obs = obs.exclude(baselines.PICK_GROUP)
+    with torch.no_grad():  # PPO.act: the rollout's forward stores its pick in the observations
+        actions = actor(rollout_obs, stochastic_output=True)
+        log_p = actor.get_output_log_prob(actions)
+    pick = rollout_obs[baselines.PICK_GROUP]
+    assert torch.equal(pick, actor.blend_weights[:, :, 0]) and torch.equal(pick.sum(dim=1), torch.ones(N))
+    repicked = 0
+    for seed in range(10):  # PPO.update's forwards on the stored batch: new noise, the same pick and log-prob
+        torch.manual_seed(100 + seed)
+        with torch.no_grad():
+            actor(rollout_obs.clone(), stochastic_output=True)
+            torch.testing.assert_close(actor.blend_weights[:, :, 0], pick)
+            torch.testing.assert_close(actor.get_output_log_prob(actions), log_p)
+            torch.manual_seed(100 + seed)
+            actor(rollout_obs.exclude(baselines.PICK_GROUP), stochastic_output=True)  # as before the fix
+            repicked += int(not torch.equal(actor.blend_weights[:, :, 0], pick))
+    assert repicked > 0  # fresh noise would have scored another skill's Gaussian for some env
+
+
+def test_the_rollout_storage_keeps_sequential_picks(stand_ins, tmp_path, monkeypatch):
+    """Through rsl_rl's own PPO.act / storage / mini-batches: the stored pick is the rollout's."""
+    from types import SimpleNamespace
+
+    import humanoid_gym.envs  # noqa: F401
+    from humanoid_gym.rl.methods import apply_method
+    from humanoid_gym.utils import task_registry
+
+    files, _, _ = stand_ins
+    env_cfg, train_cfg = task_registry.get_cfgs("h1_buttonpress")
+    apply_method(train_cfg, "h1_buttonpress", "sequential", None)
+    train_cfg.policy.skills = {n: {"file": files[n], "clamp": CLAMPS[n]} for n in ("walking", "reaching")}
+    env, _ = task_registry.make_env("h1_buttonpress", SimpleNamespace(num_envs=2, device="cpu", seed=0), env_cfg)
+    runner, _ = task_registry.make_alg_runner(env, "h1_buttonpress", train_cfg=train_cfg, log_root=None)
+    alg, obs = runner.alg, env.get_observations()
+    alg.train_mode()
+    with torch.inference_mode():
+        alg.act(obs)
+    picked = alg.actor.blend_weights[:, :, 0].clone()
+    obs, rewards, dones, extras = env.step(alg.transition.actions)
+    with torch.inference_mode():
+        alg.process_env_step(obs, rewards, dones, extras)
+    torch.testing.assert_close(alg.storage.observations[baselines.PICK_GROUP][0], picked)
+    batch = next(alg.storage.mini_batch_generator(1, 1))
+    assert baselines.PICK_GROUP in batch.observations.keys()
 
 
 def test_sequential_pick_is_trained_through_the_straight_through_gradient(stand_ins):

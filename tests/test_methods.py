@@ -84,8 +84,9 @@ def test_runs_of_several_methods_make_the_papers_table(method_runs, tmp_path):
                                    f"--out={tmp_path}"], extra=EXTRA))
     assert [s["method"] for _, s in rows] == ["ppo", "mcp"]
     table = open(tmp_path / "comparison.md").read().splitlines()
-    assert table[0].startswith("| method | h1_buttonpress | Tilt [rad] | h [m] | τ [N·m] | P [W] |")
+    assert table[0] == "| method | h1_buttonpress |"
     assert table[2].startswith("| ppo | ") and table[3].startswith("| mcp | ")
+    assert "| method | task | Tilt [rad] | h [m] | τ [N·m] | P paper [W] | P true [W] |" in table
     assert {"comparison.csv", "comparison.tex"} <= set(os.listdir(tmp_path))
 
 

@@ -18,10 +18,12 @@ play.py and evaluate.py draw the same plot for every method.
 Sequential's pick is a straight-through Gumbel-softmax: while training, Gumbel noise is added to the
 logits (the pick explores), the forward pass uses the one-hot argmax (only the picked skill acts) and
 the backward pass the gradient of softmax(logits / temperature). In eval mode (play, evaluate,
-export) the pick is the argmax of the logits, without noise. The noise is drawn afresh at every
-forward, so PPO's update may see another pick than the rollout did for the same observation: the
-log-probability is that of the Gaussian around the pick of that forward (`gumbel_noise = False`
-picks by argmax in training too, for a ratio without that noise).
+export) the pick is the argmax of the logits, without noise. The pick is stored with the transition:
+the rollout's forward writes it into the observation TensorDict as the group `PICK_GROUP`, which
+rsl_rl's storage keeps (the runner adds the slot, `transition_groups`), and PPO's update forward
+uses the stored one-hot instead of drawing new noise, so the ratio compares the Gaussians around the
+same skill's action (the gradient still reaches the logits through softmax(logits / temperature)).
+`gumbel_noise = False` picks by argmax in training too.
 """
 
 from __future__ import annotations
@@ -52,11 +54,19 @@ class NoSoftmaxActorCritic(BlendActorCritic):
 
 
 # ================================================================================ sequential
+PICK_GROUP = "sequential_pick"  # the rollout's one-hot pick, stored with the transition
+
+
 class SequentialBlend(SkillBlend):
-    """One skill per env and step: straight-through Gumbel-softmax over K selection logits."""
+    """One skill per env and step: straight-through Gumbel-softmax over K selection logits; while
+    `use_stored_pick` (PPO's update), the one-hot `stored_pick` (n, K) is used instead of a new pick."""
 
     def __init__(self, *args, temperature: float = 1.0, gumbel_noise: bool = True, **kwargs) -> None:
         super().__init__(*args, **kwargs)
+        # a buffer and a flag, not an Optional attribute, so the exported (scripted) copy compiles;
+        # not persistent: it is no part of a checkpoint
+        self.register_buffer("stored_pick", torch.zeros(0, self.num_skills), persistent=False)
+        self.use_stored_pick = False
         if temperature <= 0:
             raise UserError(f"sequential: temperature must be positive (got {temperature})")
         self.temperature = float(temperature)
@@ -67,12 +77,16 @@ class SequentialBlend(SkillBlend):
 
     def mix(self, weight_out: torch.Tensor, skill_actions: torch.Tensor) -> Tuple[torch.Tensor, torch.Tensor]:
         logits = weight_out
-        if self.training and self.gumbel_noise:
-            # Gumbel(0, 1) = -log(-log U); U kept off 0 and 1, where the logs are infinite
-            u = torch.rand_like(logits).clamp(1e-10, 1.0 - 1e-7)
-            logits = logits - torch.log(-torch.log(u))
-        soft = torch.softmax(logits / self.temperature, dim=1)
-        hard = torch.zeros_like(soft).scatter(1, soft.argmax(dim=1, keepdim=True), 1.0)
+        if self.training and self.use_stored_pick:  # PPO's update: the rollout's pick
+            soft = torch.softmax(logits / self.temperature, dim=1)
+            hard = self.stored_pick
+        else:
+            if self.training and self.gumbel_noise:
+                # Gumbel(0, 1) = -log(-log U); U kept off 0 and 1, where the logs are infinite
+                u = torch.rand_like(logits).clamp(1e-10, 1.0 - 1e-7)
+                logits = logits - torch.log(-torch.log(u))
+            soft = torch.softmax(logits / self.temperature, dim=1)
+            hard = torch.zeros_like(soft).scatter(1, soft.argmax(dim=1, keepdim=True), 1.0)
         pick = hard + (soft - soft.detach())  # forward: exactly the one-hot; backward: the softmax's gradient
         weights = pick.unsqueeze(2).expand(-1, -1, self.num_actions)
         return (weights * skill_actions).sum(dim=1), weights
@@ -80,9 +94,27 @@ class SequentialBlend(SkillBlend):
 
 class SequentialActorCritic(BlendActorCritic):
     """`actor.class_name = "humanoid_gym.rl.baselines:SequentialActorCritic"`; `pipeline_options`:
-    temperature, gumbel_noise."""
+    temperature, gumbel_noise. A training forward on observations without `PICK_GROUP` (the rollout)
+    draws a pick and writes it there; one with it (PPO's update, from storage) reuses it."""
 
     pipeline = SequentialBlend
+
+    @property
+    def transition_groups(self) -> dict[str, int]:
+        """Observation groups the rollout storage must hold for this actor: name -> width."""
+        return {PICK_GROUP: self.mlp.num_skills}
+
+    def forward(self, obs: TensorDict, masks=None, hidden_state=None, stochastic_output: bool = False) -> torch.Tensor:
+        stored = obs.get(PICK_GROUP, None) if self.training else None
+        if stored is not None:
+            self.mlp.stored_pick, self.mlp.use_stored_pick = stored, True
+        try:
+            out = super().forward(obs, masks, hidden_state, stochastic_output)
+        finally:
+            self.mlp.stored_pick, self.mlp.use_stored_pick = self.mlp.stored_pick[:0], False
+        if self.training and stored is None:
+            obs[PICK_GROUP] = self.blend_weights[:, :, 0].clone()  # the one-hot pick of each env
+        return out
 
 
 # ======================================================================================= mcp

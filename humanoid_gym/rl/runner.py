@@ -117,6 +117,11 @@ class Runner(OnPolicyRunner):
         quiet = contextlib.nullcontext() if verbose else contextlib.redirect_stdout(io.StringIO())
         with quiet:  # rsl_rl prints both models' layer lists at construction
             super().__init__(env, train_cfg, log_dir=log_dir, device=device)
+        # an actor that keeps something of each transition beside the observations (sequential's
+        # pick) gets a slot for it in the rollout storage, which rsl_rl sized from the env's groups
+        storage = self.alg.storage
+        for group, width in getattr(self.alg.actor, "transition_groups", {}).items():
+            storage.observations[group] = torch.zeros(*storage.observations.batch_size, width, device=storage.device)
         # OnPolicyRunner builds its Logger inline (no factory to override): ours replaces it before
         # anything has been logged
         self.logger = CompactLogger(
