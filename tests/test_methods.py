@@ -49,7 +49,8 @@ def test_each_method_trains_records_itself_reloads_plays_and_exports(method_runs
     from humanoid_gym.scripts.play import EXTRA, play
 
     run = method_runs[tag]
-    assert os.path.basename(run).endswith("_" + tag)
+    # no FarReach PPO run in these logs: hb's low level falls back to the reaching skill, and says so
+    assert os.path.basename(run).endswith("_" + ("hb_reaching_fallback" if tag == "hb" else tag))
     saved = yaml.safe_load(open(os.path.join(run, "config.yaml")))
     method = saved["train"]["method"]
     assert method["name"] == tag.split("_wo_")[0]
@@ -96,6 +97,30 @@ def _cfg(task="h1_buttonpress"):
     import copy
 
     return copy.deepcopy(task_registry.train_cfgs[task])
+
+
+def test_hb_low_level_is_the_robots_farreach_ppo_run_with_its_whole_goal_range(logs_root):
+    from humanoid_gym.rl.methods import run_tag
+    from humanoid_gym.utils import runs
+
+    cfg = _cfg()
+    apply_method(cfg, "h1_buttonpress", "hb")
+    assert cfg.method.low_level_source == "reaching_fallback" and run_tag(cfg) == "hb_reaching_fallback"
+    assert cfg.policy.skills["reaching"]["clamp"] == [-0.5, 0.5] and "run" not in cfg.policy.skills["reaching"]
+    # an ended FarReach PPO run of this robot (and a newer one that never ended, and a g1 one)
+    for robot, name, ended in (("h1", "2026-01-01_00-00-00_ppo", True), ("h1", "2026-01-02_00-00-00_ppo", False),
+                               ("g1", "2026-01-03_00-00-00_ppo", True)):
+        run = runs.new_run_dir(f"{robot}_farreach", name.split("_", 2)[2])
+        os.rename(run, os.path.join(os.path.dirname(run), name))
+        run = os.path.join(os.path.dirname(run), name)
+        runs.save_config(run, f"{robot}_farreach", {}, {})
+        open(os.path.join(run, "model_10.pt"), "wb").close()
+        if ended:
+            runs.mark_ended(run, "completed")
+    cfg = _cfg()
+    apply_method(cfg, "h1_buttonpress", "hb")
+    assert cfg.policy.skills["reaching"] == {"run": "h1_farreach/2026-01-01_00-00-00_ppo", "clamp": [-2.5, 2.5]}
+    assert cfg.method.low_level_source == "farreach_ppo" and run_tag(cfg) == "hb"
 
 
 def test_bad_method_choices_are_one_clear_line():

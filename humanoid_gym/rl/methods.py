@@ -17,9 +17,12 @@ or give a task's PPO config its own `class method(MCPCfg): ...`, used when --met
 from __future__ import annotations
 
 import copy
+import os
 
 from humanoid_gym.envs.base.base_config import BaseConfig, config_keys, did_you_mean
 from humanoid_gym.envs.skills.contract import SKILL_GOALS
+from humanoid_gym.envs.tasks.far_reach import FarReachCfg
+from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
 
 
@@ -51,12 +54,14 @@ class HBCfg(SkillBlenderCfg):
     name = "hb"
     actor_class_name = "humanoid_gym.rl.baselines:HBActorCritic"
     composes_skills = False
-    # The frozen low level, a skill spec (rl/skills.py) with the reaching contract. {} = the robot's
-    # shipped reaching skill (resources/checkpoints/<robot>/reaching.pt), standing in for the paper's
-    # PPO FarReach policy; {"run": "h1_farreach/<run>"} = a FarReach run trained with --method=ppo (the
-    # paper's choice); {"file": PATH}. Its goal clamp, if not given: the task's reaching clamp, else
-    # the reaching contract's default.
+    # The frozen low level, a skill spec (rl/skills.py) with the reaching contract. {} = the paper's:
+    # the robot's newest FarReach run trained with --method=ppo (logs/<robot>_farreach/*_ppo), with
+    # FarReach's whole goal range as its clamp; where there is none, the robot's shipped standing
+    # reaching skill (resources/checkpoints/<robot>/reaching.pt) with the task's reaching clamp, a
+    # fallback the run's folder name says (_hb_reaching_fallback). {"run": "h1_farreach/<run>"} or
+    # {"file": PATH} choose one; their clamp, if not given, is the task's reaching clamp.
     low_level = {}
+    low_level_source = ""  # what apply_method chose: "farreach_ppo", "reaching_fallback" or "configured"
 
 
 class SequentialCfg(SkillBlenderCfg):
@@ -162,11 +167,35 @@ def apply_method(train_cfg, task: str, method: str | None = None, skills: list[s
     if method == "ppo" and hasattr(policy, "skills"):
         policy.skills = {}
     elif method == "hb":
-        spec = copy.deepcopy(dict(cfg.low_level or {}))
+        spec, cfg.low_level_source = copy.deepcopy(dict(cfg.low_level or {})), "configured"
+        if not spec:
+            farreach = newest_farreach_ppo_run(task.rsplit("_", 1)[0])
+            if farreach is not None:
+                spec, cfg.low_level_source = {"run": farreach, "clamp": farreach_goal_clamp()}, "farreach_ppo"
+            else:
+                cfg.low_level_source = "reaching_fallback"
         spec.setdefault("clamp", list(task_skills.get("reaching", {}).get("clamp", SKILL_GOALS["reaching"].clamp)))
         policy.skills = {"reaching": spec}
     policy.actor_class_name = cfg.actor_class_name
     train_cfg.method = cfg
+
+
+def newest_farreach_ppo_run(robot: str) -> str | None:
+    """"<robot>_farreach/<run>" of the newest ended FarReach run trained with --method=ppo, or None."""
+    experiment = f"{robot}_farreach"
+    root = runs.experiment_dir(experiment)
+    found = [os.path.join(root, d) for d in (os.listdir(root) if os.path.isdir(root) else []) if d.endswith("_ppo")]
+    found = [r for r in found if runs.checkpoints(r) and runs.ended_how(r) is not None]
+    return f"{experiment}/{os.path.basename(max(found, key=runs.started_at))}" if found else None
+
+
+def farreach_goal_clamp() -> list[float]:
+    """± the farthest a FarReach goal (wrist − target, per axis) gets: the centre's distance, the
+    reaching sphere and the hands' boxes."""
+    g = FarReachCfg.goals
+    reach = g.max_center_distance + g.wrist_max_radius + max(abs(v) for box in (g.left_wrist_box, g.right_wrist_box)
+                                                               for axis in box for v in axis)
+    return [-reach, reach]
 
 
 def saved_method(saved: dict) -> tuple[str | None, list[str]]:
@@ -187,4 +216,5 @@ def run_tag(train_cfg) -> str:
     its left-out skills ('skillblender_wo_walking')."""
     if not hasattr(train_cfg.policy, "skills"):
         return ""
-    return train_cfg.method.name + "".join(f"_wo_{s}" for s in train_cfg.method.without)
+    fallback = "_reaching_fallback" if getattr(train_cfg.method, "low_level_source", "") == "reaching_fallback" else ""
+    return train_cfg.method.name + fallback + "".join(f"_wo_{s}" for s in train_cfg.method.without)
