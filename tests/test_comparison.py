@@ -7,7 +7,7 @@ from humanoid_gym.utils import comparison
 def summary(task, method, error, threshold=0.05, tilt=0.1):
     return {"task": task, "method": method, "run": "2026-01-01_00-00-00_" + method, "rollouts": 20, "falls": 0,
             "error_mean": error, "error_std": 0.01, "success_threshold": threshold, "success_rate": 1.0,
-            "tilt": tilt, "height": 0.9, "torque": 12.0, "power": 30.0, "power_ref": 40.0}
+            "tilt": tilt, "height": 0.9, "torque": 12.0, "power": 30.0, "power_ref": 40.0, "env_steps": 1_474_560}
 
 
 ROWS = [("a", summary("h1_farreach", "skillblender", 0.03)), ("b", summary("h1_buttonpress", "skillblender", 0.08, tilt=0.3)),
@@ -24,10 +24,10 @@ def test_markdown_has_methods_as_rows_and_tasks_as_columns():
 
 def test_feasibility_is_per_task_with_the_papers_power_beside_the_true_one():
     lines = comparison.markdown(ROWS).splitlines()
-    start = lines.index("| method | task | Tilt [rad] | h [m] | τ [N·m] | P paper [W] | P true [W] |")
-    # skillblender's two tasks keep their own Tilt (0.1 and 0.3), not their mean 0.2
-    assert lines[start + 2] == "| skillblender | h1_farreach | 0.100 | 0.900 | 12.00 | 40.00 | 30.00 |"
-    assert lines[start + 3] == "| skillblender | h1_buttonpress | 0.300 | 0.900 | 12.00 | 40.00 | 30.00 |"
+    start = lines.index("| method | task | Tilt [rad] | h [m] | τ [N·m] | P paper [W] | P true [W] | env-steps |")
+    # skillblender's two tasks keep their own Tilt (0.1 and 0.3), not their mean 0.2; each row its env-steps
+    assert lines[start + 2] == "| skillblender | h1_farreach | 0.100 | 0.900 | 12.00 | 40.00 | 30.00 | 1.5M |"
+    assert lines[start + 3] == "| skillblender | h1_buttonpress | 0.300 | 0.900 | 12.00 | 40.00 | 30.00 | 1.5M |"
     assert len([l for l in lines[start + 2:] if l.startswith("|")]) == len(ROWS)
 
 
@@ -39,7 +39,7 @@ def test_csv_and_latex_carry_the_same_cells():
     assert r"method & h1\_farreach & h1\_buttonpress \\" in tex
     assert r"skillblender & 0.030 $\pm$ 0.010 \checkmark & 0.080 $\pm$ 0.010 \\" in tex
     assert r"ppo & 0.200 $\pm$ 0.010 & -- \\" in tex
-    assert r"skillblender & h1\_buttonpress & 0.300 & 0.900 & 12.00 & 40.00 & 30.00 \\" in tex
+    assert r"skillblender & h1\_buttonpress & 0.300 & 0.900 & 12.00 & 40.00 & 30.00 & 1.5M \\" in tex
 
 
 def test_a_second_run_of_the_same_method_and_task_gets_its_own_row():

@@ -115,7 +115,7 @@ def test_reaching_and_squatting_train_and_evaluate_in_one_table(logs_root, tmp_p
         with open(os.path.join(run, "evaluation", "model_1_paper_rollouts.csv")) as f:
             assert len(list(csv.DictReader(f))) == 4
     combined = (out / "evaluation_paper.md").read_text().splitlines()
-    assert len(combined) == 4 and combined[2].startswith("| h1_reaching ") and "model_1 | paper |" in combined[2] and combined[3].startswith("| h1_squatting")
+    assert len(combined) == 4 and combined[2].startswith("| h1_reaching ") and "model_1 (192 env-steps) | paper |" in combined[2] and combined[3].startswith("| h1_squatting")
 
 
 def test_stepping_trains_and_evaluates(logs_root):

@@ -87,7 +87,8 @@ def test_runs_of_several_methods_make_the_papers_table(method_runs, tmp_path):
     table = open(tmp_path / "comparison.md").read().splitlines()
     assert table[0] == "| method | h1_buttonpress |"
     assert table[2].startswith("| ppo | ") and table[3].startswith("| mcp | ")
-    assert "| method | task | Tilt [rad] | h [m] | τ [N·m] | P paper [W] | P true [W] |" in table
+    assert "| method | task | Tilt [rad] | h [m] | τ [N·m] | P paper [W] | P true [W] | env-steps |" in table
+    assert any(line.startswith("| ppo | h1_buttonpress |") and line.endswith("| 192 |") for line in table)  # 2 x 4 x 24
     assert {"comparison.csv", "comparison.tex"} <= set(os.listdir(tmp_path))
 
 

@@ -6,6 +6,7 @@ import math
 import os
 
 import pytest
+import torch
 import yaml
 
 from humanoid_gym.envs.catalog import H1SquattingCfg, H1SquattingCfgPPO
@@ -74,6 +75,8 @@ def test_training_evaluates_logs_eval_and_stops_on_the_plateau(logs_root, capsys
     assert "stopped after iteration 2 (192 env-steps): evaluation Error plateaued" in out
     ended = yaml.safe_load(open(os.path.join(run, "config.yaml")))["ended"]
     assert ended["how"].startswith("stopped: evaluation Error plateaued") and ended["env_steps"] == 2 * 4 * 24
+    # the checkpoint keeps them too: a resumed run counts on from there, tables report them
+    assert torch.load(os.path.join(run, "model_1.pt"), weights_only=False)["infos"]["env_steps"] == 192
     events = EventAccumulator(glob.glob(os.path.join(run, "events.out.tfevents.*"))[0])
     events.Reload()
     errors = [e.value for e in events.Scalars("Eval/error")]
@@ -83,6 +86,17 @@ def test_training_evaluates_logs_eval_and_stops_on_the_plateau(logs_root, capsys
     run = train(get_args(argv=["--task=h1_squatting_budget", "--num_envs=4", "--device=cpu", "--max_iterations=4"]))
     assert "model_3.pt" in os.listdir(run)
     assert yaml.safe_load(open(os.path.join(run, "config.yaml")))["ended"]["how"] == "completed"
+
+
+def test_a_resumed_run_counts_its_env_steps_on(logs_root):
+    from humanoid_gym.scripts.train import train
+
+    task_registry.register("h1_squatting_resumed_budget", SquattingEnv, ShortSquattingCfg(), FixedBudgetPPO())
+    fast = ["--task=h1_squatting_resumed_budget", "--num_envs=4", "--device=cpu", "--max_iterations=1"]
+    first = train(get_args(argv=fast))
+    second = train(get_args(argv=fast + ["--resume", f"--load_run={os.path.basename(first)}"]))
+    last = max(f for f in os.listdir(second) if f.startswith("model_"))
+    assert torch.load(os.path.join(second, last), weights_only=False)["infos"]["env_steps"] == 2 * 4 * 24
 
 
 def test_the_stop_returns_from_learn_after_saving_and_closes_the_writer_normally(tmp_path, monkeypatch):

@@ -129,6 +129,7 @@ class Runner(OnPolicyRunner):
             is_distributed=self.is_distributed, gpu_world_size=self.gpu_world_size,
             gpu_global_rank=self.gpu_global_rank, device=self.device,
             full_log_interval=full_log_interval, verbose=verbose)
+        self.env_steps_before = 0  # of the runs this one resumed (their checkpoints' infos)
         self.evaluator, self.stop_rule = evaluator, stop_rule
         self.eval_interval = max(int(eval_interval), 1)
         self.evaluations: list[tuple[int, dict]] = []  # (iteration, metrics.summarize dict) of this learn()
@@ -193,7 +194,7 @@ class Runner(OnPolicyRunner):
             raise
         self.logger.stop_logging_writer()
         if self.stopped_at is not None:
-            print(f"stopped after iteration {self.stopped_at + 1} ({self.logger.tot_timesteps:,} env-steps): "
+            print(f"stopped after iteration {self.stopped_at + 1} ({self.env_steps:,} env-steps): "
                   f"{self.stop_reason}", flush=True)
 
     def _evaluate_and_judge(self, it: int) -> bool:
@@ -216,6 +217,15 @@ class Runner(OnPolicyRunner):
             stop = flag.item() == 1.0
         return stop
 
+    @property
+    def env_steps(self) -> int:
+        """Env-steps this policy has trained on: its resumed chunks' and this process's."""
+        return self.env_steps_before + int(self.logger.tot_timesteps)
+
+    def save(self, path: str, infos: dict | None = None) -> None:
+        """rsl_rl's checkpoint, its infos holding the env-steps so far (tables report them)."""
+        super().save(path, {**(infos or {}), "env_steps": self.env_steps})
+
     def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None) -> dict:
         loaded = runs.load_checkpoint(path, map_location=map_location or self.device)
         if "actor_state_dict" not in loaded or "iter" not in loaded:
@@ -227,4 +237,6 @@ class Runner(OnPolicyRunner):
         self.alg.load(loaded, load_cfg, strict)
         # model_<it>.pt is written after iteration it: the next one is it + 1
         self.current_learning_iteration = int(loaded["iter"]) + 1
+        infos = loaded.get("infos") or {}
+        self.env_steps_before = int(infos.get("env_steps", 0))  # 0: a checkpoint from before they were saved
         return loaded.get("infos")

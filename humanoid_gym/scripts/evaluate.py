@@ -84,9 +84,11 @@ def evaluate_run(args) -> tuple[str, dict]:
     summary = metrics.summarize(rollouts, env_cfg.evaluation.success_threshold, falls_in_error=rules.falls_in_error,
                                 protocol=protocol)
     summary.update(task=args.task, method=method_label(train_cfg), run=os.path.basename(run_dir),
-                   terrain=terrain_label(env_cfg))
+                   terrain=terrain_label(env_cfg), env_steps=runner.env_steps_before or None)
     tag = os.path.splitext(os.path.basename(checkpoint))[0]
     label = f"{args.task} {os.path.basename(run_dir)} {tag}"
+    if summary["env_steps"]:  # what the policy trained on (checkpoints from before this was saved: unknown)
+        label += f" ({metrics.env_steps_text(summary['env_steps'])} env-steps)"
     if terrain or summary["terrain"] != "flat":  # flat is every task's ground: named only when asked for
         label += f" ({summary['terrain']})"
     tag += f"_{protocol}"  # file names: both protocols' tables can sit side by side

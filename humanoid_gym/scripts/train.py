@@ -100,12 +100,12 @@ def train(args) -> str | None:
             if run_dir is not None and runner.logger.tot_timesteps > 0:  # at least one iteration done
                 path = os.path.join(run_dir, f"model_{runner.current_learning_iteration}.pt")
                 runner.save(path)
-                runs.mark_ended(run_dir, "interrupted", env_steps=runner.logger.tot_timesteps)
+                runs.mark_ended(run_dir, "interrupted", env_steps=runner.env_steps)
                 print(f"interrupted: saved {path}", flush=True)
             raise  # run_main exits with 130, so a shell or a job queue sees the run was stopped
         if run_dir is not None:
             how = f"stopped: {runner.stop_reason}" if runner.stopped_at is not None else "completed"
-            runs.mark_ended(run_dir, how, env_steps=runner.logger.tot_timesteps)
+            runs.mark_ended(run_dir, how, env_steps=runner.env_steps)
     finally:
         if run_dir is not None:
             runs.remove_if_unfinished(run_dir)

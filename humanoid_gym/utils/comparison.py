@@ -11,7 +11,7 @@ import csv
 import io
 import math
 
-from humanoid_gym.utils.metrics import _num, error_cell, latex_tabular, markdown_grid
+from humanoid_gym.utils.metrics import _num, env_steps_text, error_cell, latex_tabular, markdown_grid
 
 FEASIBILITY = (("tilt", "Tilt [rad]", r"Tilt [rad]", 3), ("height", "h [m]", r"$h$ [m]", 3),
                ("torque", "τ [N·m]", r"$\tau$ [N$\cdot$m]", 2),
@@ -58,11 +58,13 @@ def _table(rows, pm: str, mark: str) -> list[list[str]]:
 def _feasibility_table(rows, headers) -> list[list[str]]:
     """One line per (method, task), as Table 1's rows and columns order them."""
     methods, tasks, cells = _grid(rows)
-    out = [["method", "task", *headers]]
+    out = [["method", "task", *headers, "env-steps"]]
     for m in methods:
         for t in tasks:
             if (m, t) in cells:
-                out.append([m, t, *(_num(cells[(m, t)][key], digits) for key, _, _, digits in FEASIBILITY)])
+                s = cells[(m, t)]
+                out.append([m, t, *(_num(s[key], digits) for key, _, _, digits in FEASIBILITY),
+                            env_steps_text(s.get("env_steps"))])
     return out
 
 
@@ -92,7 +94,7 @@ def csv_text(rows: list[tuple[str, dict]]) -> str:
     methods, tasks, cells = _grid(rows)
     out = io.StringIO()
     fields = ("method", "task", "run", "rollouts", "falls", "error_mean", "error_std", "success_threshold",
-              "success", "success_rate", "tilt", "height", "torque", "power", "power_ref")
+              "success", "success_rate", "tilt", "height", "torque", "power", "power_ref", "env_steps")
     writer = csv.DictWriter(out, fieldnames=fields, extrasaction="ignore", lineterminator="\n")
     writer.writeheader()
     for m in methods:

@@ -175,7 +175,15 @@ HEADERS = ("run", "protocol", "Error", "success", "falls", "Tilt [rad]", "h [m]"
 LATEX_HEADERS = ("run", "protocol", "Error", "success", "falls", r"Tilt [rad]", r"$h$ [m]", r"$\tau$ [N$\cdot$m]",
                  r"$P$ [W]", r"$P_\mathrm{ref}$ [W]")
 CSV_FIELDS = ("run", "protocol", "rollouts", "falls", "falls_in_error", "error_mean", "error_std", "success_rate",
-              "success_threshold", "mean_success", "tilt", "height", "torque", "power", "power_ref", "steps")
+              "success_threshold", "mean_success", "tilt", "height", "torque", "power", "power_ref", "steps",
+              "env_steps")
+
+
+def env_steps_text(n: int | None) -> str:
+    """8.3M, 192, or – where the checkpoint did not record them."""
+    if not n:
+        return "–"
+    return f"{n / 1e6:.1f}M" if n >= 100_000 else f"{n:,}"
 
 
 def _num(x: float, digits: int) -> str:
