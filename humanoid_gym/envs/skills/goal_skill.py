@@ -45,7 +45,7 @@ class GoalSkillCfg(LeggedRobotCfg):
             dof_acc = -1e-7
 
     class evaluation(LeggedRobotCfg.evaluation):
-        success_threshold = 0.05  # [m], the paper's reaching threshold
+        success_threshold = 0.05  # [m]: this project's skill threshold (the paper sets none for skills; FarReach's is 0.05 m)
 
         class paper(LeggedRobotCfg.evaluation.paper):
             overrides = {"env": {"episode_length_s": 8.0}}  # the reference's evaluation episode of a skill
