@@ -1,5 +1,6 @@
 """The paper's evaluation protocol as pieces that evaluate.py, sim2sim.py and view.py share: the
-config overrides of a protocol, terrain and walking command, the rollout loop, and the tables.
+config overrides of a protocol and terrain (envs/base/protocol.py, which training's periodic
+evaluation uses too), the walking command, the rollout loop (utils/metrics.py), and the tables.
 
 Scripts import this module before their flags are parsed, so torch (through utils/metrics.py) is
 imported only by the functions that step an env or write a table: a bad flag fails at once.
