@@ -1,5 +1,5 @@
 task: h1_squatting
-started: '2026-12-16T15:58:00.026562'
+started: '2026-12-16T19:03:32.631050'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -261,17 +261,20 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: -1
+    checkpoint: 1100
     experiment_name: h1_squatting
     full_log_interval: 50
-    load_run: -1
+    load_run: 2026-12-16_15-54-49
     logger: tensorboard
     max_iterations: 37503
     num_steps_per_env: 24
-    resume: false
+    resume: true
     run_name: ''
     save_interval: 100
     stop_at_error: null
     stop_at_threshold: true
     stop_patience: 50
   seed: 5
+ended:
+  how: interrupted
+  at: '2026-12-16T20:31:59'
