@@ -101,6 +101,8 @@ def _cfg(task="h1_buttonpress"):
 
 
 def test_hb_low_level_is_the_robots_farreach_ppo_run_with_its_whole_goal_range(logs_root):
+    from humanoid_gym.envs.base.base_config import to_dict
+    from humanoid_gym.registry import task_registry
     from humanoid_gym.rl.methods import run_tag
     from humanoid_gym.utils import runs
 
@@ -114,7 +116,7 @@ def test_hb_low_level_is_the_robots_farreach_ppo_run_with_its_whole_goal_range(l
         run = runs.new_run_dir(f"{robot}_farreach", name.split("_", 2)[2])
         os.rename(run, os.path.join(os.path.dirname(run), name))
         run = os.path.join(os.path.dirname(run), name)
-        runs.save_config(run, f"{robot}_farreach", {}, {})
+        runs.save_config(run, f"{robot}_farreach", to_dict(task_registry.get_cfgs(f"{robot}_farreach")[0]), {})
         open(os.path.join(run, "model_10.pt"), "wb").close()
         if ended:
             runs.mark_ended(run, "completed")

@@ -19,9 +19,9 @@ from __future__ import annotations
 import copy
 import os
 
+from humanoid_gym import logs_dir
 from humanoid_gym.envs.base.base_config import BaseConfig, config_keys, did_you_mean
 from humanoid_gym.envs.skills.contract import SKILL_GOALS
-from humanoid_gym.envs.tasks.far_reach import FarReachCfg
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
 
@@ -171,7 +171,8 @@ def apply_method(train_cfg, task: str, method: str | None = None, skills: list[s
         if not spec:
             farreach = newest_farreach_ppo_run(task.rsplit("_", 1)[0])
             if farreach is not None:
-                spec, cfg.low_level_source = {"run": farreach, "clamp": farreach_goal_clamp()}, "farreach_ppo"
+                clamp = farreach_goal_clamp(runs.load_config(os.path.join(logs_dir(), farreach)))
+                spec, cfg.low_level_source = {"run": farreach, "clamp": clamp}, "farreach_ppo"
             else:
                 cfg.low_level_source = "reaching_fallback"
         spec.setdefault("clamp", list(task_skills.get("reaching", {}).get("clamp", SKILL_GOALS["reaching"].clamp)))
@@ -189,12 +190,12 @@ def newest_farreach_ppo_run(robot: str) -> str | None:
     return f"{experiment}/{os.path.basename(max(found, key=runs.started_at))}" if found else None
 
 
-def farreach_goal_clamp() -> list[float]:
-    """± the farthest a FarReach goal (wrist − target, per axis) gets: the centre's distance, the
-    reaching sphere and the hands' boxes."""
-    g = FarReachCfg.goals
-    reach = g.max_center_distance + g.wrist_max_radius + max(abs(v) for box in (g.left_wrist_box, g.right_wrist_box)
-                                                               for axis in box for v in axis)
+def farreach_goal_clamp(saved_run: dict) -> list[float]:
+    """± the farthest a goal (wrist − target, per axis) of that FarReach run gets, from its saved
+    config: the centre's distance, the reaching sphere and the hands' boxes."""
+    g = saved_run["env"]["goals"]
+    boxes = (g["left_wrist_box"], g["right_wrist_box"])
+    reach = g["max_center_distance"] + g["wrist_max_radius"] + max(abs(v) for box in boxes for axis in box for v in axis)
     return [-reach, reach]
 
 
