@@ -210,7 +210,10 @@ class LeggedRobotCfgPPO(BaseConfig):
         # "none": the fixed budget max_iterations, the reference's way.
         stop_rule = "evaluation"
         eval_interval = 100  # [iterations]
-        eval_worlds = 20
+        # 4 worlds, as evaluate.py's default: how many rollouts each world gives changes the
+        # figure (the first goal after a reset is the easy one: squatting at iteration 2,380 gives
+        # 0.108 m on 4 worlds, 0.046 m on 20), so the stop is judged on the tables' numbers
+        eval_worlds = 4
         eval_rollouts = 20
         plateau_patience = 5  # [evaluations] without an improvement
         plateau_min_improvement = 0.05  # an improvement: Error below best x (1 - this)
