@@ -238,5 +238,8 @@ class Runner(OnPolicyRunner):
         # model_<it>.pt is written after iteration it: the next one is it + 1
         self.current_learning_iteration = int(loaded["iter"]) + 1
         infos = loaded.get("infos") or {}
-        self.env_steps_before = int(infos.get("env_steps", 0))  # 0: a checkpoint from before they were saved
+        # a checkpoint from before they were saved: iterations x steps x this run's envs (exact when
+        # the run never changed its env count)
+        estimate = self.current_learning_iteration * self.cfg["num_steps_per_env"] * self.env.num_envs
+        self.env_steps_before = int(infos.get("env_steps", estimate))
         return loaded.get("infos")

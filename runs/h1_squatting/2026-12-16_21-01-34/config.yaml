@@ -1,5 +1,5 @@
 task: h1_squatting
-started: '2026-12-16T19:03:32.631050'
+started: '2026-12-16T21:01:38.744693'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -156,6 +156,7 @@ env:
     - waist
     - arms
   sim:
+    backend: warp
     capture_env_step: false
     cone: pyramidal
     dt: 0.005
@@ -194,6 +195,8 @@ env:
     - 0.1
     - 0.0
     - 0.0
+    random_difficulty: uniform
+    respawn: random_tile
     seed: 0
     slope_platform: 1.0
     spawn_xy_noise: 1.0
@@ -261,20 +264,25 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 1100
+    checkpoint: 2415
+    eval_interval: 100
+    eval_rollouts: 20
+    eval_worlds: 20
     experiment_name: h1_squatting
     full_log_interval: 50
-    load_run: 2026-12-16_15-54-49
+    load_run: 2026-12-16_20-58-40
     logger: tensorboard
     max_iterations: 37503
     num_steps_per_env: 24
+    plateau_min_improvement: 0.05
+    plateau_patience: 5
     resume: true
     run_name: ''
     save_interval: 100
-    stop_at_error: null
-    stop_at_threshold: true
-    stop_patience: 50
+    stop_rule: evaluation
+    threshold_evaluations: null
   seed: 5
 ended:
   how: interrupted
-  at: '2026-12-16T20:31:59'
+  at: '2026-12-16T21:29:05'
+  env_steps: 1941504
