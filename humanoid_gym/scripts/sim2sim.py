@@ -48,7 +48,7 @@ def sim2sim(args) -> dict:
     check = check_config(args)
     env, env_cfg, runner, _, run_dir, checkpoint = load_run(
         args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=apply_evaluation_overrides)
-    plain_cfg = s2s.plain_mujoco_cfg(env_cfg, check)  # refuses a bad --dt before anything runs
+    plain_cfg = s2s.plain_mujoco_cfg(env_cfg, check)  # refuses a bad --dt or a vision run before any rollout
     tag = os.path.splitext(os.path.basename(checkpoint))[0]
     out_dir = os.path.join(run_dir, "exported")
     onnx_path = os.path.join(out_dir, f"{tag}_policy.onnx")
