@@ -197,7 +197,10 @@ def test_training_output_is_quiet_and_plain_when_piped(tmp_path):
     lines = out.stdout.splitlines()
     assert lines[0].startswith("run folder: " + str(tmp_path / "logs" / "h1_walking"))
     compact = [line for line in lines if line.startswith("it 2/3 ")]
-    assert compact and "steps/s" in compact[0] and "reward" in compact[0] and "ETA" in compact[0]
+    assert compact and "steps/s" in compact[0] and "ETA" in compact[0]
+    # the reward and Error once an episode has ended; before, a plain word instead of a held 0
+    assert ("reward" in compact[0]) != ("no episode ended yet" in compact[0])
+    assert "no episode ended yet" not in compact[0] or "error" not in compact[0]
     # one base for the compact lines and rsl_rl's blocks: the first and the last of three iterations
     blocks = re.findall(r"Learning iteration (\d+/\d+)", out.stdout)
     assert blocks == ["1/3", "3/3"], blocks

@@ -66,6 +66,8 @@ class CompactLogger(Logger):
         line = f"it {it + 1}/{total_it}  {fps:,.0f} steps/s"
         if self.rewbuffer:
             line += f"  reward {statistics.mean(self.rewbuffer):.2f}  ep len {statistics.mean(self.lenbuffer):.0f}"
-        if errors:
-            line += f"  error {statistics.mean(errors):.3f}"
+        else:  # the held Error would read 0 here: nothing has been measured yet
+            line += "  no episode ended yet"
+        if self.error is not None:
+            line += f"  error {self.error:.3f}"
         print(f"{line}  ETA {eta}", flush=True)
