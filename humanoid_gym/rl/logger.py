@@ -50,9 +50,9 @@ class CompactLogger(Logger):
         block = io.StringIO()
         with contextlib.redirect_stdout(block):  # rsl_rl also writes TensorBoard scalars here
             super().log(it, start_it, total_it, collect_time, learn_time, *args, **kwargs)
-        self.print_iteration(it, start_it, total_it, collect_time, learn_time, errors, block.getvalue())
+        self.print_iteration(it, start_it, total_it, collect_time, learn_time, block.getvalue())
 
-    def print_iteration(self, it, start_it, total_it, collect_time, learn_time, errors, block) -> None:
+    def print_iteration(self, it, start_it, total_it, collect_time, learn_time, block) -> None:
         if self.writer is None:
             return
         done = it + 1 - start_it
