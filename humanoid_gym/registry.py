@@ -20,6 +20,7 @@ import weakref
 
 import numpy as np
 import torch
+from rsl_rl.utils.utils import resolve_callable
 
 from humanoid_gym.envs import catalog
 from humanoid_gym.envs.base.base_config import to_dict, update_from_dict
@@ -101,6 +102,9 @@ class TaskRegistry:
         if saved is not None and method is None:
             method, without = saved_method(saved)
         apply_method(train_cfg, name, method, skills, without)
+        method_env = getattr(train_cfg.method, "env", None)
+        if method_env is not None:  # a method's own env settings (DreamerV3: 16 worlds, final observations)
+            update_from_dict(env_cfg, {"env": to_dict(method_env)}, "env.")
         if layers is not None:
             layers.record(f"method: {train_cfg.method.name}", train_cfg=train_cfg,
                           source=source_of(type(train_cfg.method)))
@@ -187,7 +191,13 @@ def update_cfg_from_args(env_cfg, train_cfg, args):
     return env_cfg, train_cfg
 
 
-def build_runner(env, train_cfg, log_dir: str | None = None, evaluator=None, stop_rule=None) -> Runner:
+def build_runner(env, train_cfg, log_dir: str | None = None, evaluator=None, stop_rule=None):
+    """The method's runner: rsl_rl's PPO (rl/runner.py), or one of its own with the same face
+    (`method.runner_class_name`: DreamerV3's in rl/dreamer.py)."""
+    runner_class = resolve_callable(train_cfg.method.runner_class_name)
+    if runner_class is not Runner:
+        return runner_class(env, train_cfg, log_dir=log_dir, device=str(env.device), evaluator=evaluator,
+                            stop_rule=stop_rule, eval_interval=train_cfg.runner.eval_interval, verbose=is_verbose())
     return Runner(env, rsl_rl_config(train_cfg, env), log_dir=log_dir, device=str(env.device),
                   full_log_interval=train_cfg.runner.full_log_interval, verbose=is_verbose(),
                   evaluator=evaluator, stop_rule=stop_rule, eval_interval=train_cfg.runner.eval_interval)

@@ -47,15 +47,42 @@ def plain_mujoco_cfg(env_cfg, check: Sim2SimCfg):
 
 
 class OnnxPolicy:
-    """obs (TensorDict) -> actions through onnxruntime, one row at a time (the export's batch is 1)."""
+    """obs (TensorDict) -> actions through onnxruntime, one row at a time (the export's batch is 1).
+
+    A recurrent export (DreamerV3's, rl/dreamer.py) also takes `is_first` and its states, which
+    come back as `<name>_out` and are fed in again at the next step; `reset(dones)` starts those
+    worlds' next episode."""
+
+    STATE_INPUTS = ("recurrent_state", "stochastic_state", "prev_action")
 
     def __init__(self, path: str) -> None:
         import onnxruntime  # an extra (setup.py: onnx), needed only here
 
         self.session = onnxruntime.InferenceSession(path, providers=["CPUExecutionProvider"])
-        self.input_name = self.session.get_inputs()[0].name
+        inputs = {i.name: i for i in self.session.get_inputs()}
+        self.input_name = next(iter(inputs))
+        self.states = {name: int(inputs[name].shape[-1]) for name in self.STATE_INPUTS if name in inputs}
+        self.memory: list[dict] | None = None  # per world: is_first and the states
 
     def __call__(self, obs) -> torch.Tensor:
         rows = obs["policy"].cpu().numpy()
-        actions = [self.session.run(None, {self.input_name: row[None]})[0] for row in rows]
+        if not self.states:
+            actions = [self.session.run(None, {self.input_name: row[None]})[0] for row in rows]
+            return torch.from_numpy(np.concatenate(actions))
+        if self.memory is None or len(self.memory) != len(rows):
+            self.memory = [self._fresh() for _ in rows]
+        actions = []
+        for row, memory in zip(rows, self.memory):
+            out = self.session.run(None, {self.input_name: row[None], **memory})
+            memory.update(zip(self.states, out[1:]))
+            memory["prev_action"], memory["is_first"] = out[0], np.zeros(1, np.float32)
+            actions.append(out[0])
         return torch.from_numpy(np.concatenate(actions))
+
+    def _fresh(self) -> dict:
+        return {"is_first": np.ones(1, np.float32), **{k: np.zeros((1, n), np.float32) for k, n in self.states.items()}}
+
+    def reset(self, dones=None) -> None:
+        for i, done in enumerate(dones.tolist() if dones is not None else [True] * len(self.memory or [])):
+            if done and self.memory is not None:
+                self.memory[i] = self._fresh()

@@ -83,6 +83,7 @@ class PolicyViewer:
 
     def _reset(self) -> None:
         self.env.reset_envs(self._mask())
+        self.policy.reset(self._mask())
         self.obs = self.env.get_observations()
 
     def _new_goal(self) -> None:
@@ -101,7 +102,8 @@ class PolicyViewer:
     def _step(self) -> None:
         with torch.no_grad():
             actions = self.policy(self.obs)
-            self.obs, _, _, _ = self.env.step(actions)
+            self.obs, _, dones, _ = self.env.step(actions)
+            self.policy.reset(dones)
         self.steps += 1
         if self.weights_plot is not None and self.policy.blend_weights is not None:
             w = self.policy.blend_weights[self.i].float().cpu().numpy()

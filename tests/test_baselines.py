@@ -235,6 +235,6 @@ def test_every_baseline_exports_to_torchscript_and_onnx(stand_ins, tmp_path, cls
     torch.jit.script(actor.as_jit()).save(str(tmp_path / "p.pt"))
     jit = torch.jit.load(str(tmp_path / "p.pt"))
     torch.testing.assert_close(jit(obs["policy"]), expected, rtol=1e-5, atol=1e-5)
-    session = onnxruntime.InferenceSession(export_onnx(actor, str(tmp_path / "p.onnx")))
+    session = onnxruntime.InferenceSession(export_onnx(actor.as_onnx(), str(tmp_path / "p.onnx")))
     out = session.run(None, {"obs": obs["policy"][:1].numpy()})[0]
     np.testing.assert_allclose(out[0], expected[0].numpy(), rtol=1e-4, atol=1e-4)

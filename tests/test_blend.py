@@ -146,7 +146,7 @@ def test_export_contains_the_whole_blended_pipeline(skill_files, tmp_path):
     jit = torch.jit.load(str(tmp_path / "p.pt"))
     torch.testing.assert_close(jit(obs["policy"]), expected, rtol=1e-5, atol=1e-5)
     torch.testing.assert_close(jit.blend_weights(obs["policy"]), actor.blend_weights, rtol=1e-5, atol=1e-5)
-    session = onnxruntime.InferenceSession(export_onnx(actor, str(tmp_path / "p.onnx")))
+    session = onnxruntime.InferenceSession(export_onnx(actor.as_onnx(), str(tmp_path / "p.onnx")))
     out = session.run(None, {"obs": obs["policy"][:1].numpy()})[0]
     np.testing.assert_allclose(out[0], expected[0].numpy(), rtol=1e-4, atol=1e-4)
 

@@ -114,7 +114,7 @@ def test_export_takes_the_images_and_equals_the_actor(vision_actor, tmp_path):
     jit = torch.jit.load(str(tmp_path / "p.pt"))
     torch.testing.assert_close(jit(x, images), expected, rtol=1e-5, atol=1e-5)
     torch.testing.assert_close(jit.blend_weights(x, images), actor.blend_weights, rtol=1e-5, atol=1e-5)
-    session = onnxruntime.InferenceSession(export_onnx(actor, str(tmp_path / "p.onnx")))
+    session = onnxruntime.InferenceSession(export_onnx(actor.as_onnx(), str(tmp_path / "p.onnx")))
     assert [i.name for i in session.get_inputs()] == ["obs", "rgb", "depth"]  # as the ppo path names them
     for row in range(2):
         out = session.run(None, {"obs": x[row:row + 1].numpy(), "rgb": obs["rgb"][row:row + 1].numpy(),

@@ -72,3 +72,16 @@ class Evaluator:
         env.reset_envs(torch.ones(env.num_envs, dtype=torch.bool, device=env.device))
         rollouts = run_rollouts(env, policy, self.rollouts, **self.skip)
         return summarize(rollouts, self.threshold, falls_in_error=self.falls_in_error, protocol="paper")
+
+
+def judge(evaluator: Evaluator, stop_rule: StopRule | None, policy, writer, it: int) -> tuple[bool, str | None, dict]:
+    """One evaluation of `policy` after iteration `it`, logged (Eval/* in `writer`, if any, and a
+    console line) and read by `stop_rule`: (stop now, why, the evaluation's summary)."""
+    result = evaluator(policy)
+    if writer is not None:
+        for key in ("error_mean", "success_rate", "falls"):
+            writer.add_scalar(f"Eval/{key.removesuffix('_mean')}", result[key], it)
+    print(f"evaluation after iteration {it + 1}: Error {result['error_mean']:.4g}, success "
+          f"{result['success_rate']:.0%}, falls {result['falls']}/{result['rollouts']}", flush=True)
+    reason = stop_rule.update(result["error_mean"]) if stop_rule is not None else None
+    return reason is not None, reason, result

@@ -3,7 +3,8 @@
 TorchScript goes through rsl_rl's own `OnPolicyRunner.export_policy_to_jit`. ONNX is written here
 because rsl_rl's exporter uses torch's dynamo path, which puts the weights in a second `.data`
 file and prints its progress; one self-contained file is what a deployment tool wants. Both take
-the model's `as_jit()` / `as_onnx()`, so every actor (MLP, blended, baselines) exports the same way.
+the model's `as_jit()` / `as_onnx()`, so every actor (MLP, blended, baselines) exports the same way;
+DreamerV3's runner (rl/dreamer.py) gives its recurrent policy step to both in the same way.
 """
 
 from __future__ import annotations
@@ -17,13 +18,14 @@ def export_policy(runner, out_dir: str, tag: str) -> dict:
     """<out_dir>/<tag>_policy.pt (TorchScript) and <tag>_policy.onnx of the runner's policy."""
     jit_name = f"{tag}_policy.pt"
     runner.export_policy_to_jit(out_dir, jit_name)
-    onnx = export_onnx(runner.alg.get_policy(), os.path.join(out_dir, f"{tag}_policy.onnx"))
+    onnx = export_onnx(runner.exportable_policy(), os.path.join(out_dir, f"{tag}_policy.onnx"))
     return {"jit": os.path.join(out_dir, jit_name), "onnx": onnx}
 
 
-def export_onnx(policy, path: str) -> str:
-    """`policy`: the actor model (runner.alg.get_policy()); one .onnx file with the weights inside."""
-    model = policy.as_onnx().to("cpu").eval()
+def export_onnx(model, path: str) -> str:
+    """`model`: a runner's `exportable_policy()` (an actor's `as_onnx()`); one .onnx file with the
+    weights inside."""
+    model = model.to("cpu").eval()
     os.makedirs(os.path.dirname(path), exist_ok=True)
     torch.onnx.export(
         model,

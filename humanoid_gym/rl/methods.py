@@ -31,7 +31,9 @@ class SkillBlenderCfg(BaseConfig):
 
     name = "skillblender"
     actor_class_name = "humanoid_gym.rl.blend:BlendActorCritic"
+    runner_class_name = "humanoid_gym.rl.runner:Runner"  # rsl_rl's PPO
     composes_skills = True  # blends the task's `policy.skills`; --skills picks a subset
+    from_scratch = False  # True: uses no skill, so it trains skills too (a skill task takes only these)
     without = []  # the task's skills this run leaves out (--skills): the paper's "w/o Walking" ablations
 
     class options:  # keyword arguments of the actor's pipeline (rl/baselines.py)
@@ -45,6 +47,7 @@ class PPOCfg(SkillBlenderCfg):
     name = "ppo"
     actor_class_name = "MLPModel"
     composes_skills = False
+    from_scratch = True
 
 
 class HBCfg(SkillBlenderCfg):
@@ -96,6 +99,41 @@ class NoSoftmaxCfg(SkillBlenderCfg):
     actor_class_name = "humanoid_gym.rl.baselines:NoSoftmaxActorCritic"
 
 
+class DreamerV3Cfg(SkillBlenderCfg):
+    """DreamerV3 from scratch (model-based): sheeprl's implementation (rl/dreamer.py) on the same env,
+    reward, episodes and evaluation; states, or images with --vision=rgb. Its defaults are the
+    published ones as sheeprl's presets give them (exp/dreamer_v3 + algo/dreamer_v3_S: the model size
+    of the paper's proprioceptive and visual DMC runs, imagination horizon 15, percentile return
+    normalisation, replay ratio 0.5 gradient steps per env step = the paper's train ratio 512 at
+    16 x 64 replayed steps a batch)."""
+
+    name = "dreamerv3"
+    actor_class_name = ""  # no rsl_rl actor: the runner builds sheeprl's models
+    runner_class_name = "humanoid_gym.rl.dreamer:DreamerV3Runner"
+    composes_skills = False
+    from_scratch = True
+
+    class env:  # written into the run's env config (a resumed or rebuilt run keeps its own)
+        # the paper's 16 worlds: a world model learns from every step it replays, so thousands of
+        # worlds would only fill the replay buffer faster than its gradient steps can use it
+        num_envs = 16
+        final_observations = True  # the last row of an episode in the replay buffer
+
+    class options:
+        size = "S"  # sheeprl's algo/dreamer_v3_<size>: XS, S, M, L, XL
+        replay_ratio = 0.5  # gradient steps per env step (all worlds)
+        batch_size = 16  # sequences a gradient step
+        sequence_length = 64
+        learning_starts = 1024  # env steps of uniform random actions before training starts
+        horizon = 15  # imagination
+        buffer_size = 1_000_000  # env steps, all worlds together
+        # the actor's [-1, 1] (tanh) -> env actions: 4 x action_scale 0.25 = +-1 rad of PD target
+        # about the default pose
+        action_bound = 4.0
+        precision = "32-true"  # Lightning Fabric's; "bf16-mixed" on a GPU trains faster
+        sheeprl_overrides = []  # more sheeprl settings, hydra style: ["algo.dense_units=256", ...]
+
+
 METHODS: dict[str, type] = {}
 
 
@@ -104,7 +142,7 @@ def register_method(cfg: type) -> type:
     return cfg
 
 
-for _cfg in (SkillBlenderCfg, PPOCfg, HBCfg, SequentialCfg, MCPCfg, NoSoftmaxCfg):
+for _cfg in (SkillBlenderCfg, PPOCfg, HBCfg, SequentialCfg, MCPCfg, NoSoftmaxCfg, DreamerV3Cfg):
     register_method(_cfg)
 
 
@@ -147,8 +185,9 @@ def apply_method(train_cfg, task: str, method: str | None = None, skills: list[s
         method = own.name if own is not None else ("skillblender" if task_skills else "ppo")
     cfg = own if own is not None and own.name == method else method_cfg(method)()
     check_options(cfg)
-    if not task_skills and method != "ppo":
-        raise UserError(f"task '{task}' is a skill, trained from scratch: it takes --method=ppo only "
+    if not task_skills and not cfg.from_scratch:
+        scratch = [n for n, c in METHODS.items() if c.from_scratch]
+        raise UserError(f"task '{task}' is a skill, trained from scratch: it takes --method={' or '.join(scratch)} "
                         f"('{method}' composes the skills of a SkillBench task)")
     if method == "hb" and task.endswith("_farreach"):
         raise UserError("hb is not defined for farreach: its frozen low level is the FarReach policy itself")
@@ -164,7 +203,7 @@ def apply_method(train_cfg, task: str, method: str | None = None, skills: list[s
             raise UserError(f"--skills leaves no skill for '{task}'; its skills: {', '.join(task_skills)}")
         cfg.without = [s for s in task_skills if s not in kept]
         policy.skills = {s: task_skills[s] for s in kept}
-    if method == "ppo" and hasattr(policy, "skills"):
+    if cfg.from_scratch and hasattr(policy, "skills"):
         policy.skills = {}
     elif method == "hb":
         spec, cfg.low_level_source = copy.deepcopy(dict(cfg.low_level or {})), "configured"
@@ -177,7 +216,8 @@ def apply_method(train_cfg, task: str, method: str | None = None, skills: list[s
                 cfg.low_level_source = "reaching_fallback"
         spec.setdefault("clamp", list(task_skills.get("reaching", {}).get("clamp", SKILL_GOALS["reaching"].clamp)))
         policy.skills = {"reaching": spec}
-    policy.actor_class_name = cfg.actor_class_name
+    if cfg.actor_class_name:
+        policy.actor_class_name = cfg.actor_class_name
     train_cfg.method = cfg
 
 
@@ -213,9 +253,9 @@ def method_label(train_cfg) -> str:
 
 
 def run_tag(train_cfg) -> str:
-    """The run folder's name part for the method: '' for a skill (always ppo), else the method and
-    its left-out skills ('skillblender_wo_walking')."""
+    """The run folder's name part for the method: '' for a skill trained with its default (ppo),
+    else the method and its left-out skills ('skillblender_wo_walking', 'dreamerv3')."""
     if not hasattr(train_cfg.policy, "skills"):
-        return ""
+        return "" if train_cfg.method.name == "ppo" else train_cfg.method.name
     fallback = "_reaching_fallback" if getattr(train_cfg.method, "low_level_source", "") == "reaching_fallback" else ""
     return train_cfg.method.name + fallback + "".join(f"_wo_{s}" for s in train_cfg.method.without)

@@ -15,6 +15,7 @@ from rsl_rl.utils.utils import resolve_callable
 
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.vision import IMAGE_GROUPS
+from humanoid_gym.rl.evaluator import judge
 from humanoid_gym.rl.logger import CompactLogger
 from humanoid_gym.rl.skills import resolve_skills
 from humanoid_gym.sim.memory import check_fits
@@ -81,7 +82,7 @@ def _take_images(name: str, model: dict, images: list[str], cnn: dict) -> None:
     model["cnn_cfg"] = dict(cnn)
 
 
-def _shape_mismatches(expected: dict, found: dict) -> list[str]:
+def shape_mismatches(expected: dict, found: dict) -> list[str]:
     out = []
     for key, value in expected.items():
         if key in found and tuple(found[key].shape) != tuple(value.shape):
@@ -200,22 +201,21 @@ class Runner(OnPolicyRunner):
     def _evaluate_and_judge(self, it: int) -> bool:
         """The paper-protocol evaluation of the current policy, logged at iteration `it`; True when
         the stop rule ends training here."""
-        result = self.evaluator(self.get_inference_policy(device=str(self.env.device)))
+        stop, self.stop_reason, result = judge(self.evaluator, self.stop_rule,
+                                               self.get_inference_policy(device=str(self.env.device)),
+                                               self.logger.writer, it)
         self.alg.train_mode()  # get_inference_policy switched the models to evaluation mode
         self.evaluations.append((it, result))
-        if self.logger.writer is not None:
-            for key in ("error_mean", "success_rate", "falls"):
-                self.logger.writer.add_scalar(f"Eval/{key.removesuffix('_mean')}", result[key], it)
-        print(f"evaluation after iteration {it + 1}: Error {result['error_mean']:.4g}, success "
-              f"{result['success_rate']:.0%}, falls {result['falls']}/{result['rollouts']}", flush=True)
-        reason = self.stop_rule.update(result["error_mean"]) if self.stop_rule is not None else None
-        stop, self.stop_reason = reason is not None, reason
         if self.is_distributed:
             # rank 0's decision is every rank's, so all leave the loop at the same iteration
             flag = torch.tensor([1.0 if stop else 0.0], device=self.device)
             torch.distributed.broadcast(flag, src=0)
             stop = flag.item() == 1.0
         return stop
+
+    def exportable_policy(self):
+        """The actor as rsl_rl exports it to ONNX (inputs, outputs and dummy inputs named)."""
+        return self.alg.get_policy().as_onnx()
 
     @property
     def env_steps(self) -> int:
@@ -231,7 +231,7 @@ class Runner(OnPolicyRunner):
         if "actor_state_dict" not in loaded or "iter" not in loaded:
             raise UserError(f"checkpoint {path} is not a training checkpoint (model_<it>.pt of a run)")
         for part, model in (("actor", self.alg.actor), ("critic", self.alg.critic)):
-            diffs = _shape_mismatches(model.state_dict(), loaded.get(f"{part}_state_dict", {}))
+            diffs = shape_mismatches(model.state_dict(), loaded.get(f"{part}_state_dict", {}))
             if diffs:
                 raise UserError(f"checkpoint {path} does not fit this env ({part}): " + "; ".join(diffs))
         self.alg.load(loaded, load_cfg, strict)

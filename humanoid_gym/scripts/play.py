@@ -54,6 +54,7 @@ def play(args) -> dict:
         with torch.inference_mode():
             for step in range(args.steps):
                 obs, rew, dones, _ = env.step(policy(obs))
+                policy.reset(dones)
                 total_reward += rew
                 if getattr(policy, "blend_weights", None) is not None:
                     blend_weights.append(policy.blend_weights[0].cpu())

@@ -53,7 +53,7 @@ def sim2sim(args) -> dict:
     out_dir = os.path.join(run_dir, "exported")
     onnx_path = os.path.join(out_dir, f"{tag}_policy.onnx")
     if not os.path.isfile(onnx_path):  # play.py writes it; a run that was never played is exported here
-        export_onnx(runner.alg.get_policy(), onnx_path)
+        export_onnx(runner.exportable_policy(), onnx_path)
 
     warp = run_rollouts(env, runner.get_inference_policy(device=str(env.device)), args.rollouts)
     # the same env class on plain MuJoCo: one world on the CPU (stepping is sequential there anyway)

@@ -14,12 +14,13 @@ from humanoid_gym.utils.errors import UserError
 EXAMPLE = ("python humanoid_gym/scripts/train.py --task=h1_walking --num_envs=4096\n"
            "  python humanoid_gym/scripts/train.py --task=h1_walking --resume --load_run=-1 --max_iterations=500\n"
            "  python humanoid_gym/scripts/train.py --task=h1_buttonpress --method=mcp\n"
+           "  python humanoid_gym/scripts/train.py --task=h1_boxpush --method=dreamerv3 --vision=rgb   # 16 worlds\n"
            "  python humanoid_gym/scripts/train.py --task=h1_buttonpress --skills=reaching   # w/o Walking\n"
            "  python humanoid_gym/scripts/train.py --task=h1_walking --vision=rgb,depth   # head camera images\n"
            "  python humanoid_gym/scripts/train.py --task=g1_buttonpress --method=mcp --print_config   # by layer")
 EXTRA = [
     {"name": "--method", "type": str, "default": None,
-     "help": "skillblender (a task's default), ppo, hb, sequential, mcp, no_softmax (see rl/methods.py)"},
+     "help": "skillblender (a task's default), ppo, hb, sequential, mcp, no_softmax, dreamerv3 (see rl/methods.py)"},
     {"name": "--skills", "type": str, "default": None,
      "help": "a subset of the task's skills, e.g. walking,reaching (default: all of them)"},
     {"name": "--vision", "type": str, "default": None,
@@ -97,7 +98,7 @@ def train(args) -> str | None:
         try:
             runner.learn(train_cfg.runner.max_iterations, init_at_random_ep_len=True)
         except KeyboardInterrupt:  # Ctrl-C (or timeout --signal=INT) keeps what was learned so far
-            if run_dir is not None and runner.logger.tot_timesteps > 0:  # at least one iteration done
+            if run_dir is not None and runner.env_steps > runner.env_steps_before:  # something was learned here
                 path = os.path.join(run_dir, f"model_{runner.current_learning_iteration}.pt")
                 runner.save(path)
                 runs.mark_ended(run_dir, "interrupted", env_steps=runner.env_steps)

@@ -109,8 +109,8 @@ class RolloutCollector:
 
 def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_first_rollouts: int = 0,
                  skip_first_steps: int = 0, on_step=None):
-    """Step `env` with `policy` until `rollouts` rollouts have ended (after the skipped ones, see
-    RolloutCollector); returns them (metrics.Rollout). `on_step(step)`, if given, runs after
+    """Step `env` with `policy` (obs -> actions, and `reset(dones)` as rsl_rl's models have) until
+    `rollouts` rollouts have ended (after the skipped ones, see RolloutCollector); returns them (metrics.Rollout). `on_step(step)`, if given, runs after
     each env step (a video's frame)."""
     collector = RolloutCollector(env.num_envs, device=env.device, skip_first_rollouts=skip_first_rollouts,
                                  skip_first_steps=skip_first_steps)
@@ -122,6 +122,7 @@ def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_
     with torch.no_grad():
         while len(collector.rollouts) < rollouts and collector.step < max_steps:
             obs, _, dones, extras = env.step(policy(obs))
+            policy.reset(dones)  # a recurrent policy (DreamerV3) starts the ended worlds' next episode
             quantities = step_quantities(env.base_euler, env.root_pos[:, 2], env.torques, env.dof_vel)
             collector.record(quantities, env.evaluation_error(), env.rollout_boundary(), dones, extras["time_outs"],
                              env.evaluation_step_errors())

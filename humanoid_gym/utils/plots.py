@@ -51,6 +51,9 @@ class BlendWeightRecorder:
         self.weights.append(self.policy.blend_weights[self.env].detach().cpu())
         return actions
 
+    def reset(self, dones=None) -> None:
+        self.policy.reset(dones)
+
     def save(self, joint_names: list[str], dt: float, path: str, steps: int | None = None) -> str:
         import torch
 

@@ -230,6 +230,10 @@ class LeggedRobot(VecEnv):
         values = self._log_values.clone()
         self.extras["log"] = dict(zip(self._log_keys, values.unbind()))
         self.extras["time_outs"] = self.time_out_buf.clone()
+        if self.cfg.env.final_observations:
+            clip = self.cfg.normalization.clip_observations
+            self.extras["final_observations"] = TensorDict(
+                {"policy": self.final_policy_obs.clamp(-clip, clip)}, batch_size=[self.num_envs], device=self.device)
         return self.get_observations(), self.rew_buf.clone(), self.reset_buf.long(), self.extras
 
     def _post_physics_step(self) -> None:
@@ -247,6 +251,8 @@ class LeggedRobot(VecEnv):
         self.time_out_buf &= ~bad
         self.extras["time_outs"] = self.time_out_buf
         self._log_episode_sums(self.reset_buf, bad)
+        if self.cfg.env.final_observations:
+            self.final_policy_obs = self._policy_observation()
         self.reset_idx(self.reset_buf)
         self._compute_observations()
         if self.vision is not None:
@@ -385,6 +391,16 @@ class LeggedRobot(VecEnv):
             )
         ).to(self.device) * level
 
+    def _policy_observation(self, goal: torch.Tensor | None = None, proprio: torch.Tensor | None = None) -> torch.Tensor:
+        """[goal | proprio] of the current state, with the training noise when it is on."""
+        goal = self._goal_obs() if goal is None else goal
+        proprio = self.proprioception() if proprio is None else proprio
+        if self.cfg.noise.add_noise:
+            if not hasattr(self, "_noise_std"):
+                self._noise_std = self._proprio_noise_std()
+            proprio = proprio + torch.randn_like(proprio) * self._noise_std
+        return obs_fn.policy_observation(goal, proprio)
+
     def _compute_observations(self) -> None:
         proprio = self.proprioception()
         goal = self._goal_obs()
@@ -401,11 +417,7 @@ class LeggedRobot(VecEnv):
             ),
             dim=-1,
         )
-        if self.cfg.noise.add_noise:
-            if not hasattr(self, "_noise_std"):
-                self._noise_std = self._proprio_noise_std()
-            proprio = proprio + torch.randn_like(proprio) * self._noise_std
-        self.policy_obs = obs_fn.policy_observation(goal, proprio)
+        self.policy_obs = self._policy_observation(goal, proprio)
 
         k = self.cfg.env.critic_frame_stack
         if self.critic_history is None:

@@ -11,6 +11,9 @@ class LeggedRobotCfg(BaseConfig):
         num_envs = 4096
         episode_length_s = 24.0
         critic_frame_stack = 3  # privileged frames stacked for the critic, oldest first
+        # each step's extras["final_observations"]: the policy group before the resets, so an ended
+        # world's last observation is known (DreamerV3's replay needs it; PPO bootstraps without it)
+        final_observations = False
 
     class terrain:
         # "plane": flat ground (the tasks); "heightfield" or "boxes": the reference's rough tile grid
