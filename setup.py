@@ -29,5 +29,8 @@ setup(
         "onnx": ["onnxruntime>=1.18,<1.33", "onnx>=1.16,<1.24"],
         # view.py (viser; it pins websockets < 17) and its browser test (playwright drives the system Chromium)
         "viewer": ["viser==1.1.1", "playwright==1.65.2", "pillow>=10"],
+        # --method=dreamerv3 (rl/dreamer.py): sheeprl's DreamerV3 (it brings Lightning Fabric, Hydra,
+        # torchmetrics and gymnasium); 0.8.4 supports Python 3.10-3.13 and torch >= 2.6
+        "dreamer": ["sheeprl==0.8.4"],
     },
 )

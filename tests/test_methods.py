@@ -131,7 +131,7 @@ def test_bad_method_choices_are_one_clear_line():
         apply_method(_cfg(), "h1_buttonpress", "mpc")
     with pytest.raises(UserError, match="hb is not defined for farreach"):
         apply_method(_cfg("h1_farreach"), "h1_farreach", "hb")
-    with pytest.raises(UserError, match="task 'h1_walking' is a skill.*--method=ppo only"):
+    with pytest.raises(UserError, match="task 'h1_walking' is a skill.*--method=ppo or dreamerv3"):
         apply_method(_cfg("h1_walking"), "h1_walking", "mcp")
     with pytest.raises(UserError, match="task 'h1_buttonpress' has no skill 'squatting'; its skills: walking, reaching"):
         apply_method(_cfg(), "h1_buttonpress", "skillblender", ["squatting"])

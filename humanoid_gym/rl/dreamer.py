@@ -27,6 +27,7 @@ import copy
 import os
 import statistics
 import time
+import warnings
 
 import numpy as np
 import torch
@@ -35,6 +36,7 @@ from torch import nn
 
 from humanoid_gym.envs.base.vision import IMAGE_GROUPS
 from humanoid_gym.rl.evaluator import judge
+from humanoid_gym.rl.runner import shape_mismatches
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
 
@@ -285,7 +287,6 @@ class DreamerV3Runner:
 
     # ------------------------------------------------------------------------------ training
     def learn(self, num_learning_iterations: int, init_at_random_ep_len: bool = False) -> None:
-        from sheeprl.algos.dreamer_v3.dreamer_v3 import train
         from sheeprl.utils.utils import Ratio
         from torch.utils.tensorboard import SummaryWriter
 
@@ -352,7 +353,7 @@ class DreamerV3Runner:
                     self.player.init_states(ended)
             collect_time = time.time() - t0
             if self.policy_steps >= self.train_from and min(len(b) for b in self.buffer.buffer) >= sequence:
-                self._train(train, ratio(self.policy_steps - self.train_from))
+                self.train_steps(ratio(self.policy_steps - self.train_from))
             self.current_learning_iteration = it
             self._log(it, start_it, total_it, collect_time, time.time() - t0 - collect_time,
                       self.gradient_steps - grads_before, began, ended_returns, ended_lengths, errors)
@@ -372,10 +373,12 @@ class DreamerV3Runner:
             print(f"stopped after iteration {self.stopped_at + 1} ({self.env_steps:,} env-steps): "
                   f"{self.stop_reason}", flush=True)
 
-    def _train(self, train, steps: int) -> None:
+    def train_steps(self, steps: int) -> None:
         """`steps` gradient steps of sheeprl's DreamerV3 (`train`: world model, then actor and critic
-        in imagination), the target critic following the critic as its config says."""
+        in imagination) on batches from the replay buffer, the target critic following the critic as
+        its config says."""
         from sheeprl.algos.dreamer_v2.utils import sample_batches
+        from sheeprl.algos.dreamer_v3.dreamer_v3 import train
 
         critic_cfg = self.cfg.algo.critic
         for batch in sample_batches(self.fabric, self.cfg, self.buffer, steps) if steps > 0 else ():
@@ -408,9 +411,10 @@ class DreamerV3Runner:
         steps = self.steps_per_iteration * self.env.num_envs
         fps = steps / max(collect_time + learn_time, 1e-9)
         if self.writer is not None:
-            for name, value in self.aggregator.compute().items():
-                self.writer.add_scalar(name, float(value), it)
-            self.aggregator.reset()
+            if grads:  # the losses of this iteration's gradient steps
+                for name, value in self.aggregator.compute().items():
+                    self.writer.add_scalar(name, float(value), it)
+                self.aggregator.reset()
             scalars = {"Perf/total_fps": fps, "Perf/collection_time": collect_time, "Perf/learning_time": learn_time,
                        "Perf/gradient_steps_per_s": grads / max(learn_time, 1e-9), "Train/env_steps": self.policy_steps,
                        "Train/gradient_steps": self.gradient_steps}
@@ -450,8 +454,6 @@ class DreamerV3Runner:
         os.replace(tmp, path)  # a run stopped mid-write leaves no half checkpoint under the real name
 
     def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None) -> dict:
-        from humanoid_gym.rl.runner import shape_mismatches
-
         loaded = runs.load_checkpoint(path, map_location=map_location or self.device)
         if loaded.get("method") != "dreamerv3" or "iter" not in loaded:
             raise UserError(f"checkpoint {path} is not a DreamerV3 training checkpoint (model_<it>.pt of a "
@@ -486,7 +488,9 @@ class DreamerV3Runner:
     def export_policy_to_jit(self, path: str, filename: str = "policy.pt") -> None:
         step = self.exportable_policy()
         os.makedirs(path, exist_ok=True)
-        with torch.no_grad():
+        with torch.no_grad(), warnings.catch_warnings():
+            # sheeprl's GRU cell and categorical checks branch on shapes that are fixed here
+            warnings.simplefilter("ignore", torch.jit.TracerWarning)
             traced = torch.jit.trace(step, step.get_dummy_inputs(1), check_trace=False)
         traced.save(os.path.join(path, filename))
 

@@ -10,6 +10,7 @@ DreamerV3's runner (rl/dreamer.py) gives its recurrent policy step to both in th
 from __future__ import annotations
 
 import os
+import warnings
 
 import torch
 
@@ -27,14 +28,9 @@ def export_onnx(model, path: str) -> str:
     weights inside."""
     model = model.to("cpu").eval()
     os.makedirs(os.path.dirname(path), exist_ok=True)
-    torch.onnx.export(
-        model,
-        model.get_dummy_inputs(),
-        path,
-        export_params=True,
-        opset_version=18,
-        input_names=model.input_names,
-        output_names=model.output_names,
-        dynamo=False,
-    )
+    with warnings.catch_warnings():
+        # the tracer's notes on shape branches, which are fixed at the export's batch of 1
+        warnings.simplefilter("ignore", torch.jit.TracerWarning)
+        torch.onnx.export(model, model.get_dummy_inputs(), path, export_params=True, opset_version=18,
+                          input_names=model.input_names, output_names=model.output_names, dynamo=False)
     return path

@@ -5,7 +5,9 @@
 Columns (env-steps/s; one env step = `decimation` physics steps): physics alone (the captured
 step graph), the full env step (actions -> physics -> observations, rewards, resets), env +
 policy inference, and a whole PPO iteration (rollout + update), plus device memory in use.
-Each env count runs in a fresh process so memory figures do not mix. `--vision=rgb` (depth,
+Each env count runs in a fresh process so memory figures do not mix. `--method=dreamerv3` replaces the
+PPO column by DreamerV3's (rl/dreamer.py, its default S model): env-steps/s of acting (actor, env,
+replay buffer), gradient steps/s, and the env-steps/s of training at its replay ratio. `--vision=rgb` (depth,
 segmentation, points; comma-separated) turns the head camera's groups on at the config's resolution
 and adds world-renders/s of the render alone (refit + trace + read-out, every world).
 """
@@ -39,6 +41,8 @@ EXTRA = [
      "help": "ground: flat, or the rough tile grid as a heightfield or as boxes (default: the task's)"},
     {"name": "--terrain_tiles", "type": str, "default": None,
      "help": "rough grid ROWSxCOLS, e.g. 4x10 (default: the task's; boxes need a small grid)"},
+    {"name": "--method", "type": str, "default": None, "choices": ("ppo", "dreamerv3"),
+     "help": "the learner timed after the env: PPO (default) or DreamerV3 (default 16 envs)"},
     {"name": "--single", "action": "store_true", "help": "(internal) measure one env count, print JSON"},
 ]
 
@@ -63,7 +67,7 @@ def measure(args) -> dict:
     from humanoid_gym.utils import task_registry
 
     t0 = time.perf_counter()
-    env_cfg, _ = task_registry.get_cfgs(args.task)
+    env_cfg, train_cfg = task_registry.get_cfgs(args.task, method=args.method)
     update_from_dict(env_cfg, DYNAMICS[args.variant])
     if args.vision:
         env_cfg.vision.groups = parse_groups(args.vision)
@@ -74,7 +78,7 @@ def measure(args) -> dict:
     if args.graph or args.eager:
         env_cfg.sim.capture_env_step = bool(args.graph)
     env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
-    runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, log_root=None)
+    runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, train_cfg=train_cfg, log_root=None)
     setup_s = time.perf_counter() - t0
     n, dev = env.num_envs, env.device
 
@@ -105,16 +109,19 @@ def measure(args) -> dict:
         "env_step": _rate(env_step, args.steps, n, sync),
         "env_policy": _rate(env_and_policy, args.steps, n, sync),
     }
-    runner.alg.train_mode()
-    runner.learn(1)  # warm-up (allocations, autotuning)
-    sync()
-    start = time.perf_counter()
-    runner.learn(args.ppo_iterations)
-    sync()
-    per_iteration = (time.perf_counter() - start) / args.ppo_iterations
-    result["ppo_iteration_s"] = per_iteration
     result["variant"] = args.variant
-    result["ppo"] = n * train_cfg.runner.num_steps_per_env / per_iteration
+    if train_cfg.method.name == "dreamerv3":
+        result.update(_dreamer_rates(runner, args.ppo_iterations, sync))
+    else:
+        runner.alg.train_mode()
+        runner.learn(1)  # warm-up (allocations, autotuning)
+        sync()
+        start = time.perf_counter()
+        runner.learn(args.ppo_iterations)
+        sync()
+        per_iteration = (time.perf_counter() - start) / args.ppo_iterations
+        result["ppo_iteration_s"] = per_iteration
+        result["ppo"] = n * train_cfg.runner.num_steps_per_env / per_iteration
     if dev.type == "cuda":
         free, total = torch.cuda.mem_get_info(dev)
         result["memory_gb"] = (total - free) / 1e9
@@ -123,6 +130,28 @@ def measure(args) -> dict:
         result["memory_gb"] = float("nan")
         result["card"] = "cpu"
     return result
+
+
+def _dreamer_rates(runner, iterations: int, sync) -> dict:
+    """DreamerV3's acting env-steps/s (its actor, not the random warm-up), gradient steps/s, and
+    the env-steps/s both make at its replay ratio (gradient steps per env step)."""
+    n, steps = runner.env.num_envs, runner.steps_per_iteration
+    runner.random_until, runner.train_from = 0, float("inf")  # the actor acts; no gradient step while timing it
+    runner.learn(-(-int(runner.options.sequence_length) // steps))  # warm-up; every world's buffer holds a sequence
+    sync()
+    start = time.perf_counter()
+    runner.learn(iterations)
+    sync()
+    acting = n * steps * iterations / (time.perf_counter() - start)
+    runner.train_steps(2)  # warm-up
+    sync()
+    start = time.perf_counter()
+    runner.train_steps(iterations * 4)
+    sync()
+    gradient = iterations * 4 / (time.perf_counter() - start)
+    ratio = float(runner.options.replay_ratio)
+    return {"dreamer_acting": acting, "dreamer_gradient": gradient, "dreamer_ratio": ratio,
+            "dreamer_training": 1.0 / (1.0 / acting + ratio / gradient)}
 
 
 def _memory_cell(gb: float) -> str:
@@ -136,17 +165,20 @@ def table(results: list[dict], task: str) -> str:
     vision = results[0].get("vision")
     if vision:
         head += f"; head camera {vision}, renders = world-renders/s of the render alone"
+    dreamer = "dreamer_acting" in results[0]
+    learner = (f" DreamerV3 acting | gradient steps/s | training at replay ratio {results[0]['dreamer_ratio']:g} |"
+               if dreamer else " PPO iteration | s / iteration |")
     lines = [
         head,
-        "| envs | physics |" + (" renders |" if vision else "") + " env step | env + policy | PPO iteration | s / iteration | memory GB |",
-        "|---:|---:|" + ("---:|" if vision else "") + "---:|---:|---:|---:|---:|",
+        "| envs | physics |" + (" renders |" if vision else "") + " env step | env + policy |" + learner + " memory GB |",
+        "|---:|---:|" + ("---:|" if vision else "") + "---:|---:|" + ("---:|---:|---:|" if dreamer else "---:|---:|") + "---:|",
     ]
     for r in results:
         renders = f" {r['renders']:,.0f} |" if vision else ""
-        lines.append(
-            f"| {r['num_envs']} | {r['physics']:,.0f} |{renders} {r['env_step']:,.0f} | {r['env_policy']:,.0f} "
-            f"| {r['ppo']:,.0f} | {r['ppo_iteration_s']:.2f} | {_memory_cell(r['memory_gb'])} |"
-        )
+        learned = (f" {r['dreamer_acting']:,.0f} | {r['dreamer_gradient']:,.2f} | {r['dreamer_training']:,.1f} |" if dreamer
+                   else f" {r['ppo']:,.0f} | {r['ppo_iteration_s']:.2f} |")
+        lines.append(f"| {r['num_envs']} | {r['physics']:,.0f} |{renders} {r['env_step']:,.0f} | {r['env_policy']:,.0f} |"
+                     f"{learned} {_memory_cell(r['memory_gb'])} |")
     return "\n".join(lines)
 
 
@@ -186,6 +218,7 @@ def main() -> None:
         cmd += [f"--vision={args.vision}"] if args.vision else []
         cmd += [f"--terrain={args.terrain}"] if args.terrain else []
         cmd += [f"--terrain_tiles={args.terrain_tiles}"] if args.terrain_tiles else []
+        cmd += [f"--method={args.method}"] if args.method else []
         proc = subprocess.run(cmd, capture_output=True, text=True)
         line = [ln for ln in proc.stdout.splitlines() if ln.startswith("BENCHMARK_JSON ")]
         if proc.returncode != 0 or not line:
