@@ -106,7 +106,7 @@ class TaskRegistry:
         if method_env is not None:  # a method's own env settings (DreamerV3: 16 worlds, final observations)
             update_from_dict(env_cfg, {"env": to_dict(method_env)}, "env.")
         if layers is not None:
-            layers.record(f"method: {train_cfg.method.name}", train_cfg=train_cfg,
+            layers.record(f"method: {train_cfg.method.name}", env_cfg, train_cfg,
                           source=source_of(type(train_cfg.method)))
         if saved is not None:
             check_saved_types(env_cfg, saved["env"], where, "env.")

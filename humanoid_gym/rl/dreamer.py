@@ -43,17 +43,9 @@ from humanoid_gym.utils.errors import UserError
 SCREEN = 64  # DreamerV3's image encoder: a power of two, square, 4 x 4 after its last stage
 
 
-def _sheeprl():
-    try:
-        import sheeprl  # noqa: F401
-    except ImportError:
-        raise UserError("--method=dreamerv3 needs sheeprl: pip install -e \".[dreamer]\"") from None
-
-
 def sheeprl_config(options, num_envs: int, mlp_keys: list[str], cnn_keys: list[str], device: torch.device):
     """sheeprl's DreamerV3 config (its exp/dreamer_v3 preset with algo/dreamer_v3_<size>) with the
     method's options written in, as the attribute dict its functions read."""
-    _sheeprl()
     from hydra import compose, initialize_config_module
     from hydra.core.global_hydra import GlobalHydra
     from omegaconf import OmegaConf
@@ -87,18 +79,19 @@ def observation_keys(env) -> tuple[list[str], list[str]]:
     """(vector groups, image groups) DreamerV3 encodes and decodes: the policy observation and the
     vision groups the run turned on (the critic's privileged group is PPO's, not Dreamer's)."""
     groups = list(env.cfg.vision.groups)
+    if "segmentation" in groups:  # class ids, not intensities: the uint8 replay of [0, 1] images would clip them
+        raise UserError("DreamerV3 here observes rgb and depth images (and points), not segmentation")
     return ["policy", *[g for g in groups if g not in IMAGE_GROUPS]], [g for g in groups if g in IMAGE_GROUPS]
 
 
 def square_image(image: torch.Tensor) -> torch.Tensor:
     """(n, c, h, w) in [0, 1] -> (n, c, 64, 64) uint8, centred, zero rows or columns around it."""
-    n, c, h, w = image.shape
+    h, w = image.shape[-2:]
     if h > SCREEN or w > SCREEN:
         raise UserError(f"DreamerV3 takes images up to {SCREEN}x{SCREEN} pixels; vision.width x height is {w}x{h}")
     top, left = (SCREEN - h) // 2, (SCREEN - w) // 2
     image = F.pad(image, (left, SCREEN - w - left, top, SCREEN - h - top))
     return (image.clamp(0, 1) * 255).round().to(torch.uint8)
-
 
 
 def _unwrapped_rssm(rssm):
@@ -117,7 +110,8 @@ class DreamerPolicyStep(nn.Module):
 
     `is_first` (1 at an episode's first step) swaps the states for the learned initial ones and the
     previous action for zeros, as the world model does. The posterior is its mode and the action the
-    mean of sheeprl's continuous actor (tanh of its mean), scaled to the env's actions."""
+    mean of sheeprl's continuous actor (tanh of its mean), scaled to the env's actions. Images come
+    as `square_image` makes them (64 x 64, values 0-255)."""
 
     def __init__(self, encoder, rssm, actor, action_bound: float, obs_shapes: dict[str, tuple],
                  cnn_keys: list[str]) -> None:
@@ -162,8 +156,7 @@ class DreamerPolicyStep(nn.Module):
 
     def get_dummy_inputs(self, n: int = 1, device=None) -> tuple[torch.Tensor, ...]:
         """Inputs of `n` worlds at their first step (export traces the step with them)."""
-        dtype = {key: torch.uint8 if key in self.cnn_keys else torch.float32 for key in self.obs_shapes}
-        obs = [torch.zeros(n, *shape, dtype=dtype[key], device=device).float() for key, shape in self.obs_shapes.items()]
+        obs = [torch.zeros(n, *shape, device=device) for shape in self.obs_shapes.values()]
         return (*obs, torch.ones(n, device=device), *self.zero_state(n, device))
 
 
@@ -207,8 +200,7 @@ class DreamerV3Runner:
 
     def __init__(self, env, train_cfg, log_dir: str | None = None, device: str = "cpu", evaluator=None,
                  stop_rule=None, eval_interval: int = 100, verbose: bool = False) -> None:
-        _sheeprl()
-        import hydra
+            import hydra
         from lightning.fabric import Fabric
         from sheeprl.data.buffers import EnvIndependentReplayBuffer, SequentialReplayBuffer
 

@@ -17,6 +17,7 @@ or give a task's PPO config its own `class method(MCPCfg): ...`, used when --met
 from __future__ import annotations
 
 import copy
+import importlib.util
 import os
 
 from humanoid_gym import logs_dir
@@ -34,6 +35,7 @@ class SkillBlenderCfg(BaseConfig):
     runner_class_name = "humanoid_gym.rl.runner:Runner"  # rsl_rl's PPO
     composes_skills = True  # blends the task's `policy.skills`; --skills picks a subset
     from_scratch = False  # True: uses no skill, so it trains skills too (a skill task takes only these)
+    requires = []  # [a package the method needs, the setup.py extra that installs it]
     without = []  # the task's skills this run leaves out (--skills): the paper's "w/o Walking" ablations
 
     class options:  # keyword arguments of the actor's pipeline (rl/baselines.py)
@@ -112,6 +114,7 @@ class DreamerV3Cfg(SkillBlenderCfg):
     runner_class_name = "humanoid_gym.rl.dreamer:DreamerV3Runner"
     composes_skills = False
     from_scratch = True
+    requires = ["sheeprl", "dreamer"]
 
     class env:  # written into the run's env config (a resumed or rebuilt run keeps its own)
         # the paper's 16 worlds: a world model learns from every step it replays, so thousands of
@@ -185,6 +188,9 @@ def apply_method(train_cfg, task: str, method: str | None = None, skills: list[s
         method = own.name if own is not None else ("skillblender" if task_skills else "ppo")
     cfg = own if own is not None and own.name == method else method_cfg(method)()
     check_options(cfg)
+    package, extra = (list(cfg.requires) + ["", ""])[:2]
+    if package and importlib.util.find_spec(package) is None:
+        raise UserError(f"--method={method} needs {package}: pip install -e \".[{extra}]\"")
     if not task_skills and not cfg.from_scratch:
         scratch = [n for n, c in METHODS.items() if c.from_scratch]
         raise UserError(f"task '{task}' is a skill, trained from scratch: it takes --method={' or '.join(scratch)} "

@@ -109,20 +109,23 @@ class RolloutCollector:
 
 def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_first_rollouts: int = 0,
                  skip_first_steps: int = 0, on_step=None):
-    """Step `env` with `policy` (obs -> actions, and `reset(dones)` as rsl_rl's models have) until
-    `rollouts` rollouts have ended (after the skipped ones, see RolloutCollector); returns them (metrics.Rollout). `on_step(step)`, if given, runs after
-    each env step (a video's frame)."""
+    """Step `env` with `policy` (obs -> actions; its `reset(dones)`, if it has one, after each
+    step) until `rollouts` rollouts have ended (after the skipped ones, see RolloutCollector);
+    returns them (metrics.Rollout). `on_step(step)`, if given, runs after each env step (a video's
+    frame)."""
     collector = RolloutCollector(env.num_envs, device=env.device, skip_first_rollouts=skip_first_rollouts,
                                  skip_first_steps=skip_first_steps)
     if max_steps is None:  # every env ends a rollout at least once an episode
         per_env = math.ceil(rollouts / env.num_envs) + skip_first_rollouts + 1
         max_steps = skip_first_steps + per_env * env.max_episode_length
     obs = env.get_observations()
+    reset = getattr(policy, "reset", None)  # a recurrent policy (DreamerV3) starts the ended worlds' next episode
     # no_grad, not inference_mode: buffers the env re-creates here must stay usable outside
     with torch.no_grad():
         while len(collector.rollouts) < rollouts and collector.step < max_steps:
             obs, _, dones, extras = env.step(policy(obs))
-            policy.reset(dones)  # a recurrent policy (DreamerV3) starts the ended worlds' next episode
+            if reset is not None:
+                reset(dones)
             quantities = step_quantities(env.base_euler, env.root_pos[:, 2], env.torques, env.dof_vel)
             collector.record(quantities, env.evaluation_error(), env.rollout_boundary(), dones, extras["time_outs"],
                              env.evaluation_step_errors())
