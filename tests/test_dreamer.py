@@ -54,10 +54,6 @@ def dreamer_run(request, tmp_path_factory):
     from humanoid_gym.scripts.train import EXTRA, train
 
     task, vision = request.param
-    patch = pytest.MonkeyPatch()
-    patch.setenv("HUMANOID_GYM_LOGS", str(tmp_path_factory.mktemp("dreamer") / "logs"))
-    patch.setitem(methods.METHODS, "dreamerv3", SmallDreamerV3Cfg)
-    patch.setattr(registry.task_registry.train_cfgs[task].runner, "num_steps_per_env", STEPS)
     made = {}
     build = registry.build_runner
 
@@ -65,11 +61,15 @@ def dreamer_run(request, tmp_path_factory):
         made["runner"], made["log"] = build(env, train_cfg, *args, **kwargs), ActionLog(env)
         return made["runner"]
 
-    patch.setattr(registry, "build_runner", keep)
+    logs = str(tmp_path_factory.mktemp("dreamer") / "logs")
     argv = [f"--task={task}", "--method=dreamerv3", f"--num_envs={WORLDS}", "--device=cpu",
             f"--max_iterations={ITERATIONS}", *([f"--vision={vision}"] if vision else [])]
-    run = train(get_args(argv=argv, extra=EXTRA))
-    patch.undo()  # later rebuilds of the run read its config.yaml alone
+    with pytest.MonkeyPatch.context() as patch:  # undone after training: later rebuilds read config.yaml alone
+        patch.setenv("HUMANOID_GYM_LOGS", logs)
+        patch.setitem(methods.METHODS, "dreamerv3", SmallDreamerV3Cfg)
+        patch.setattr(registry.task_registry.train_cfgs[task].runner, "num_steps_per_env", STEPS)
+        patch.setattr(registry, "build_runner", keep)
+        run = train(get_args(argv=argv, extra=EXTRA))
     yield task, run, made["runner"], made["log"].actions
 
 

@@ -200,7 +200,7 @@ class DreamerV3Runner:
 
     def __init__(self, env, train_cfg, log_dir: str | None = None, device: str = "cpu", evaluator=None,
                  stop_rule=None, eval_interval: int = 100, verbose: bool = False) -> None:
-            import hydra
+        import hydra
         from lightning.fabric import Fabric
         from sheeprl.data.buffers import EnvIndependentReplayBuffer, SequentialReplayBuffer
 
@@ -404,7 +404,10 @@ class DreamerV3Runner:
         fps = steps / max(collect_time + learn_time, 1e-9)
         if self.writer is not None:
             if grads:  # the losses of this iteration's gradient steps
-                for name, value in self.aggregator.compute().items():
+                with warnings.catch_warnings():  # torchmetrics notes each metric the step did not update
+                    warnings.filterwarnings("ignore", message=".*compute.*before the ``update``")
+                    computed = self.aggregator.compute()
+                for name, value in computed.items():
                     self.writer.add_scalar(name, float(value), it)
                 self.aggregator.reset()
             scalars = {"Perf/total_fps": fps, "Perf/collection_time": collect_time, "Perf/learning_time": learn_time,

@@ -101,6 +101,9 @@ class NoSoftmaxCfg(SkillBlenderCfg):
     actor_class_name = "humanoid_gym.rl.baselines:NoSoftmaxActorCritic"
 
 
+PAPER_DREAMER_WORLDS = 16  # the paper's parallel envs for DreamerV3 (PPO: 4096)
+
+
 class DreamerV3Cfg(SkillBlenderCfg):
     """DreamerV3 from scratch (model-based): sheeprl's implementation (rl/dreamer.py) on the same env,
     reward, episodes and evaluation; states, or images with --vision=rgb. Its defaults are the
@@ -119,7 +122,7 @@ class DreamerV3Cfg(SkillBlenderCfg):
     class env:  # written into the run's env config (a resumed or rebuilt run keeps its own)
         # the paper's 16 worlds: a world model learns from every step it replays, so thousands of
         # worlds would only fill the replay buffer faster than its gradient steps can use it
-        num_envs = 16
+        num_envs = PAPER_DREAMER_WORLDS
         final_observations = True  # the last row of an episode in the replay buffer
 
     class options:
