@@ -1,5 +1,5 @@
 task: h1_squatting
-started: '2026-12-16T21:01:38.744693'
+started: '2026-12-16T22:09:51.487913'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -264,13 +264,13 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 2415
+    checkpoint: 3012
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 20
     experiment_name: h1_squatting
     full_log_interval: 50
-    load_run: 2026-12-16_20-58-40
+    load_run: 2026-12-16_21-01-34
     logger: tensorboard
     max_iterations: 37503
     num_steps_per_env: 24
@@ -283,6 +283,6 @@ train:
     threshold_evaluations: null
   seed: 5
 ended:
-  how: interrupted
-  at: '2026-12-16T21:29:05'
-  env_steps: 1941504
+  how: 'stopped: evaluation Error plateaued at 0.01569 (no 5% improvement in 5 evaluations)'
+  at: '2026-12-16T23:51:57'
+  env_steps: 11980800
