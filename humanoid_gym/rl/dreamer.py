@@ -203,6 +203,7 @@ class DreamerV3Runner:
         import hydra
         from lightning.fabric import Fabric
         from sheeprl.data.buffers import EnvIndependentReplayBuffer, SequentialReplayBuffer
+        from sheeprl.utils.utils import Ratio
 
         if not getattr(env.cfg.env, "final_observations", False):
             raise UserError("DreamerV3 needs each episode's final observation: set env.final_observations = True "
@@ -224,6 +225,8 @@ class DreamerV3Runner:
         self.buffer = EnvIndependentReplayBuffer(
             max(int(o.buffer_size) // env.num_envs, int(o.sequence_length)), n_envs=env.num_envs, memmap=False,
             buffer_cls=SequentialReplayBuffer, seed=int(train_cfg.seed))
+        self.ratio = Ratio(float(o.replay_ratio))  # gradient steps owed for the env steps since train_from
+        self.buffered_steps = 0  # rows of every world in the replay buffer (each holds at least these)
         self.current_learning_iteration = 0
         self.env_steps_before = 0  # of the runs this one resumed (their checkpoints' infos)
         self.policy_steps = 0  # env steps of all worlds, this process and the runs it resumed
@@ -279,7 +282,6 @@ class DreamerV3Runner:
 
     # ------------------------------------------------------------------------------ training
     def learn(self, num_learning_iterations: int, init_at_random_ep_len: bool = False) -> None:
-        from sheeprl.utils.utils import Ratio
         from torch.utils.tensorboard import SummaryWriter
 
         env, n = self.env, self.env.num_envs
@@ -289,7 +291,6 @@ class DreamerV3Runner:
             env.episode_length_buf = torch.randint_like(env.episode_length_buf, high=int(env.max_episode_length))
         if self.log_dir is not None and self.writer is None:
             self.writer = SummaryWriter(log_dir=self.log_dir, flush_secs=10)
-        ratio = Ratio(float(self.options.replay_ratio))
         sequence = int(self.options.sequence_length)
         rows = self._rows(env.get_observations())
         zeros = np.zeros((1, n, 1), dtype=np.float32)
@@ -312,6 +313,7 @@ class DreamerV3Runner:
                         actions = torch.cat(self.player.get_actions(self._player_obs(rows)), -1)
                     rows["actions"] = actions.cpu().numpy()
                     self.buffer.add(rows)
+                    self.buffered_steps += 1
                     obs, rewards, dones, extras = env.step(actions[0].to(env.device) * bound)
                     self.policy_steps += n
                     done = dones.bool()
@@ -344,8 +346,8 @@ class DreamerV3Runner:
                     rows["is_first"][:, ended] = 1.0
                     self.player.init_states(ended)
             collect_time = time.time() - t0
-            if self.policy_steps >= self.train_from and min(len(b) for b in self.buffer.buffer) >= sequence:
-                self.train_steps(ratio(self.policy_steps - self.train_from))
+            if self.policy_steps >= self.train_from and self.buffered_steps >= sequence:
+                self.train_steps(self.ratio(self.policy_steps - self.train_from))
             self.current_learning_iteration = it
             self._log(it, start_it, total_it, collect_time, time.time() - t0 - collect_time,
                       self.gradient_steps - grads_before, began, ended_returns, ended_lengths, errors)
