@@ -83,6 +83,8 @@ class OnnxPolicy:
         return {"is_first": np.ones(1, np.float32), **{k: np.zeros((1, n), np.float32) for k, n in self.states.items()}}
 
     def reset(self, dones=None) -> None:
-        for i, done in enumerate(dones.tolist() if dones is not None else [True] * len(self.memory or [])):
-            if done and self.memory is not None:
+        if self.memory is None:  # nothing stepped yet
+            return
+        for i, done in enumerate(dones.tolist() if dones is not None else [True] * len(self.memory)):
+            if done:
                 self.memory[i] = self._fresh()

@@ -36,6 +36,7 @@ from torch import nn
 
 from humanoid_gym.envs.base.vision import IMAGE_GROUPS
 from humanoid_gym.rl.evaluator import judge
+from humanoid_gym.rl.logger import iteration_line
 from humanoid_gym.rl.runner import shape_mismatches
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
@@ -68,7 +69,7 @@ def sheeprl_config(options, num_envs: int, mlp_keys: list[str], cnn_keys: list[s
         with initialize_config_module("sheeprl.configs", version_base="1.3"):
             cfg = compose("config", overrides=overrides)
     except Exception as e:  # a bad entry of method.options.sheeprl_overrides
-        raise UserError(f"sheeprl's DreamerV3 config refused {overrides[-len(o.sheeprl_overrides):] or overrides}: "
+        raise UserError(f"sheeprl's DreamerV3 config refused {list(o.sheeprl_overrides) or overrides}: "
                         f"{str(e).splitlines()[0]}") from None
     finally:
         GlobalHydra.instance().clear()
@@ -208,7 +209,7 @@ class DreamerV3Runner:
         if not getattr(env.cfg.env, "final_observations", False):
             raise UserError("DreamerV3 needs each episode's final observation: set env.final_observations = True "
                             "(rl/methods.DreamerV3Cfg does)")
-        self.env, self.device, self.log_dir, self.verbose = env, torch.device(device), log_dir, verbose
+        self.env, self.device, self.log_dir = env, torch.device(device), log_dir
         self.options = o = train_cfg.method.options
         self.steps_per_iteration = int(train_cfg.runner.num_steps_per_env)
         self.save_interval = int(train_cfg.runner.save_interval)
@@ -272,16 +273,13 @@ class DreamerV3Runner:
         rows.update({k: square_image(obs[k]).cpu().numpy()[None] for k in self.cnn_keys if k in obs.keys()})
         return rows
 
-    def _player_obs(self, rows: dict[str, np.ndarray]) -> dict[str, torch.Tensor]:
-        return {k: torch.as_tensor(v, device=self.device).float() / (255.0 if k in self.cnn_keys else 1.0)
-                - (0.5 if k in self.cnn_keys else 0.0) for k, v in rows.items()}
-
     @property
     def env_steps(self) -> int:
         return self.policy_steps
 
     # ------------------------------------------------------------------------------ training
     def learn(self, num_learning_iterations: int, init_at_random_ep_len: bool = False) -> None:
+        from sheeprl.algos.dreamer_v3.utils import prepare_obs
         from torch.utils.tensorboard import SummaryWriter
 
         env, n = self.env, self.env.num_envs
@@ -310,7 +308,9 @@ class DreamerV3Runner:
                     if self.policy_steps < self.random_until:
                         actions = torch.rand(1, n, env.num_actions, device=self.device) * 2 - 1
                     else:
-                        actions = torch.cat(self.player.get_actions(self._player_obs(rows)), -1)
+                        obs_keys = {k: rows[k] for k in self.obs_shapes}
+                        actions = torch.cat(self.player.get_actions(
+                            prepare_obs(self.fabric, obs_keys, cnn_keys=self.cnn_keys, num_envs=n)), -1)
                     rows["actions"] = actions.cpu().numpy()
                     self.buffer.add(rows)
                     self.buffered_steps += 1
@@ -422,18 +422,12 @@ class DreamerV3Runner:
                 scalars["Task/error"] = statistics.mean(errors)
             for name, value in scalars.items():
                 self.writer.add_scalar(name, value, it)
-        done = it + 1 - start_it
-        eta = int((time.time() - began) / done * (total_it - it - 1))
-        line = f"it {it + 1}/{total_it}  {fps:,.0f} steps/s  {grads} gradient steps"
+        eta = (time.time() - began) / (it + 1 - start_it) * (total_it - it - 1)
+        progress = f"{grads} gradient steps"
         if self.policy_steps < self.train_from:
-            line += f"  (filling the replay buffer: {self.policy_steps:,}/{self.train_from:,})"
-        if ended_returns:
-            line += f"  reward {statistics.mean(ended_returns):.2f}  ep len {statistics.mean(ended_lengths):.0f}"
-        else:
-            line += "  no episode ended yet"
-        if errors:
-            line += f"  error {statistics.mean(errors):.3f}"
-        print(f"{line}  ETA {eta // 3600}:{eta // 60 % 60:02d}:{eta % 60:02d}", flush=True)
+            progress += f"  (filling the replay buffer: {self.policy_steps:,}/{self.train_from:,})"
+        print(iteration_line(it, total_it, fps, ended_returns, ended_lengths,
+                             statistics.mean(errors) if errors else None, eta, progress), flush=True)
 
     # ------------------------------------------------------------------------------ checkpoints
     def _models(self) -> dict:

@@ -20,6 +20,21 @@ _ESCAPES = re.compile(r"\x1b\[[0-9;]*m")
 _BLOCK_ITERATION = re.compile(r"Learning iteration (\d+)/(\d+)")
 
 
+def iteration_line(it: int, total_it: int, fps: float, rewards, lengths, error: float | None, eta_s: float,
+                   progress: str = "") -> str:
+    """The compact console line of an iteration (`it` counted from 0): `rewards` and `lengths` of
+    the episodes ended lately (empty: none yet), the logged Error (None: nothing measured yet), and
+    `progress`, the learner's own words after the rate."""
+    line = f"it {it + 1}/{total_it}  {fps:,.0f} steps/s" + (f"  {progress}" if progress else "")
+    if rewards:
+        line += f"  reward {statistics.mean(rewards):.2f}  ep len {statistics.mean(lengths):.0f}"
+    else:  # a held Error would read 0 here: nothing has been measured yet
+        line += "  no episode ended yet"
+    if error is not None:
+        line += f"  error {error:.3f}"
+    return f"{line}  ETA {datetime.timedelta(seconds=int(eta_s))}"
+
+
 class CompactLogger(Logger):
     """Takes rsl_rl's Logger arguments plus `full_log_interval` and `verbose`. After each `log`,
     `error` is the iteration's mean logged Task/error, or None while it means nothing yet."""
@@ -62,12 +77,5 @@ class CompactLogger(Logger):
             return
         steps = self.cfg["num_steps_per_env"] * self.num_envs * self.gpu_world_size
         fps = steps / max(collect_time + learn_time, 1e-9)
-        eta = datetime.timedelta(seconds=int(self.tot_time / done * (total_it - it - 1)))
-        line = f"it {it + 1}/{total_it}  {fps:,.0f} steps/s"
-        if self.rewbuffer:
-            line += f"  reward {statistics.mean(self.rewbuffer):.2f}  ep len {statistics.mean(self.lenbuffer):.0f}"
-        else:  # the held Error would read 0 here: nothing has been measured yet
-            line += "  no episode ended yet"
-        if self.error is not None:
-            line += f"  error {self.error:.3f}"
-        print(f"{line}  ETA {eta}", flush=True)
+        eta = self.tot_time / done * (total_it - it - 1)
+        print(iteration_line(it, total_it, fps, self.rewbuffer, self.lenbuffer, self.error, eta), flush=True)
