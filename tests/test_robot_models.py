@@ -139,3 +139,54 @@ def test_fixed_base_pd_tracks_random_targets(robot):
             mujoco.mj_step(m, d)
         err = np.abs(d.qpos[qadr] - target)
         assert err.max() < 0.05, f"{names[int(err.argmax())]} off by {err.max():.3f} rad"
+
+
+def lowest_squat(m, clearance=0.02, com_margin=0.02, steps=60):
+    """Lowest pelvis height above the soles over symmetric squats with the soles flat, the pelvis
+    level, the centre of mass over the feet (com_margin inside the sole box, fore-aft) and no other
+    collider within `clearance` of the ground; a grid over the knee and ankle-pitch ranges, the hip
+    pitch keeping the sole flat."""
+    d = mujoco.MjData(m)
+
+    def qpos_index(key):
+        return [m.jnt_qposadr[i] for i in range(m.njnt) if key in m.joint(i).name]
+
+    hip, knee, ankle = qpos_index("hip_pitch"), qpos_index("knee"), qpos_index("ankle_pitch") or qpos_index("ankle")
+    joint_range = {adr: m.jnt_range[i] for i, adr in enumerate(m.jnt_qposadr)}
+    feet = {m.site_bodyid[m.site(side + "_foot").id] for side in ("left", "right")}
+    sole = next(g for g in range(m.ngeom) if m.geom_bodyid[g] in feet and m.geom_contype[g])
+    others = [g for g in range(m.ngeom) if m.geom_contype[g] and m.geom_bodyid[g] not in feet]
+    lowest = np.inf
+    for k in np.linspace(*joint_range[knee[0]], steps):
+        for a in np.linspace(*joint_range[ankle[0]], steps):
+            h = -(k + a)  # all three pitch axes are parallel: the sole stays level
+            if not joint_range[hip[0]][0] <= h <= joint_range[hip[0]][1]:
+                continue
+            d.qpos[:] = 0
+            d.qpos[2], d.qpos[3] = 2.0, 1.0
+            d.qpos[hip], d.qpos[knee], d.qpos[ankle] = h, k, a
+            mujoco.mj_kinematics(m, d)
+            mujoco.mj_comPos(m, d)
+            ground = d.geom_xpos[sole][2] - m.geom_size[sole][2]
+            if abs(d.subtree_com[1][0] - d.geom_xpos[sole][0]) > m.geom_size[sole][0] - com_margin:
+                continue
+            bottoms = [d.geom_xpos[g][2] - (np.abs(d.geom_xmat[g].reshape(3, 3)[2]) @ m.geom_size[g]
+                                            if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX else m.geom_rbound[g])
+                       for g in others]
+            if min(bottoms) - ground >= clearance:
+                lowest = min(lowest, d.xpos[1][2] - ground)
+    return lowest
+
+
+@pytest.mark.parametrize("robot", sorted(ROBOTS))
+def test_squat_targets_are_reachable(robot):
+    """Squatting's target clip lies within the pelvis heights the robot can hold: the lower clip at or
+    above the lowest level-pelvis squat (H1's knee stops at 2.05 rad: about 0.70 m, not the
+    reference's 0.2), the upper at or below the standing height at the default pose."""
+    from humanoid_gym.registry import task_registry
+
+    env_cfg, _ = task_registry.get_cfgs(f"{robot}_squatting")
+    low, high = env_cfg.goals.height_range
+    lowest = lowest_squat(mujoco.MjModel.from_xml_path(robot_file(robot)))
+    assert lowest - 0.005 <= low, f"targets from {low} m, but the lowest squat found is {lowest:.3f} m"
+    assert high <= ROBOTS[robot][2]

@@ -50,10 +50,11 @@ def test_per_robot_numbers_follow_the_reference():
     for robot, radius in (("h1", 0.25), ("g1", 0.15), ("h1_2", 0.25)):
         assert cfg[f"{robot}_reaching"].goals.wrist_max_radius == radius
         assert cfg[f"{robot}_stepping"].goals.feet_max_radius == radius
-    # squatting: N(base height target, 0.2), upper clip = standing pelvis height - 1 cm (defect 12)
-    for robot, mean, top in (("h1", 0.89, 0.971), ("g1", 0.728, 0.732), ("h1_2", 1.0, 0.955)):
+    # squatting: N(base height target, 0.2), upper clip = standing pelvis height - 1 cm (defect 12),
+    # lower clip = the lowest squat the model can hold (test_robot_models), G1's the reference's 0.2
+    for robot, mean, low, top in (("h1", 0.89, 0.70, 0.971), ("g1", 0.728, 0.2, 0.732), ("h1_2", 1.0, 0.76, 0.955)):
         goals = cfg[f"{robot}_squatting"].goals
-        assert (goals.height_mean, goals.height_std, goals.height_range) == (mean, 0.2, [0.2, top])
+        assert (goals.height_mean, goals.height_std, goals.height_range) == (mean, 0.2, [low, top])
     assert cfg["g1_reaching"].goals.left_wrist_box == [[-0.05, 0.15], [-0.05, 0.15], [-0.15, 0.15]]
     assert cfg["g1_reaching"].goals.right_wrist_box == [[-0.05, 0.15], [-0.15, 0.05], [-0.15, 0.15]]
     assert cfg["h1_reaching"].goals.right_wrist_box == [[-0.10, 0.25], [-0.25, 0.10], [-0.25, 0.25]]
@@ -153,7 +154,7 @@ def test_squat_heights_are_a_gaussian_clipped_to_the_reachable_range(skill_env):
     at_top = float((z >= hi - 1e-6).float().mean())
     assert abs(at_top - 0.342) < 0.02
     assert abs(float(z.median()) - 0.89) < 0.01  # both clips are beyond the median
-    assert abs(float((z <= lo + 1e-6).float().mean()) - 0.0002) < 0.001  # P(N(0.89, 0.2) < 0.2)
+    assert abs(float((z <= lo + 1e-6).float().mean()) - 0.171) < 0.02  # P(N(0.89, 0.2) < 0.70)
 
 
 def test_stepping_moves_one_foot_on_the_circle_and_keeps_the_other(skill_env):

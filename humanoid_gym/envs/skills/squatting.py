@@ -25,12 +25,15 @@ class SquattingCfg(GoalSkillCfg):
         terminate_after_contacts_on = GoalSkillCfg.asset.terminate_after_contacts_on + ["hip", "knee"]
 
     class goals(GoalSkillCfg.goals):
-        # target ~ N(height_mean, height_std) clipped to height_range. The reference's upper clip
-        # (1.1 m) is above the pelvis height H1 can reach; the clip here is the standing pelvis height
-        # at the default pose minus 1 cm (H1 0.981 m)
+        # target ~ N(height_mean, height_std) clipped to height_range. The reference's clips (0.2 and
+        # 1.1 m) lie outside the pelvis heights H1 can hold, so 17 % of its targets could not be
+        # met by any policy; the clips here are the lowest squat with the soles flat, the pelvis
+        # level and the centre of mass over the feet (H1 0.697 m: the knee stops at 2.05 rad) and
+        # the standing pelvis height at the default pose minus 1 cm (H1 0.981 m); a robot's own
+        # are checked against its model by tests/test_robot_models.py
         height_mean = 0.89
         height_std = 0.2
-        height_range = [0.2, 0.971]
+        height_range = [0.70, 0.971]
 
     class rewards(GoalSkillCfg.rewards):
         class scales(GoalSkillCfg.rewards.scales):
