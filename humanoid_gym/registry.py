@@ -218,7 +218,8 @@ def make_evaluator(env, train_cfg) -> tuple[Evaluator | None, StopRule | None]:
     paper, threshold = cfg.evaluation.paper, cfg.evaluation.success_threshold
     evaluator = Evaluator(type(env)(cfg=cfg, device=str(env.device)), int(r.eval_rollouts), threshold,
                           paper.falls_in_error, paper.skip_first_rollouts, paper.skip_first_steps)
-    return evaluator, StopRule(r.plateau_patience, r.plateau_min_improvement, threshold, r.threshold_evaluations)
+    return evaluator, StopRule(r.plateau_patience, r.plateau_min_improvement, threshold, r.threshold_evaluations,
+                               env.idle_error())
 
 
 def _close_run(run_dir: str) -> None:

@@ -169,6 +169,8 @@ def test_stepping_moves_one_foot_on_the_circle_and_keeps_the_other(skill_env):
     angles = torch.atan2(moving[:, 1], moving[:, 0])
     counts = torch.histc(angles, bins=4, min=-math.pi, max=math.pi)
     assert (counts > 0.2 * 20000).all()  # every direction
+    # feet kept at home score the mean |offset| component: the stop rule's idle level
+    assert abs(float(offsets.abs().mean()) - env.idle_error()) < 0.002
 
 
 # ------------------------------------------------------------------------- targets and frames

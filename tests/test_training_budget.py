@@ -45,6 +45,16 @@ def test_plateau_rule_stops_after_patience_evaluations_without_a_relative_improv
     assert rule.update(math.nan) is None and rule.update(math.nan) is not None  # no completed rollout twice
 
 
+def test_plateau_does_not_count_evaluations_at_the_idle_error():
+    """Stepping that stands but does not step yet (Error at its feet-at-home level) goes on training."""
+    rule = StopRule(plateau_patience=2, plateau_min_improvement=0.05, idle_error=0.08)
+    assert all(rule.update(e) is None for e in (0.19, 0.1, 0.094, 0.093, 0.093, 0.094, 0.093, 0.08))
+    assert rule.update(0.07) is None and rule.update(0.069) is None  # under it: the patience counts
+    assert "plateaued at 0.068" in rule.update(0.068)
+    nan = StopRule(plateau_patience=2, plateau_min_improvement=0.05, idle_error=0.08)
+    assert nan.update(math.nan) is None and nan.update(math.nan) is not None  # NaN still counts
+
+
 def test_threshold_rule_needs_k_evaluations_in_a_row_under_the_threshold():
     rule = StopRule(plateau_patience=100, plateau_min_improvement=0.05, threshold=0.1, threshold_evaluations=3)
     assert [rule.update(e) for e in (0.5, 0.09, 0.2, 0.09, 0.08)] == [None] * 5  # the 0.2 broke the run of three

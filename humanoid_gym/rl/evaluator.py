@@ -6,7 +6,9 @@ Eval/error, Eval/success_rate, Eval/falls. `StopRule` reads those evaluations:
 
 - plateau (skills and tasks): the best Error so far improves when an evaluation is below
   best · (1 − plateau_min_improvement); after `plateau_patience` evaluations in a row without an
-  improvement the run stops (its Error has stopped improving);
+  improvement the run stops (its Error has stopped improving); evaluations at or above the env's
+  `idle_error()` (the Error of a policy that holds its pose: stepping's feet kept at home) do not
+  count, since there learning has not started yet, not stopped;
 - threshold (tasks, `threshold_evaluations` set): the run stops once that many evaluations in a row
   had a mean Error under the task's paper success threshold.
 
@@ -28,8 +30,9 @@ STOP_RULES = ("evaluation", "none")
 
 class StopRule:
     def __init__(self, plateau_patience: int, plateau_min_improvement: float, threshold: float | None = None,
-                 threshold_evaluations: int | None = None) -> None:
+                 threshold_evaluations: int | None = None, idle_error: float | None = None) -> None:
         self.plateau_patience = max(int(plateau_patience), 1)
+        self.idle_error = idle_error
         self.min_improvement = float(plateau_min_improvement)
         self.threshold = threshold if threshold_evaluations else None
         self.threshold_evaluations = int(threshold_evaluations or 0)
@@ -44,7 +47,8 @@ class StopRule:
         if math.isfinite(error) and (first or error < self.best * (1.0 - self.min_improvement)):
             self.best, self.without_improvement = error, 0
         else:
-            self.without_improvement += 1
+            if not (math.isfinite(error) and self.idle_error is not None and error >= self.idle_error):
+                self.without_improvement += 1
             if error < self.best:  # a small gain still moves the best, not the patience
                 self.best = error
         under = self.threshold is not None and error < self.threshold

@@ -566,6 +566,12 @@ class LeggedRobot(VecEnv):
         at the steps where `rollout_boundary()` is True."""
         raise NotImplementedError(f"{type(self).__name__} defines no evaluation_error()")
 
+    def idle_error(self) -> float | None:
+        """The mean Error a policy gets by holding its pose, where that is well above what the skill
+        should reach (stepping: feet kept at home); the stop rule's plateau does not count evaluations
+        at or above it. None: no such level."""
+        return None
+
     def evaluation_step_errors(self) -> dict[str, torch.Tensor]:
         """Errors (num_envs,) of this step that evaluate.py averages over every step beside the
         Error (walking: the reference's per-step velocity errors); none by default."""

@@ -82,6 +82,12 @@ class SteppingEnv(GoalSkillEnv):
     def _reward_feet_pos(self):
         return self.kernel(self.foot_error())
 
+    def idle_error(self) -> float:
+        """Feet kept at home: one of the four components is off by r·|cos θ| or r·|sin θ| for a
+        uniform θ, the others by 0, so the mean is r·(4/π)/4 = r/π (H1: 0.080 m). A policy that has
+        learned to stand but not yet to step sits here, and must not be stopped as plateaued."""
+        return self.cfg.goals.feet_max_radius / math.pi
+
     def evaluation_error(self) -> torch.Tensor:
         """Mean |foot xy − target xy| over both feet [m]."""
         return self.foot_error().abs().mean(dim=(1, 2))
