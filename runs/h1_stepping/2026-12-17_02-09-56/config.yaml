@@ -1,5 +1,5 @@
 task: h1_stepping
-started: '2026-12-17T00:16:37.055481'
+started: '2026-12-17T02:10:01.083864'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -264,25 +264,21 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: -1
+    checkpoint: 1099
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_stepping
     full_log_interval: 50
-    load_run: -1
+    load_run: 2026-12-17_01-17-08
     logger: tensorboard
     max_iterations: 37503
     num_steps_per_env: 24
     plateau_min_improvement: 0.05
     plateau_patience: 5
-    resume: false
+    resume: true
     run_name: ''
     save_interval: 100
     stop_rule: evaluation
     threshold_evaluations: null
   seed: 5
-ended:
-  how: interrupted
-  at: '2026-12-17T00:51:52'
-  env_steps: 1010688
