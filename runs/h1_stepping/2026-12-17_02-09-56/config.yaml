@@ -282,3 +282,7 @@ train:
     stop_rule: evaluation
     threshold_evaluations: null
   seed: 5
+ended:
+  how: interrupted
+  at: '2026-12-17T03:22:01'
+  env_steps: 6328320
