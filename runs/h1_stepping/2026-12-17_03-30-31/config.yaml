@@ -1,5 +1,5 @@
 task: h1_stepping
-started: '2026-12-17T02:10:01.083864'
+started: '2026-12-17T03:30:35.956529'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -264,13 +264,13 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 1099
+    checkpoint: 2059
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_stepping
     full_log_interval: 50
-    load_run: 2026-12-17_01-17-08
+    load_run: 2026-12-17_02-09-56
     logger: tensorboard
     max_iterations: 37503
     num_steps_per_env: 24
@@ -284,5 +284,5 @@ train:
   seed: 5
 ended:
   how: interrupted
-  at: '2026-12-17T03:22:01'
-  env_steps: 6328320
+  at: '2026-12-17T03:57:37'
+  env_steps: 7895040
