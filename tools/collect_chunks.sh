@@ -22,8 +22,10 @@ for tgz in "$from"/*.tgz; do
   tar xzf "$tgz" -C "$tmp"
   grep -q '/model_[0-9]*\.pt$' <<< "$listing" || { echo "$task: no checkpoint in $tgz, kept the old chunk"; rm -rf "$tmp"; continue; }
   for old in runs/"$task"/*/; do
-    [ -d "$old" ] && [ "$(basename "$old")" != "$name" ] || continue
+    [ -d "$old" ] || continue
+    # the same run collected again (a run trained on in place) carries the earlier chunks' events too
     cp -n "$old"/events.out.tfevents.* "$tmp/$name/" 2>/dev/null || true
+    [ "$(basename "$old")" != "$name" ] || continue
     git rm -rq --cached "$old" 2>/dev/null || true
     rm -rf "$old"
   done
