@@ -66,6 +66,21 @@ def actuated(m):
     return names, m.jnt_qposadr[joint_ids], m.jnt_range[joint_ids]
 
 
+def collider_bottom(m, d, g):
+    """World z of the lowest point of collider `g` (box, sphere or capsule) at the pose in `d`."""
+    R = d.geom_xmat[g].reshape(3, 3)
+    size = m.geom_size[g]
+    if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX:
+        extent = np.abs(R[2]) @ size
+    elif m.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE:
+        extent = size[0]
+    elif m.geom_type[g] == mujoco.mjtGeom.mjGEOM_CAPSULE:
+        extent = abs(R[2, 2]) * size[1] + size[0]
+    else:
+        pytest.fail(f"unexpected collider type {m.geom_type[g]}")
+    return d.geom_xpos[g][2] - extent
+
+
 @pytest.mark.parametrize("robot", sorted(ROBOTS))
 def test_mass_and_joint_order(robot):
     mass, joints, _ = ROBOTS[robot]
@@ -89,22 +104,7 @@ def test_standing_height_at_default_pose(robot):
     d.qpos[qadr] = default_angles(names)
     d.qpos[2] = 2.0
     mujoco.mj_forward(m, d)
-    lowest = np.inf
-    for g in range(m.ngeom):
-        if m.geom_contype[g] == 0 and m.geom_conaffinity[g] == 0:
-            continue
-        # lowest point of the geom along world z, from its bounding box in its own frame
-        R = d.geom_xmat[g].reshape(3, 3)
-        size = m.geom_size[g]
-        if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX:
-            extent = np.abs(R[2]) @ size
-        elif m.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE:
-            extent = size[0]
-        elif m.geom_type[g] == mujoco.mjtGeom.mjGEOM_CAPSULE:
-            extent = abs(R[2, 2]) * size[1] + size[0]
-        else:
-            pytest.fail(f"unexpected collider type {m.geom_type[g]}")
-        lowest = min(lowest, d.geom_xpos[g][2] - extent)
+    lowest = min(collider_bottom(m, d, g) for g in range(m.ngeom) if m.geom_contype[g] or m.geom_conaffinity[g])
     assert abs((2.0 - lowest) - height) < 0.02
     assert d.ncon == 0, "self-contacts at the default pose"
 
@@ -170,10 +170,7 @@ def lowest_squat(m, clearance=0.02, com_margin=0.02, steps=60):
             ground = d.geom_xpos[sole][2] - m.geom_size[sole][2]
             if abs(d.subtree_com[1][0] - d.geom_xpos[sole][0]) > m.geom_size[sole][0] - com_margin:
                 continue
-            bottoms = [d.geom_xpos[g][2] - (np.abs(d.geom_xmat[g].reshape(3, 3)[2]) @ m.geom_size[g]
-                                            if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX else m.geom_rbound[g])
-                       for g in others]
-            if min(bottoms) - ground >= clearance:
+            if min(collider_bottom(m, d, g) for g in others) - ground >= clearance:
                 lowest = min(lowest, d.xpos[1][2] - ground)
     return lowest
 
