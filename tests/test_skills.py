@@ -52,7 +52,7 @@ def test_per_robot_numbers_follow_the_reference():
         assert cfg[f"{robot}_stepping"].goals.feet_max_radius == radius
     # squatting: N(base height target, 0.2), upper clip = standing pelvis height - 1 cm (defect 12),
     # lower clip = the lowest squat the model can hold (test_robot_models), G1's the reference's 0.2
-    for robot, mean, low, top in (("h1", 0.89, 0.70, 0.971), ("g1", 0.728, 0.2, 0.732), ("h1_2", 1.0, 0.76, 0.955)):
+    for robot, mean, low, top in (("h1", 0.89, 0.70, 0.971), ("g1", 0.728, 0.2, 0.732), ("h1_2", 1.0, 0.62, 0.955)):
         goals = cfg[f"{robot}_squatting"].goals
         assert (goals.height_mean, goals.height_std, goals.height_range) == (mean, 0.2, [low, top])
     assert cfg["g1_reaching"].goals.left_wrist_box == [[-0.05, 0.15], [-0.05, 0.15], [-0.15, 0.15]]

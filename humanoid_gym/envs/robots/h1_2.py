@@ -18,9 +18,9 @@ H1_2 = Robot(
         # the reference ends H1-2's squatting and stepping as its reaching: legs may touch
         "squatting": {
             "asset": {"terminate_after_contacts_on": UPPER_BODY_FALL},
-            # the lowest level-pelvis squat with the centre of mass over the feet (0.752 m) and the
+            # the lowest level-pelvis squat with the centre of mass over the feet (0.619 m) and the
             # standing pelvis height 0.965 m - 1 cm (the reference clipped at 0.2 and 1.1)
-            "goals": {"height_mean": 1.0, "height_range": [0.76, 0.955]},
+            "goals": {"height_mean": 1.0, "height_range": [0.62, 0.955]},
         },
         "stepping": {"asset": {"terminate_after_contacts_on": UPPER_BODY_FALL}},
         "packagelift": {"rewards": {"scales": {"wrist_box_distance": 10.0}}},
