@@ -130,6 +130,7 @@ class TaskRegistry:
         update_cfg_from_args(env_cfg, None, args)
         seed = getattr(args, "seed", None)
         set_seed(seed if seed is not None else self.train_cfgs[name].seed)
+        use_threads(env_cfg.sim.threads)
         env = task_class(cfg=env_cfg, device=_device(args))
         return env, env_cfg
 
@@ -168,6 +169,16 @@ def _device(args) -> str:
     return getattr(args, "device", None) or default_device()
 
 
+def use_threads(threads: int) -> None:
+    """This process's CPU threads: torch's intra-op pool (its default, every core, is what collapses
+    when another process shares the machine); the C engine reads sim.threads itself."""
+    threads = int(threads)
+    if threads < 1:
+        raise UserError(f"sim.threads must be at least 1 (got {threads})")
+    torch.set_num_threads(threads)
+    os.environ["OMP_NUM_THREADS"] = str(threads)  # for libraries that start their pools later
+
+
 def update_cfg_from_args(env_cfg, train_cfg, args):
     """legged_gym's one place where command-line values enter a config: --num_envs into `env_cfg`
     (without it, on the CPU, a config's thousands of worlds become CPU_NUM_ENVS), the run flags and
@@ -176,6 +187,8 @@ def update_cfg_from_args(env_cfg, train_cfg, args):
         num_envs = getattr(args, "num_envs", None)
         if num_envs is not None:
             env_cfg.env.num_envs = num_envs
+        if getattr(args, "threads", None) is not None:
+            env_cfg.sim.threads = args.threads
         elif torch.device(_device(args)).type == "cpu" and env_cfg.env.num_envs > 4 * CPU_NUM_ENVS:
             env_cfg.env.num_envs = CPU_NUM_ENVS  # a laptop-sized default; the GPU default stays the config's
     if train_cfg is not None and args is not None:
@@ -213,13 +226,15 @@ def make_evaluator(env, train_cfg) -> tuple[Evaluator | None, StopRule | None]:
     if r.stop_rule == "none" or type(env).evaluation_error is LeggedRobot.evaluation_error:
         return None, None
     cfg = copy.deepcopy(env.cfg)
+    disable_training_randomisation(cfg)  # as evaluate.py: the tables' protocol, not training's noise
     apply_evaluation_overrides(cfg, "paper")
     cfg.env.num_envs = int(r.eval_worlds)
     paper, threshold = cfg.evaluation.paper, cfg.evaluation.success_threshold
     evaluator = Evaluator(type(env)(cfg=cfg, device=str(env.device)), int(r.eval_rollouts), threshold,
                           paper.falls_in_error, paper.skip_first_rollouts, paper.skip_first_steps)
+    # the idle level under the protocol's own goals (walking: its fixed evaluation command)
     return evaluator, StopRule(r.plateau_patience, r.plateau_min_improvement, threshold, r.threshold_evaluations,
-                               env.idle_error())
+                               evaluator.env.idle_error(), r.min_env_steps)
 
 
 def _close_run(run_dir: str) -> None:

@@ -80,10 +80,14 @@ def test_every_skill_env_puts_its_goal_first_in_the_observation(skill_env, task)
     error = {"reaching": lambda: env.wrist_error(), "squatting": lambda: env.height_error(),
              "stepping": lambda: env.foot_error()}[skill]()
     assert torch.allclose(obs[:, : env.goal_dim], error.reshape(env.num_envs, -1).clamp(-18, 18), atol=1e-6)
-    # homes: wrists in front of the pelvis and feet below it, mirrored left/right
-    assert (env.wrist_home[:, 0] > 0.1).all() and (env.foot_home[:, 2] < -0.6).all()
-    assert env.wrist_home[0, 1] > 0.1 and torch.allclose(env.wrist_home[0, 1], -env.wrist_home[1, 1], atol=1e-4)
-    assert env.foot_home[0, 1] > 0.05 and torch.allclose(env.foot_home[0, 1], -env.foot_home[1, 1], atol=1e-4)
+    # homes: wrists in front of the pelvis and feet below it, mirrored left/right at the exact
+    # default pose; each env's own homes are taken with the reset's joint noise, so they differ
+    assert (env.wrist_home[..., 0] > 0.1).all() and (env.foot_home[..., 2] < -0.6).all()
+    wrist, foot = (env._sites_at_default_pose(sites)[0] for sites in (env.wrist_sites, env.foot_sites))
+    assert wrist[0, 1] > 0.1 and torch.allclose(wrist[0, 1], -wrist[1, 1], atol=1e-4)
+    assert foot[0, 1] > 0.05 and torch.allclose(foot[0, 1], -foot[1, 1], atol=1e-4)
+    spread = (env.foot_home - foot).norm(dim=-1)
+    assert 0.003 < float(spread.max()) < 0.15, "homes are the default stance give or take the reset's joint noise"
     # the pelvis touching anything ends an episode, the feet never do; knees only where §7.4 says
     terminating = {env.body_names[i] for i in env.termination_bodies.tolist()}
     assert "pelvis" in terminating
@@ -109,9 +113,10 @@ def test_goal_markers_are_the_goals_in_the_world_frame(skill_env):
 
 def test_home_feet_are_the_published_default_stance(skill_env):
     env = skill_env("h1_stepping")
+    foot = env._sites_at_default_pose(env.foot_sites)[0]  # without the reset's joint noise
     # robots.md: feet 0.406 m apart, ankle-body origin 0.070 m above the sole, pelvis 0.981 m
-    assert abs(float(env.foot_home[0, 1] - env.foot_home[1, 1]) - 0.406) < 0.003
-    assert abs(float(env.foot_home[0, 2]) - (0.070 - 0.981)) < 0.003
+    assert abs(float(foot[0, 1] - foot[1, 1]) - 0.406) < 0.003
+    assert abs(float(foot[0, 2]) - (0.070 - 0.981)) < 0.003
 
 
 def test_reaching_upper_body_term_keeps_only_the_torso(skill_env):
@@ -199,6 +204,10 @@ def test_targets_sit_around_the_reset_robot_in_its_heading_frame(skill_env, monk
         home, offset = env.foot_home, torch.tensor([[0.0, 0.0], [0.15, -0.2]])
         targets, error = lambda: env.foot_targets, env.foot_error
     monkeypatch.setattr(env, "sample_offsets", lambda count: offset.expand(count, *offset.shape).clone())
+    same = home.clone()
+    same[1] = same[0]  # world 1 is world 0 moved and turned, its homes included
+    monkeypatch.setattr(env, "wrist_home" if task == "h1_reaching" else "foot_home", same)
+    home = same[0]
     env._reset_goals(torch.ones(env.num_envs, dtype=torch.bool))  # as a reset of these poses would
 
     # world 1's targets are world 0's, turned by the yaw about world 1's root and moved with it
@@ -223,7 +232,7 @@ def test_targets_stay_anchored_on_the_reset_robot_until_the_next_reset(skill_env
     # the robot moves and turns; a goal change still places the target around where it was reset
     _place_world_like_world0(env, 1, 0.5, [0.3, 0.2])
     env._resample_goals(torch.ones(env.num_envs, dtype=torch.bool))
-    assert torch.allclose(env.wrist_targets[1] - root[1], env.wrist_home + env.wrist_offsets[1], atol=1e-5)
+    assert torch.allclose(env.wrist_targets[1] - root[1], env.wrist_home[1] + env.wrist_offsets[1], atol=1e-5)
     # a reset re-anchors on the robot as it stands then
     env.reset_idx(torch.tensor([False, True, False, False]))
     assert torch.allclose(env.anchor_pos[1], env.root_pos[1]) and torch.allclose(env.anchor_yaw[1], env.heading[1])

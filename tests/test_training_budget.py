@@ -28,6 +28,7 @@ class EvaluateEveryIterationPPO(H1SquattingCfgPPO):
         eval_rollouts = 2
         plateau_patience = 1
         plateau_min_improvement = 1.0  # nothing after the first evaluation counts as an improvement
+        min_env_steps = 0  # (squatting's own budget would keep this short run going)
 
 
 class FixedBudgetPPO(EvaluateEveryIterationPPO):
@@ -53,6 +54,27 @@ def test_plateau_does_not_count_evaluations_at_the_idle_error():
     assert "plateaued at 0.068" in rule.update(0.068)
     nan = StopRule(plateau_patience=2, plateau_min_improvement=0.05, idle_error=0.08)
     assert nan.update(math.nan) is None and nan.update(math.nan) is not None  # NaN still counts
+
+
+def test_plateau_does_not_count_evaluations_in_which_most_rollouts_fell():
+    """A walking run whose every evaluation falls (Error flat at the fall level) is not stopped."""
+    rule = StopRule(plateau_patience=2, plateau_min_improvement=0.05)
+    assert all(rule.update(0.534, fall_fraction=1.0) is None for _ in range(50))
+    assert rule.update(0.534, fall_fraction=0.5) is None  # half or fewer fell: the patience counts
+    assert "plateaued" in rule.update(0.534, fall_fraction=0.0)
+
+
+def test_plateau_waits_for_the_minimum_budget_of_env_steps():
+    rule = StopRule(plateau_patience=1, plateau_min_improvement=0.05, min_env_steps=1_000_000)
+    assert rule.update(0.1, env_steps=100_000) is None
+    assert all(rule.update(0.1, env_steps=k * 100_000) is None for k in range(2, 10))
+    assert "plateaued" in rule.update(0.1, env_steps=1_000_000)
+
+
+def test_skills_state_their_minimum_budget():
+    budgets = {t: task_registry.get_cfgs(t)[1].runner.min_env_steps for t in
+               ("h1_walking", "h1_stepping", "h1_reaching", "h1_squatting", "h1_buttonpress")}
+    assert all(budgets[t] >= 1_000_000 for t in budgets if t != "h1_buttonpress") and budgets["h1_buttonpress"] == 0
 
 
 def test_threshold_rule_needs_k_evaluations_in_a_row_under_the_threshold():

@@ -15,10 +15,10 @@ from humanoid_gym.envs.robots.g1 import G1
 from humanoid_gym.envs.robots.h1 import H1
 from humanoid_gym.envs.robots.h1_2 import H1_2
 from humanoid_gym.envs.robots.robot import Robot, check_override_keys, robot_configs
-from humanoid_gym.envs.skills.reaching import ReachingCfg, ReachingEnv
-from humanoid_gym.envs.skills.squatting import SquattingCfg, SquattingEnv
-from humanoid_gym.envs.skills.stepping import SteppingCfg, SteppingEnv
-from humanoid_gym.envs.skills.walking import WalkingCfg, WalkingEnv
+from humanoid_gym.envs.skills.reaching import ReachingCfg, ReachingCfgPPO, ReachingEnv
+from humanoid_gym.envs.skills.squatting import SquattingCfg, SquattingCfgPPO, SquattingEnv
+from humanoid_gym.envs.skills.stepping import SteppingCfg, SteppingCfgPPO, SteppingEnv
+from humanoid_gym.envs.skills.walking import WalkingCfg, WalkingCfgPPO, WalkingEnv
 from humanoid_gym.envs.tasks.box_push import BoxPushCfg, BoxPushCfgPPO, BoxPushEnv
 from humanoid_gym.envs.tasks.box_transfer import BoxTransferCfg, BoxTransferCfgPPO, BoxTransferEnv
 from humanoid_gym.envs.tasks.button_press import ButtonPressCfg, ButtonPressCfgPPO, ButtonPressEnv
@@ -60,18 +60,18 @@ def check_robots(entries: list[Entry]) -> None:
 
 
 # ==================================================================================== skills
-H1WalkingCfg, H1WalkingCfgPPO = entry("h1_walking", WalkingEnv, H1, WalkingCfg)
-G1WalkingCfg, G1WalkingCfgPPO = entry("g1_walking", WalkingEnv, G1, WalkingCfg)
-H1_2WalkingCfg, H1_2WalkingCfgPPO = entry("h1_2_walking", WalkingEnv, H1_2, WalkingCfg)
-H1ReachingCfg, H1ReachingCfgPPO = entry("h1_reaching", ReachingEnv, H1, ReachingCfg)
-G1ReachingCfg, G1ReachingCfgPPO = entry("g1_reaching", ReachingEnv, G1, ReachingCfg)
-H1_2ReachingCfg, H1_2ReachingCfgPPO = entry("h1_2_reaching", ReachingEnv, H1_2, ReachingCfg)
-H1SquattingCfg, H1SquattingCfgPPO = entry("h1_squatting", SquattingEnv, H1, SquattingCfg)
-G1SquattingCfg, G1SquattingCfgPPO = entry("g1_squatting", SquattingEnv, G1, SquattingCfg)
-H1_2SquattingCfg, H1_2SquattingCfgPPO = entry("h1_2_squatting", SquattingEnv, H1_2, SquattingCfg)
-H1SteppingCfg, H1SteppingCfgPPO = entry("h1_stepping", SteppingEnv, H1, SteppingCfg)
-G1SteppingCfg, G1SteppingCfgPPO = entry("g1_stepping", SteppingEnv, G1, SteppingCfg)
-H1_2SteppingCfg, H1_2SteppingCfgPPO = entry("h1_2_stepping", SteppingEnv, H1_2, SteppingCfg)
+H1WalkingCfg, H1WalkingCfgPPO = entry("h1_walking", WalkingEnv, H1, WalkingCfg, WalkingCfgPPO)
+G1WalkingCfg, G1WalkingCfgPPO = entry("g1_walking", WalkingEnv, G1, WalkingCfg, WalkingCfgPPO)
+H1_2WalkingCfg, H1_2WalkingCfgPPO = entry("h1_2_walking", WalkingEnv, H1_2, WalkingCfg, WalkingCfgPPO)
+H1ReachingCfg, H1ReachingCfgPPO = entry("h1_reaching", ReachingEnv, H1, ReachingCfg, ReachingCfgPPO)
+G1ReachingCfg, G1ReachingCfgPPO = entry("g1_reaching", ReachingEnv, G1, ReachingCfg, ReachingCfgPPO)
+H1_2ReachingCfg, H1_2ReachingCfgPPO = entry("h1_2_reaching", ReachingEnv, H1_2, ReachingCfg, ReachingCfgPPO)
+H1SquattingCfg, H1SquattingCfgPPO = entry("h1_squatting", SquattingEnv, H1, SquattingCfg, SquattingCfgPPO)
+G1SquattingCfg, G1SquattingCfgPPO = entry("g1_squatting", SquattingEnv, G1, SquattingCfg, SquattingCfgPPO)
+H1_2SquattingCfg, H1_2SquattingCfgPPO = entry("h1_2_squatting", SquattingEnv, H1_2, SquattingCfg, SquattingCfgPPO)
+H1SteppingCfg, H1SteppingCfgPPO = entry("h1_stepping", SteppingEnv, H1, SteppingCfg, SteppingCfgPPO)
+G1SteppingCfg, G1SteppingCfgPPO = entry("g1_stepping", SteppingEnv, G1, SteppingCfg, SteppingCfgPPO)
+H1_2SteppingCfg, H1_2SteppingCfgPPO = entry("h1_2_stepping", SteppingEnv, H1_2, SteppingCfg, SteppingCfgPPO)
 
 # ======================================================================= SkillBench tasks
 H1FarReachCfg, H1FarReachCfgPPO = entry("h1_farreach", FarReachEnv, H1, FarReachCfg, FarReachCfgPPO)

@@ -353,7 +353,7 @@ class DreamerV3Runner:
                       self.gradient_steps - grads_before, began, ended_returns, ended_lengths, errors)
             if self.evaluator is not None and (it + 1) % self.eval_interval == 0:
                 stop, self.stop_reason, result = judge(self.evaluator, self.stop_rule, self.get_inference_policy(),
-                                                       self.writer, it)
+                                                       self.writer, it, self.env_steps)
                 self.evaluations.append((it, result))
                 if stop:
                     self.stopped_at = it

@@ -8,7 +8,9 @@ Eval/error, Eval/success_rate, Eval/falls. `StopRule` reads those evaluations:
   best · (1 − plateau_min_improvement); after `plateau_patience` evaluations in a row without an
   improvement the run stops (its Error has stopped improving); evaluations at or above the env's
   `idle_error()` (the Error of a policy that holds its pose: stepping's feet kept at home) do not
-  count, since there learning has not started yet, not stopped;
+  count, since there learning has not started yet, not stopped, and neither do evaluations in
+  which more than half the rollouts fell; and no plateau ends a run before `runner.min_env_steps`
+  (each skill's budget, README);
 - threshold (tasks, `threshold_evaluations` set): the run stops once that many evaluations in a row
   had a mean Error under the task's paper success threshold.
 
@@ -30,24 +32,36 @@ STOP_RULES = ("evaluation", "none")
 
 class StopRule:
     def __init__(self, plateau_patience: int, plateau_min_improvement: float, threshold: float | None = None,
-                 threshold_evaluations: int | None = None, idle_error: float | None = None) -> None:
+                 threshold_evaluations: int | None = None, idle_error: float | None = None,
+                 min_env_steps: int = 0, max_fall_fraction: float = 0.5) -> None:
         self.plateau_patience = max(int(plateau_patience), 1)
         self.idle_error = idle_error
         self.min_improvement = float(plateau_min_improvement)
         self.threshold = threshold if threshold_evaluations else None
         self.threshold_evaluations = int(threshold_evaluations or 0)
+        self.min_env_steps = int(min_env_steps or 0)
+        self.max_fall_fraction = float(max_fall_fraction)
         self.best = math.inf
         self.without_improvement = 0
         self.under_threshold = 0
 
-    def update(self, error: float) -> str | None:
-        """One evaluation's mean Error; the reason to stop now, or None. A NaN Error (no rollout
-        completed) counts as no improvement and not under the threshold."""
+    def not_started(self, error: float, fall_fraction: float) -> bool:
+        """An evaluation that says learning has not started yet, so it cannot have stopped: most
+        rollouts fell, or the Error is no better than holding the pose (the env's idle_error())."""
+        if fall_fraction > self.max_fall_fraction:
+            return True
+        return math.isfinite(error) and self.idle_error is not None and error >= self.idle_error
+
+    def update(self, error: float, fall_fraction: float = 0.0, env_steps: int | None = None) -> str | None:
+        """One evaluation's mean Error, the fraction of its rollouts that fell and the env-steps
+        trained so far; the reason to stop now, or None. A NaN Error (no rollout completed) counts
+        as no improvement and not under the threshold. The plateau may end a run only after
+        `min_env_steps` (None: the budget is not known, so it is taken as met)."""
         first = math.isinf(self.best)  # (inf x 0 would be NaN)
         if math.isfinite(error) and (first or error < self.best * (1.0 - self.min_improvement)):
             self.best, self.without_improvement = error, 0
         else:
-            if not (math.isfinite(error) and self.idle_error is not None and error >= self.idle_error):
+            if not self.not_started(error, fall_fraction):
                 self.without_improvement += 1
             if error < self.best:  # a small gain still moves the best, not the patience
                 self.best = error
@@ -56,7 +70,8 @@ class StopRule:
         if self.threshold is not None and self.under_threshold >= self.threshold_evaluations:
             return (f"evaluation Error under the threshold {self.threshold:g} for "
                     f"{self.threshold_evaluations} evaluations in a row")
-        if self.without_improvement >= self.plateau_patience:
+        budget_met = env_steps is None or env_steps >= self.min_env_steps
+        if self.without_improvement >= self.plateau_patience and budget_met:
             return (f"evaluation Error plateaued at {self.best:.4g} (no {self.min_improvement:.0%} improvement "
                     f"in {self.plateau_patience} evaluations)")
         return None
@@ -78,14 +93,16 @@ class Evaluator:
         return summarize(rollouts, self.threshold, falls_in_error=self.falls_in_error, protocol="paper")
 
 
-def judge(evaluator: Evaluator, stop_rule: StopRule | None, policy, writer, it: int) -> tuple[bool, str | None, dict]:
-    """One evaluation of `policy` after iteration `it`, logged (Eval/* in `writer`, if any, and a
-    console line) and read by `stop_rule`: (stop now, why, the evaluation's summary)."""
+def judge(evaluator: Evaluator, stop_rule: StopRule | None, policy, writer, it: int,
+          env_steps: int | None = None) -> tuple[bool, str | None, dict]:
+    """One evaluation of `policy` after iteration `it` (`env_steps` trained), logged (Eval/* in
+    `writer`, if any, and a console line) and read by `stop_rule`: (stop now, why, the summary)."""
     result = evaluator(policy)
     if writer is not None:
         for key in ("error_mean", "success_rate", "falls"):
             writer.add_scalar(f"Eval/{key.removesuffix('_mean')}", result[key], it)
     print(f"evaluation after iteration {it + 1}: Error {result['error_mean']:.4g}, success "
           f"{result['success_rate']:.0%}, falls {result['falls']}/{result['rollouts']}", flush=True)
-    reason = stop_rule.update(result["error_mean"]) if stop_rule is not None else None
+    falls = result["falls"] / max(result["rollouts"], 1)
+    reason = stop_rule.update(result["error_mean"], falls, env_steps) if stop_rule is not None else None
     return reason is not None, reason, result

@@ -203,7 +203,7 @@ class Runner(OnPolicyRunner):
         the stop rule ends training here."""
         stop, self.stop_reason, result = judge(self.evaluator, self.stop_rule,
                                                self.get_inference_policy(device=str(self.env.device)),
-                                               self.logger.writer, it)
+                                               self.logger.writer, it, self.env_steps)
         self.alg.train_mode()  # get_inference_policy switched the models to evaluation mode
         self.evaluations.append((it, result))
         if self.is_distributed:

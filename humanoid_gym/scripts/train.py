@@ -67,6 +67,9 @@ def train(args) -> str | None:
         layers = config_layers() if layers is not None else None
         env_cfg, train_cfg = task_registry.get_cfgs(args.task, saved=saved, where=where, layers=layers)
         update_cfg_from_args(None, train_cfg, args)
+        if args.num_envs is None:  # the CPU's small default is for new runs: a resumed run keeps its worlds
+            args.num_envs = int(env_cfg.env.num_envs)
+            print(f"resuming with the run's own {args.num_envs} envs (--num_envs changes it)", flush=True)
         # make_alg_runner loads the checkpoint checked here, not one that -1 finds later
         train_cfg.runner.load_run = os.path.basename(run)
         train_cfg.runner.checkpoint = next(it for it, path in runs.checkpoints(run) if path == resume_path)

@@ -35,6 +35,8 @@ COMMON_FLAGS = {
     "max_iterations": dict(type=int, default=None, help="PPO iterations to run (default: the task's config)"),
     "seed": dict(type=int, default=None, help="random seed; -1 draws one (default: the task's config)"),
     "device": dict(type=str, default=None, help="cpu, cuda or cuda:N (default: cuda:0 if CUDA is present, else cpu)"),
+    "threads": dict(type=int, default=None,
+                    help="CPU threads of this process: torch's and the C engine's (default: the config's sim.threads, 1)"),
     "verbose": dict(action="store_true", help="show kernel loading, warnings and rsl_rl's full block every iteration"),
     "print_config": dict(action="store_true",
                          help="print the resolved config as YAML, each value that differs from LeggedRobotCfg / "
@@ -43,7 +45,7 @@ COMMON_FLAGS = {
 # legged_gym's flags: what get_args() gives a script that names none (a user's own train.py)
 ALL_FLAGS = tuple(name for name in COMMON_FLAGS if name != "print_config")
 TRAIN_FLAGS = (*ALL_FLAGS, "print_config")
-RUN_FLAGS = ("task", "num_envs", "load_run", "checkpoint", "experiment_name", "seed", "device", "verbose")
+RUN_FLAGS = ("task", "num_envs", "load_run", "checkpoint", "experiment_name", "seed", "device", "threads", "verbose")
 # the legged_gym flag that scripts here accept and ignore (rendering is always offscreen)
 _IGNORED = ("--headless",)
 
@@ -179,6 +181,7 @@ def get_args(description: str = "", extra: list[dict] | None = None, argv=None, 
             setattr(args, name, False if COMMON_FLAGS[name].get("action") == "store_true" else None)
     _check_positive(args, "num_envs")
     _check_positive(args, "max_iterations")
+    _check_positive(args, "threads")
     for spec in extra or []:
         if "min" in spec:
             name = spec["name"].lstrip("-")

@@ -170,7 +170,12 @@ class LeggedRobot(VecEnv):
         if dr.randomize_friction:
             lo, hi = dr.friction_range
             self.friction_coeffs = lo + (hi - lo) * torch.rand(n, 1, device=dev)
-            self.sim.geom_friction[:, self.robot_geoms, 0] = self.friction_coeffs
+        if dr.randomize_friction or dr.combine_with_ground is not None:
+            # the robot geoms have contact priority, so MuJoCo's contact takes their friction alone;
+            # PhysX (the reference) averaged the shape's with its ground's: written here as that mean
+            ground = dr.combine_with_ground
+            contact = self.friction_coeffs if ground is None else (self.friction_coeffs + ground) / 2
+            self.sim.geom_friction[:, self.robot_geoms, 0] = contact
         if dr.randomize_base_mass:
             lo, hi = dr.added_mass_range
             self.added_mass = lo + (hi - lo) * torch.rand(n, 1, device=dev)
@@ -293,16 +298,17 @@ class LeggedRobot(VecEnv):
         self.extras["time_outs"] = self.time_out_buf
         self.reset_buf = terminated | self.time_out_buf
 
-    def _sites_at_default_pose(self, sites: torch.Tensor) -> torch.Tensor:
-        """(k, 3) positions of `sites` relative to the root, with the robot upright at yaw 0 in its
-        default pose (world and heading frame agree). Construction only: the first reset
-        overwrites the pose written here."""
+    def _sites_at_default_pose(self, sites: torch.Tensor, joint_noise: float = 0.0) -> torch.Tensor:
+        """(num_envs, k, 3) positions of `sites` relative to the root, with the robot upright at yaw
+        0 in its default pose, each joint off by U(-joint_noise, joint_noise) per env (world and
+        heading frame agree). Construction only: the first reset overwrites the pose written here."""
         s, dev = self.sim, self.device
         s.qpos[:, 0:3] = torch.tensor(self.cfg.init_state.pos, device=dev)
         s.qpos[:, 3:7] = torch.tensor([1.0, 0.0, 0.0, 0.0], device=dev)
-        s.qpos[:, self.dof_qpos_idx] = self.default_dof_pos
+        noise = joint_noise * (2 * torch.rand(self.num_envs, self.num_dofs, device=dev) - 1)
+        s.qpos[:, self.dof_qpos_idx] = self.default_dof_pos + noise
         s.forward()
-        return (s.site_xpos[0, sites] - s.qpos[0, 0:3]).clone()
+        return (s.site_xpos[:, sites] - s.qpos[:, None, 0:3]).clone()
 
     # ================================================================================== resets
     def reset_idx(self, mask: torch.Tensor) -> None:

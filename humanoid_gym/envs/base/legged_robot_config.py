@@ -91,7 +91,11 @@ class LeggedRobotCfg(BaseConfig):
 
     class domain_rand:
         randomize_friction = True
-        friction_range = [0.1, 2.0]
+        friction_range = [0.1, 2.0]  # the robot's own coefficient, drawn once per world
+        # the robot's contact friction is the mean of its coefficient and this, as PhysX's default
+        # (average) combine gave the reference against its 0.6 ground: U(0.35, 1.3) in training,
+        # 0.8 in evaluation; None: the robot's coefficient alone (feet have contact priority)
+        combine_with_ground = 0.6
         randomize_base_mass = True
         added_mass_range = [-5.0, 5.0]
         push_robots = True
@@ -175,6 +179,10 @@ class LeggedRobotCfg(BaseConfig):
         # "warp": MuJoCo Warp, every world at once (training); "mujoco": MuJoCo's C engine, one world
         # after the other on the CPU, the second simulator sim2sim.py checks a policy in
         backend = "warp"
+        # CPU threads of this process: torch's intra-op pool and the C engine's (backend "mujoco").
+        # One by default: torch's default (every core) collapses 3-7x as soon as a second run or
+        # the test suite shares the machine (README, CPU training); train.py --threads sets it
+        threads = 1
         dt = 0.005
         integrator = "implicitfast"
         cone = "pyramidal"
@@ -221,6 +229,9 @@ class LeggedRobotCfgPPO(BaseConfig):
         plateau_patience = 5  # [evaluations] without an improvement
         plateau_min_improvement = 0.05  # an improvement: Error below best x (1 - this)
         threshold_evaluations = None  # [evaluations]; None: no threshold stop (skills)
+        # [env-steps] the plateau never ends a run before this (a skill's README budget): early
+        # evaluations of a skill that has not started to learn look like a plateau
+        min_env_steps = 0
 
     class algorithm:
         class_name = "PPO"

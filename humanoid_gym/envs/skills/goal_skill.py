@@ -8,8 +8,9 @@ Targets are anchored on the robot as it stands after each reset (root position a
 
     target = root_reset + R(heading_reset) · (home + offset)
 
-`home` is the wrist or foot position at the default pose relative to the root, in the heading frame
-(a constant of the robot), `offset` the sampled displacement; a target stays fixed in the world
+`home` is the wrist or foot position relative to the root, in the heading frame, at the default
+pose with the reset's joint noise (drawn once per env, as the reference's), `offset` the sampled
+displacement; a target stays fixed in the world
 until the next goal change. (The reference captured the world positions once, at construction,
 which only fits robots that always reset at the same spot facing +x.) The goal in the observation
 is (current − target) rotated into the current heading frame, so no skill depends on absolute yaw.
@@ -36,6 +37,7 @@ class GoalSkillCfg(LeggedRobotCfg):
 
     class goals:
         resampling_time = 1.0  # [s] between goal changes, counted per env
+        home_joint_noise = 0.1  # [rad] joint noise of the pose the homes are taken in (the reset's)
 
     class rewards(LeggedRobotCfg.rewards):
         class scales:  # the regularisers every goal skill shares; each adds its own terms
@@ -60,8 +62,12 @@ class TimedGoals:
         super()._init_buffers()
         self.goal_interval = max(round(self.cfg.goals.resampling_time / self.dt), 1)
         # wrists and feet at the default pose, relative to the root (upright, yaw 0): (2, 3) each
-        self.wrist_home = self._sites_at_default_pose(self.wrist_sites)
-        self.foot_home = self._sites_at_default_pose(self.foot_sites)
+        # (n, 2, 3) wrists and feet relative to the root (upright, yaw 0) at the default pose with
+        # each joint off by U(±home_joint_noise), once per env: the reference recorded its homes
+        # after a reset with joint noise, so even a foot that stays has a target a little away
+        noise = getattr(self.cfg.goals, "home_joint_noise", 0.0)
+        self.wrist_home = self._sites_at_default_pose(self.wrist_sites, noise)
+        self.foot_home = self._sites_at_default_pose(self.foot_sites, noise)
 
     def _resample_goals(self, mask: torch.Tensor) -> None:
         """Draw new targets for the masked envs (vectorised: all are drawn, the masked are kept)."""

@@ -11,6 +11,7 @@ from __future__ import annotations
 import torch
 
 from humanoid_gym.envs import observations as obs_fn
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfgPPO
 from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
 
 
@@ -51,6 +52,12 @@ class ReachingCfg(GoalSkillCfg):
     class evaluation(GoalSkillCfg.evaluation):
         class paper(GoalSkillCfg.evaluation.paper):
             falls_in_error = False  # the reference skipped a goal that a reset cut short
+
+
+class ReachingCfgPPO(LeggedRobotCfgPPO):
+    class runner(LeggedRobotCfgPPO.runner):
+        # the shipped run passed 0.05 m after ~8M
+        min_env_steps = 3_000_000
 
 
 class WristGoals:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import torch
 
 from humanoid_gym.envs import observations as obs_fn
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfgPPO
 from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
 
 
@@ -41,6 +42,12 @@ class SquattingCfg(GoalSkillCfg):
             feet_distance = 0.5
             default_joint_pos = 0.5
             upper_body_pos = 1.0  # torso and arms
+
+
+class SquattingCfgPPO(LeggedRobotCfgPPO):
+    class runner(LeggedRobotCfgPPO.runner):
+        # the shipped run passed 0.05 m after ~12M
+        min_env_steps = 5_000_000
 
 
 class SquattingEnv(GoalSkillEnv):

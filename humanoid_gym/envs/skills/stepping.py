@@ -13,6 +13,7 @@ import math
 import torch
 
 from humanoid_gym.envs import observations as obs_fn
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfgPPO
 from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
 
 
@@ -44,6 +45,12 @@ class SteppingCfg(GoalSkillCfg):
             # the reference's evaluate.py skipped a stepping goal that a reset cut short (its
             # RESET_FLAG, as for reaching); squatting's it scored, so squatting keeps the default
             falls_in_error = False
+
+
+class SteppingCfgPPO(LeggedRobotCfgPPO):
+    class runner(LeggedRobotCfgPPO.runner):
+        # it stands at the feet-at-home level for millions of env-steps first
+        min_env_steps = 15_000_000
 
 
 class SteppingEnv(GoalSkillEnv):

@@ -11,7 +11,7 @@ import math
 import torch
 
 from humanoid_gym.envs.base.legged_robot import LeggedRobot
-from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
 from humanoid_gym.envs import observations as obs_fn
 from humanoid_gym.utils.math import wrap_to_pi
 
@@ -103,6 +103,12 @@ class WalkingCfg(LeggedRobotCfg):
             overrides = {"commands": {"fixed": [1.0, 0.0, 0.0], "heading_command": False}}  # yaw rate 0
 
 
+class WalkingCfgPPO(LeggedRobotCfgPPO):
+    class runner(LeggedRobotCfgPPO.runner):
+        # walking on rough tiles: the reference trains 3.7e9 transitions; 20M is ~5 h on one CPU core
+        min_env_steps = 20_000_000
+
+
 class WalkingEnv(LeggedRobot):
     cfg: WalkingCfg
     skill = "walking"
@@ -168,6 +174,12 @@ class WalkingEnv(LeggedRobot):
             self.commands[:, 2] = torch.clamp(0.5 * err, lo, hi)
         self.global_steps += 1
         super()._post_physics_step_callback()
+
+    def idle_error(self) -> float | None:
+        """Standing still under the fixed evaluation command: |v_x| and |v_y| of it, averaged as
+        evaluation_error() averages the two (0.5 m/s at the 1 m/s command)."""
+        fixed = self.cfg.commands.fixed
+        return None if fixed is None else (abs(fixed[0]) + abs(fixed[1])) / 2
 
     def _apply_fixed_command(self, mask: torch.Tensor) -> None:
         fixed = self.cfg.commands.fixed
