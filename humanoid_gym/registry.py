@@ -185,10 +185,12 @@ def update_cfg_from_args(env_cfg, train_cfg, args):
     --seed into `train_cfg`. Either config may be None, and so may `args` (no flags)."""
     if env_cfg is not None:
         num_envs = getattr(args, "num_envs", None)
-        if num_envs is not None:
-            env_cfg.env.num_envs = num_envs
         if getattr(args, "threads", None) is not None:
             env_cfg.sim.threads = args.threads
+        if getattr(args, "backend", None) is not None:
+            env_cfg.sim.backend = args.backend
+        if num_envs is not None:
+            env_cfg.env.num_envs = num_envs
         elif torch.device(_device(args)).type == "cpu" and env_cfg.env.num_envs > 4 * CPU_NUM_ENVS:
             env_cfg.env.num_envs = CPU_NUM_ENVS  # a laptop-sized default; the GPU default stays the config's
     if train_cfg is not None and args is not None:

@@ -189,6 +189,11 @@ def test_a_skill_loads_from_a_training_run_and_converts_to_a_skill_file(tmp_path
     torch.testing.assert_close(skill(obs["policy"]), expected)
 
     out = write_skill_file(str(run), out=str(tmp_path / "walking.pt"))
+    before = (tmp_path / "walking.pt").read_bytes()
+    with pytest.raises(UserError, match=r"walking.pt exists \(trained from .*model_7.pt\): add --replace"):
+        write_skill_file(str(run), out=out)  # a skill file is never overwritten silently
+    assert (tmp_path / "walking.pt").read_bytes() == before
+    assert write_skill_file(str(run), out=out, replace=True) == out
     arch, state = read_skill(out, "walking")
     assert arch["robot"] == "h1" and arch["goal_dim"] == 3 and arch["obs_normalization"]
     shipped = load_skill("walking", {"arch": arch, "weights": out}, "h1", D)

@@ -410,3 +410,16 @@ def test_sigint_stops_and_saves_a_run_started_with_sigint_ignored(tmp_path):
     assert "interrupted: saved" in out
     run = next((logs / "h1_reaching").iterdir())
     assert any(f.name.startswith("model_") for f in run.iterdir())
+
+
+def test_abbreviated_flags_are_refused(logs_root, monkeypatch, capsys):
+    code, _, err = run_script("train", "--task=h1_walking", "--num_env=4", "--device=cpu",
+                              monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 2 and len(err) == 1 and "--num_env" in err[0]
+
+
+@pytest.mark.parametrize("flag", ["--run_name=a/b", "--experiment_name=../../x", "--experiment_name=.."])
+def test_run_and_experiment_names_with_a_path_are_refused(flag, logs_root, monkeypatch, capsys):
+    code, _, err = run_script("train", "--task=h1_walking", flag, "--device=cpu", monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 2 and len(err) == 1 and "without '/'" in err[0]
+    assert not logs_root.exists() or not any(logs_root.rglob("config.yaml"))

@@ -109,7 +109,7 @@ def test_hb_low_level_is_the_robots_farreach_ppo_run_with_its_whole_goal_range(l
     cfg = _cfg()
     apply_method(cfg, "h1_buttonpress", "hb")
     assert cfg.method.low_level_source == "reaching_fallback" and run_tag(cfg) == "hb_reaching_fallback"
-    assert cfg.policy.skills["reaching"]["clamp"] == [-0.5, 0.5] and "run" not in cfg.policy.skills["reaching"]
+    assert cfg.policy.skills["reaching"]["clamp"] == [-1.0, 1.0] and "run" not in cfg.policy.skills["reaching"]
     # an ended FarReach PPO run of this robot (and a newer one that never ended, and a g1 one)
     for robot, name, ended in (("h1", "2026-01-01_00-00-00_ppo", True), ("h1", "2026-01-02_00-00-00_ppo", False),
                                ("g1", "2026-01-03_00-00-00_ppo", True)):

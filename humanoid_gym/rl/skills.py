@@ -213,19 +213,39 @@ def load_skill(name: str, entry: dict, robot: str, num_actions: int) -> FrozenSk
     return skill
 
 
-def write_skill_file(run_dir: str, checkpoint: int = -1, out: str | None = None, skill: str | None = None) -> str:
-    """Write a run's actor as a self-contained skill file (default resources/checkpoints/<robot>/<skill>.pt)."""
+def skill_file_target(run_dir: str, out: str | None = None, skill: str | None = None) -> tuple[str, str]:
+    """(the file a skill run is written to: `out` or resources/checkpoints/<robot>/<skill>.pt, the skill)."""
     saved = runs.load_config(run_dir)
     robot = saved["env"]["asset"]["name"]
     task = saved.get("task", "")
     skill = skill or (task[len(robot) + 1 :] if task.startswith(robot + "_") else task)
     if skill not in SKILL_GOAL_DIMS:
         raise UserError(f"run {run_dir} trained '{task}', which is not a skill ({', '.join(SKILL_GOAL_DIMS)})")
+    return out or default_skill_file(robot, skill), skill
+
+
+def write_skill_file(run_dir: str, checkpoint: int = -1, out: str | None = None, skill: str | None = None,
+                     replace: bool = False) -> str:
+    """Write a run's actor as a self-contained skill file (default resources/checkpoints/<robot>/<skill>.pt).
+    An existing file is replaced only with `replace` (the shipped skills are tracked results)."""
+    target, skill = skill_file_target(run_dir, out, skill)
+    robot = runs.load_config(run_dir)["env"]["asset"]["name"]
+    if os.path.exists(target) and not replace:
+        raise UserError(f"{target} exists (trained from {skill_file_source(target)}): add --replace to overwrite it, "
+                        "or --out=PATH to write elsewhere")
     path = runs.find_checkpoint(run_dir, checkpoint)
     loaded = runs.load_checkpoint(path, map_location="cpu")  # read once: the actor and its std
     arch, state = _skill_from(path, loaded, skill)
     check_arch(arch, skill, robot, arch["num_actions"], path)
-    return _write_skill_record(out or default_skill_file(robot, skill), arch, state, path, _action_std_from(loaded))
+    return _write_skill_record(target, arch, state, path, _action_std_from(loaded))
+
+
+def skill_file_source(skill_file: str) -> str:
+    """The checkpoint a skill file was written from, as its record says."""
+    try:
+        return str(torch.load(skill_file, map_location="cpu", weights_only=False).get("source") or "an unknown run")
+    except Exception:  # an unreadable file is still a file the user may want to keep
+        return "an unreadable record"
 
 
 def save_skill(skill: FrozenSkill, out: str, source: str = "", action_std=None) -> str:

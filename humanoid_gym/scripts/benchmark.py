@@ -25,7 +25,7 @@ from humanoid_gym.envs.robots.robot import DYNAMICS
 from humanoid_gym.utils.cli import get_args, run_main
 from humanoid_gym.utils.errors import UserError
 
-FLAGS = ("task", "num_envs", "device", "verbose")
+FLAGS = ("task", "num_envs", "device", "threads", "verbose")
 EXAMPLE = "python humanoid_gym/scripts/benchmark.py --task=h1_walking --num_envs_list=1024,4096,8192"
 EXTRA = [
     {"name": "--num_envs_list", "type": str, "default": None, "help": "comma-separated env counts"},
@@ -41,6 +41,8 @@ EXTRA = [
      "help": "ground: flat, or the rough tile grid as a heightfield or as boxes (default: the task's)"},
     {"name": "--terrain_tiles", "type": str, "default": None,
      "help": "rough grid ROWSxCOLS, e.g. 4x10 (default: the task's; boxes need a small grid)"},
+    {"name": "--backend", "type": str, "default": None, "choices": ("warp", "mujoco"),
+     "help": "simulator: MuJoCo Warp or MuJoCo's C engine (CPU, batched) (default: the task's, warp)"},
     {"name": "--method", "type": str, "default": None, "choices": ("ppo", "dreamerv3"),
      "help": "the learner timed after the env: PPO (default) or DreamerV3 (default 16 envs)"},
     {"name": "--single", "action": "store_true", "help": "(internal) measure one env count, print JSON"},
@@ -77,6 +79,8 @@ def measure(args) -> dict:
         env_cfg.terrain.num_rows, env_cfg.terrain.num_cols = parse_tiles(args.terrain_tiles)
     if args.graph or args.eager:
         env_cfg.sim.capture_env_step = bool(args.graph)
+    if args.backend:
+        env_cfg.sim.backend = args.backend
     env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
     runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, train_cfg=train_cfg, log_root=None)
     setup_s = time.perf_counter() - t0
@@ -110,6 +114,8 @@ def measure(args) -> dict:
         "env_policy": _rate(env_and_policy, args.steps, n, sync),
     }
     result["variant"] = args.variant
+    result["backend"] = env_cfg.sim.backend
+    result["threads"] = env_cfg.sim.threads
     if train_cfg.method.name == "dreamerv3":
         result.update(_dreamer_rates(runner, args.ppo_iterations, sync))
     else:
@@ -161,7 +167,10 @@ def _memory_cell(gb: float) -> str:
 
 def table(results: list[dict], task: str) -> str:
     mode = "env step as one CUDA graph" if results[0]["graph"] and results[0]["card"] != "cpu" else "eager env step"
-    head = f"{task} ({results[0].get('variant', 'project')} dynamics, {results[0].get('terrain', 'plane')}) on {results[0]['card']} ({results[0]['device']}, {mode}); env-steps/s"
+    r0 = results[0]
+    sim = f"{r0.get('backend', 'warp')}, {r0.get('threads', 1)} thread(s)"
+    head = (f"{task} ({r0.get('variant', 'project')} dynamics, {r0.get('terrain', 'plane')}, {sim}) on {r0['card']} "
+            f"({r0['device']}, {mode}); env-steps/s")
     vision = results[0].get("vision")
     if vision:
         head += f"; head camera {vision}, renders = world-renders/s of the render alone"
@@ -219,6 +228,8 @@ def main() -> None:
         cmd += [f"--terrain={args.terrain}"] if args.terrain else []
         cmd += [f"--terrain_tiles={args.terrain_tiles}"] if args.terrain_tiles else []
         cmd += [f"--method={args.method}"] if args.method else []
+        cmd += [f"--backend={args.backend}"] if args.backend else []
+        cmd += [f"--threads={args.threads}"] if args.threads else []
         proc = subprocess.run(cmd, capture_output=True, text=True)
         line = [ln for ln in proc.stdout.splitlines() if ln.startswith("BENCHMARK_JSON ")]
         if proc.returncode != 0 or not line:

@@ -1,5 +1,5 @@
 """Check a trained policy in another simulator: its ONNX export driving the same env on plain MuJoCo
-on the CPU (one world, 1 ms physics, elliptic cones, more solver iterations by default), beside the
+on the CPU (as many worlds, 1 ms physics, elliptic cones, more solver iterations by default), beside the
 same policy's numbers in the training simulator.
 
     python humanoid_gym/scripts/sim2sim.py --task=h1_walking --load_run=-1 [--rollouts=10] [--video]
@@ -56,8 +56,10 @@ def sim2sim(args) -> dict:
         export_onnx(runner.exportable_policy(), onnx_path)
 
     warp = run_rollouts(env, runner.get_inference_policy(device=str(env.device)), args.rollouts)
-    # the same env class on plain MuJoCo: one world on the CPU (stepping is sequential there anyway)
-    plain_env, _ = task_registry.make_env(args.task, _one_cpu_world(args), plain_cfg)
+    # the same env class on plain MuJoCo, as many worlds on the CPU and built from the same seed, so
+    # both simulators score the same goals (one world there once drew other squat heights: the mean
+    # root height then differed by 0.1 m while both tracked their own targets)
+    plain_env, _ = task_registry.make_env(args.task, _cpu_worlds(args, env.num_envs), plain_cfg)
     video = WorldVideo(plain_env.sim) if args.video else None
 
     def film(step):
@@ -81,22 +83,22 @@ def sim2sim(args) -> dict:
         written["video"] = os.path.join(out_dir, f"{tag}_sim2sim.mp4")
         video.save(written["video"], fps=1.0 / plain_env.dt)
     print(f"{args.task} {os.path.basename(run_dir)} {tag}: {args.rollouts} rollouts in each simulator "
-          f"(Warp: {env.num_envs} envs on {env.device}; plain MuJoCo: one world on the CPU)")
+          f"(Warp: {env.num_envs} envs on {env.device}; plain MuJoCo: {plain_env.num_envs} on the CPU)")
     print(metrics.markdown_table(rows), end="")
     for kind, path in written.items():
         print(f"  {kind}: {path}")
     return {"warp": rows[0][1], "plain": rows[1][1], **written}
 
 
-def _one_cpu_world(args):
+def _cpu_worlds(args, num_envs: int):
     plain = copy.copy(args)
-    plain.num_envs, plain.device = 1, "cpu"
+    plain.num_envs, plain.device = num_envs, "cpu"
     return plain
 
 
 def main() -> None:
     sim2sim(get_args("Run a policy's ONNX export in plain MuJoCo at other physics settings, beside the training "
-                     "simulator's numbers.", EXTRA, flags=RUN_FLAGS, example=EXAMPLE,
+                     "simulator's numbers.", EXTRA, flags=tuple(f for f in RUN_FLAGS if f != "backend"), example=EXAMPLE,
                      defaults={"num_envs": DEFAULT_NUM_ENVS, "load_run": -1}))
 
 

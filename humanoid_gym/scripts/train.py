@@ -23,6 +23,9 @@ EXTRA = [
      "help": "skillblender (a task's default), ppo, hb, sequential, mcp, no_softmax, dreamerv3 (see rl/methods.py)"},
     {"name": "--skills", "type": str, "default": None,
      "help": "a subset of the task's skills, e.g. walking,reaching (default: all of them)"},
+    {"name": "--profile", "type": str, "default": None,
+     "help": "PPO settings: auto (cpu on a CPU device, else reference), cpu, reference (rl/profiles.py; "
+             "default: the config's, auto; a resumed run keeps its own)"},
     {"name": "--vision", "type": str, "default": None,
      "help": "head camera groups to observe: rgb, depth, segmentation, points, comma-separated, or none "
              "(default: the task's config; a resumed run keeps its own)"},
@@ -35,6 +38,7 @@ def train(args) -> str | None:
     from humanoid_gym.envs.base.vision import parse_groups
     from humanoid_gym.registry import (config_dicts, config_layers, locate_run, run_folder_name, task_registry,
                                        update_cfg_from_args)
+    from humanoid_gym.rl.profiles import resolve_ppo_profile
     from humanoid_gym.rl.skills import check_skill_sources
 
     if not args.resume and (args.load_run is not None or args.checkpoint is not None):
@@ -73,6 +77,9 @@ def train(args) -> str | None:
         # make_alg_runner loads the checkpoint checked here, not one that -1 finds later
         train_cfg.runner.load_run = os.path.basename(run)
         train_cfg.runner.checkpoint = next(it for it, path in runs.checkpoints(run) if path == resume_path)
+    profile = resolve_ppo_profile(train_cfg, args.device, getattr(args, "profile", None))
+    if layers is not None and profile is not None:
+        layers.record(f"PPO profile: {profile}", env_cfg, train_cfg)
     if vision is not None:
         env_cfg.vision.groups = list(vision)
     if layers is not None:
@@ -81,6 +88,8 @@ def train(args) -> str | None:
         print(layers.yaml(f"train.py --task={args.task}: " + (f"resuming {where}" if resume_path else "a new run")),
               end="")
         return None
+    if profile is not None and train_cfg.method.name != "dreamerv3":
+        print(f"PPO profile: {profile}", flush=True)
     if train_cfg.runner.max_iterations < 1:
         raise UserError(f"max_iterations must be at least 1 ({where} says {train_cfg.runner.max_iterations})")
     check_values(*config_dicts(env_cfg, train_cfg), where)

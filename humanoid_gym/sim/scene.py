@@ -38,6 +38,7 @@ def build_scene(
     reference_foot_box: list[float] | None = None,
     head_camera: dict | None = None,
     terrain: tuple | None = None,
+    contact_force_sensor: bool = False,
 ) -> mujoco.MjModel:
     """Compile robot + flat ground (+ objects added by a task) into one MjModel.
 
@@ -47,6 +48,9 @@ def build_scene(
     `variant="reference"` gives the robot the reference implementation's dynamics (see
     `reference_dynamics`). `head_camera` ({body, pos, quat, fovy}) mounts the ego camera "head".
     `terrain` = (sim.terrain.TerrainGrid, mesh_type, boxes_cell) replaces the flat ground.
+    `contact_force_sensor` adds an acceleration sensor on the root: MuJoCo's C engine computes the
+    per-body contact forces (cfrc_ext) in every step only when a sensor needs them (Warp has its
+    own switch, `opt.run_rne_postconstraint`).
     """
     spec = mujoco.MjSpec.from_file(robot_file)
     if variant == "reference":
@@ -93,6 +97,9 @@ def build_scene(
         _dress(spec, root)  # before the task's objects: it recolours every geom there is, the robot's
     if add_objects is not None:
         add_objects(spec)
+    if contact_force_sensor:
+        spec.add_sensor(type=mujoco.mjtSensor.mjSENS_FRAMELINACC, objtype=mujoco.mjtObj.mjOBJ_XBODY,
+                        objname=root.name)
     return spec.compile()
 
 

@@ -85,6 +85,7 @@ class Simulator(ModelLookup):
         njmax: int,
         batched_fields: tuple[str, ...] = (),
         use_graphs: bool = True,
+        threads: int = 1,  # (Warp's CPU kernels run on the calling thread; torch's pool is set by the env)
     ) -> None:
         _init_warp_quietly()
         self.mj_model = mj_model

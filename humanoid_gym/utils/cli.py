@@ -35,6 +35,9 @@ COMMON_FLAGS = {
     "max_iterations": dict(type=int, default=None, help="PPO iterations to run (default: the task's config)"),
     "seed": dict(type=int, default=None, help="random seed; -1 draws one (default: the task's config)"),
     "device": dict(type=str, default=None, help="cpu, cuda or cuda:N (default: cuda:0 if CUDA is present, else cpu)"),
+    "backend": dict(type=str, default=None, choices=("warp", "mujoco"),
+                    help="simulator: warp (MuJoCo Warp) or mujoco (MuJoCo's C engine, CPU, batched) "
+                         "(default: the config's sim.backend; a saved run's own)"),
     "threads": dict(type=int, default=None,
                     help="CPU threads of this process: torch's and the C engine's (default: the config's sim.threads, 1)"),
     "verbose": dict(action="store_true", help="show kernel loading, warnings and rsl_rl's full block every iteration"),
@@ -45,7 +48,8 @@ COMMON_FLAGS = {
 # legged_gym's flags: what get_args() gives a script that names none (a user's own train.py)
 ALL_FLAGS = tuple(name for name in COMMON_FLAGS if name != "print_config")
 TRAIN_FLAGS = (*ALL_FLAGS, "print_config")
-RUN_FLAGS = ("task", "num_envs", "load_run", "checkpoint", "experiment_name", "seed", "device", "threads", "verbose")
+RUN_FLAGS = ("task", "num_envs", "load_run", "checkpoint", "experiment_name", "seed", "device", "backend", "threads",
+             "verbose")
 # the legged_gym flag that scripts here accept and ignore (rendering is always offscreen)
 _IGNORED = ("--headless",)
 
@@ -144,8 +148,9 @@ def build_parser(description: str, flags=ALL_FLAGS, extra: list[dict] | None = N
         epilog.append(f"example:\n  {example}")
     if task_list and "task" in flags:
         epilog.append("tasks:\n  " + "\n  ".join(_columns(known_tasks())))
-    parser = _Parser(description=description, epilog="\n\n".join(epilog) or None,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    # no abbreviations: --num_env=4 must be an error, not --num_envs=4
+    parser = _Parser(description=description, epilog="\n\n".join(epilog) or None, allow_abbrev=False,
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
     for name in flags:
         spec = dict(COMMON_FLAGS[name])
         if defaults and name in defaults:
@@ -182,6 +187,10 @@ def get_args(description: str = "", extra: list[dict] | None = None, argv=None, 
     _check_positive(args, "num_envs")
     _check_positive(args, "max_iterations")
     _check_positive(args, "threads")
+    for name in ("run_name", "experiment_name"):  # folder names under logs/, never paths out of it
+        value = getattr(args, name, None)
+        if value is not None and (os.sep in value or "/" in value or value in (".", "..")):
+            raise UserError(f"--{name} is a folder name under logs/, without '/' (got '{value}')")
     for spec in extra or []:
         if "min" in spec:
             name = spec["name"].lstrip("-")

@@ -61,6 +61,7 @@ class LeggedRobot(VecEnv):
             reference_foot_box=cfg.asset.reference_foot_box,
             head_camera=cfg.asset.head_camera,
             terrain=None if grid is None else (grid, cfg.terrain.mesh_type, cfg.terrain.boxes_cell),
+            contact_force_sensor=cfg.sim.backend == "mujoco",
         )
         if vision_groups and cfg.sim.backend != "warp":
             raise UserError("vision observations render with MuJoCo Warp: they need sim.backend 'warp'")
@@ -74,6 +75,7 @@ class LeggedRobot(VecEnv):
             njmax=cfg.sim.njmax,
             batched_fields=("geom_friction", "body_mass"),
             use_graphs=cfg.sim.use_graphs,
+            threads=cfg.sim.threads,
         )
         # on CUDA the whole policy step is one graph (sim/simulator.py); a reset from outside the
         # step changes state the graph does not know, so it drops the graph

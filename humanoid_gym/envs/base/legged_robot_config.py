@@ -176,8 +176,9 @@ class LeggedRobotCfg(BaseConfig):
             skip_first_steps = 0
 
     class sim:
-        # "warp": MuJoCo Warp, every world at once (training); "mujoco": MuJoCo's C engine, one world
-        # after the other on the CPU, the second simulator sim2sim.py checks a policy in
+        # "warp": MuJoCo Warp, every world at once (GPU training); "mujoco": MuJoCo's C engine on the
+        # CPU, every world in one batched call on sim.threads threads (sim/plain.py): CPU training's
+        # faster physics and the second simulator sim2sim.py checks a policy in
         backend = "warp"
         # CPU threads of this process: torch's intra-op pool and the C engine's (backend "mujoco").
         # One by default: torch's default (every core) collapses 3-7x as soon as a second run or
@@ -213,6 +214,9 @@ class LeggedRobotCfgPPO(BaseConfig):
         checkpoint = -1
         logger = "tensorboard"
         full_log_interval = 50  # rsl_rl's full block every N iterations; one line per iteration between
+        # PPO settings by where the run trains (rl/profiles.py): "auto" is "cpu" on a CPU device
+        # (fewer, larger mini-batches for ~128 worlds), "reference" (these classes' values) elsewhere
+        profile = "auto"
         # max_iterations is a cap. stop_rule "evaluation": every eval_interval iterations the
         # policy (deterministic) runs the paper protocol on eval_worlds worlds of its own for
         # eval_rollouts rollouts (TensorBoard Eval/*), and the run stops once that Error has

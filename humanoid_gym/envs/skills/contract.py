@@ -17,13 +17,13 @@ class SkillGoal(NamedTuple):
     meaning: str
 
 
-# Default clamps (§9.3). Walking's subgoal is in scaled command units (lin × 2, yaw × 1): ±2 =
-# ±1 m/s. Reaching's is wrist − target in metres: the reference's ±1 m is four times the 0.25 m
-# sphere reaching is trained on; ±0.5 m leaves the blender twice the trained reach without asking
-# the skill for goals it has never seen.
+# Default clamps (§9.3), the reference's in every task. Walking's subgoal is in scaled command units
+# (lin × 2, yaw × 1): ±2 = ±1 m/s. Reaching's is wrist − target in metres: ±1 m is four times the
+# 0.25 m sphere the skill is trained on, but a task's targets (a package on the ground, a button
+# across the room) lie farther than that, and the high level learns which subgoals the skill follows.
 SKILL_GOALS = {
     "walking": SkillGoal(3, (-2.0, 2.0), "scaled command (v_x * 2, v_y * 2, yaw rate * 1)"),
-    "reaching": SkillGoal(6, (-0.5, 0.5), "[left wrist - left target, right wrist - right target], heading frame [m]"),
+    "reaching": SkillGoal(6, (-1.0, 1.0), "[left wrist - left target, right wrist - right target], heading frame [m]"),
     "squatting": SkillGoal(1, (-1.0, 1.0), "root z - target z [m]"),
     "stepping": SkillGoal(4, (-1.0, 1.0), "[left foot xy - target, right foot xy - target], heading frame [m]"),
 }
