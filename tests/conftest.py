@@ -6,6 +6,9 @@ import pytest
 # mujoco picks its GL backend when first imported, and test modules import it directly: without
 # this, a module collected before any humanoid_gym.sim import would leave tests/test_render.py on GLFW
 os.environ.setdefault("MUJOCO_GL", "egl")
+# one torch thread, as a training run takes: the suite often runs beside training runs, where torch's
+# default (every core) makes both several times slower
+os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 

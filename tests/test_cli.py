@@ -185,6 +185,7 @@ def test_each_script_has_its_own_help():
         assert "example:" in text and "h1_farreach" in text and "g1_packagecarry" in text
 
 
+@pytest.mark.slow
 def test_training_output_is_quiet_and_plain_when_piped(tmp_path):
     env = dict(os.environ, HUMANOID_GYM_LOGS=str(tmp_path / "logs"))
     out = subprocess.run([sys.executable, os.path.join(SCRIPTS, "train.py"), "--task=h1_walking", "--max_iterations=3",
@@ -387,6 +388,7 @@ def test_a_world_count_that_cannot_fit_is_one_line_before_anything_is_allocated(
     assert not (logs_root / "h1_walking").exists()
 
 
+@pytest.mark.slow
 def test_sigint_stops_and_saves_a_run_started_with_sigint_ignored(tmp_path):
     """A background run (`cmd &` in a script, nohup, setsid) inherits SIGINT ignored; `kill -INT` and
     `timeout --signal=INT` must still stop it with its checkpoint saved."""

@@ -7,6 +7,8 @@ import os
 import pytest
 import torch
 
+pytestmark = pytest.mark.slow  # end-to-end: in .ci/run's full suite, not the quick default
+
 pytest.importorskip("sheeprl", reason="the dreamer extra: pip install -e '.[dreamer]'")
 
 from humanoid_gym.rl import methods  # noqa: E402

@@ -13,6 +13,8 @@ from humanoid_gym.utils.cli import get_args
 from humanoid_gym.utils.errors import UserError
 from test_task_train_play import stand_in_skill
 
+pytestmark = pytest.mark.slow  # end-to-end: in .ci/run's full suite, not the quick default
+
 FAST = ["--task=h1_buttonpress", "--num_envs=4", "--device=cpu"]
 RUNS = {  # name -> train.py flags
     "ppo": ["--method=ppo"],
@@ -73,7 +75,9 @@ def test_each_method_trains_records_itself_reloads_plays_and_exports(method_runs
     assert train_cfg.method.name == method["name"]
     obs = env.get_observations()
     with torch.no_grad():
-        torch.testing.assert_close(torch.jit.load(written["jit"])(obs["policy"]), runner.alg.get_policy()(obs),
+        # the export is the deterministic policy: compare with the actor in eval mode (in training
+        # mode sequential draws its pick with Gumbel noise)
+        torch.testing.assert_close(torch.jit.load(written["jit"])(obs["policy"]), runner.alg.get_policy().eval()(obs),
                                    rtol=1e-5, atol=1e-5)
 
 

@@ -204,6 +204,7 @@ def legged_gym_run(tmp_path_factory):
     return tmp / "logs", tmp / "logs" / "h1_walking" / run_name, played
 
 
+@pytest.mark.slow
 def test_a_legged_gym_user_s_train_and_play_scripts_run(legged_gym_run):
     from humanoid_gym.utils import runs
 
@@ -249,6 +250,7 @@ def test_play_and_evaluate_print_config_marks_the_saved_run_and_the_protocol(leg
 def test_print_config_round_trips_and_names_the_robot_and_method_layers(monkeypatch, capsys):
     from humanoid_gym.envs.base.base_config import to_dict
     from humanoid_gym.registry import update_cfg_from_args
+    from humanoid_gym.rl.profiles import resolve_ppo_profile
     from humanoid_gym.utils import task_registry
     from humanoid_gym.utils.cli import get_args
 
@@ -258,6 +260,7 @@ def test_print_config_round_trips_and_names_the_robot_and_method_layers(monkeypa
     assert code == 0, err
     env_cfg, train_cfg = task_registry.get_cfgs("g1_buttonpress", method="mcp")
     update_cfg_from_args(env_cfg, train_cfg, get_args(argv=argv))
+    resolve_ppo_profile(train_cfg, "cpu")
     assert yaml.safe_load(out) == {"env": to_dict(env_cfg), "train": to_dict(train_cfg)}
     lines = out.splitlines()
     assert "    z: [0.4, 1.0]  # robot: g1" in lines  # G1's button height, envs/robots/g1.py

@@ -15,6 +15,8 @@ from humanoid_gym import RESOURCES_DIR
 from humanoid_gym.sim import build_scene
 from humanoid_gym.sim.render import HIDDEN_GROUP, MARKER_RGBA, WorldVideo, object_geoms, robot_geoms
 
+pytestmark = pytest.mark.slow  # end-to-end: in .ci/run's full suite, not the quick default
+
 H1 = f"{RESOURCES_DIR}/robots/h1/h1.xml"
 BORDER = 2  # pixels the robot must keep from every edge
 

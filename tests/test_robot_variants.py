@@ -7,6 +7,8 @@ from humanoid_gym.envs.base.base_config import update_from_dict
 from humanoid_gym.envs.robots.robot import REFERENCE_DYNAMICS
 from humanoid_gym.utils.errors import UserError
 
+pytestmark = pytest.mark.slow  # end-to-end: in .ci/run's full suite, not the quick default
+
 
 def _env(task, variant_values, num_envs=8):
     import humanoid_gym.envs  # noqa: F401

@@ -13,6 +13,8 @@ import yaml
 from humanoid_gym.rl.skills import FrozenSkill, proprio_dim, save_skill
 from humanoid_gym.utils.cli import get_args
 
+pytestmark = pytest.mark.slow  # end-to-end: in .ci/run's full suite, not the quick default
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FAST = ["--task=h1_farreach", "--num_envs=4", "--device=cpu"]
 

@@ -16,6 +16,8 @@ from humanoid_gym.sim import terrain as T
 from humanoid_gym.utils.errors import UserError
 from humanoid_gym.utils import task_registry
 
+pytestmark = pytest.mark.slow  # end-to-end: in .ci/run's full suite, not the quick default
+
 
 def small_grid(cfg, rows=2, cols=7, proportions=(1, 1, 1, 1, 1, 1, 1)):
     cfg.terrain.num_rows, cfg.terrain.num_cols, cfg.terrain.border_size = rows, cols, 2.0

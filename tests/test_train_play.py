@@ -71,6 +71,7 @@ def test_exported_policies_match_the_torch_policy(logs_root):
         np.testing.assert_allclose(out[0], expected[i], rtol=1e-4, atol=1e-4)
 
 
+@pytest.mark.slow
 def test_ctrl_c_in_play_keeps_a_playable_video_and_exits_130(logs_root, monkeypatch, capsys):
     """Ctrl-C during play's video: the mp4 of the frames so far is closed properly, one line says
     so, no traceback, exit status 130; progress lines (no control characters off a terminal)."""

@@ -13,6 +13,8 @@ import torch
 from humanoid_gym.utils.errors import UserError
 from humanoid_gym.utils import task_registry
 
+pytestmark = pytest.mark.slow  # end-to-end: in .ci/run's full suite, not the quick default
+
 RENDERED = np.array([1, 1, 1, 1, 0, 0], dtype=np.uint8)  # geom groups 0-3, as sim/cameras.py renders
 
 

@@ -19,6 +19,8 @@ from humanoid_gym.utils import task_registry
 from test_blend import DIST, D, GOAL, random_skill
 from test_task_train_play import stand_in_skill
 
+pytestmark = pytest.mark.slow  # end-to-end: in .ci/run's full suite, not the quick default
+
 CNN = {"output_channels": [8, 8], "kernel_size": [3, 3], "stride": [2, 2], "padding": "zeros",
        "activation": "elu", "flatten": True}
 POINTS = 12  # a small flat vision group (as `points`): it joins the high level's input, not the skills'

@@ -43,6 +43,8 @@ EXTRA = [
      "help": "rough grid ROWSxCOLS, e.g. 4x10 (default: the task's; boxes need a small grid)"},
     {"name": "--backend", "type": str, "default": None, "choices": ("warp", "mujoco"),
      "help": "simulator: MuJoCo Warp or MuJoCo's C engine (CPU, batched) (default: the task's, warp)"},
+    {"name": "--profile", "type": str, "default": None,
+     "help": "PPO settings timed (rl/profiles.py): auto (cpu on a CPU device, else reference), cpu, reference (default: auto)"},
     {"name": "--method", "type": str, "default": None, "choices": ("ppo", "dreamerv3"),
      "help": "the learner timed after the env: PPO (default) or DreamerV3 (default 16 envs)"},
     {"name": "--single", "action": "store_true", "help": "(internal) measure one env count, print JSON"},
@@ -65,6 +67,7 @@ def measure(args) -> dict:
     import torch
 
     from humanoid_gym.envs.base.vision import parse_groups
+    from humanoid_gym.rl.profiles import resolve_ppo_profile
     from humanoid_gym.sim import synchronize
     from humanoid_gym.utils import task_registry
 
@@ -81,6 +84,7 @@ def measure(args) -> dict:
         env_cfg.sim.capture_env_step = bool(args.graph)
     if args.backend:
         env_cfg.sim.backend = args.backend
+    resolve_ppo_profile(train_cfg, args.device, args.profile)
     env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
     runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, train_cfg=train_cfg, log_root=None)
     setup_s = time.perf_counter() - t0
@@ -116,6 +120,7 @@ def measure(args) -> dict:
     result["variant"] = args.variant
     result["backend"] = env_cfg.sim.backend
     result["threads"] = env_cfg.sim.threads
+    result["profile"] = train_cfg.runner.profile
     if train_cfg.method.name == "dreamerv3":
         result.update(_dreamer_rates(runner, args.ppo_iterations, sync))
     else:
@@ -168,7 +173,7 @@ def _memory_cell(gb: float) -> str:
 def table(results: list[dict], task: str) -> str:
     mode = "env step as one CUDA graph" if results[0]["graph"] and results[0]["card"] != "cpu" else "eager env step"
     r0 = results[0]
-    sim = f"{r0.get('backend', 'warp')}, {r0.get('threads', 1)} thread(s)"
+    sim = f"{r0.get('backend', 'warp')}, {r0.get('threads', 1)} thread(s), PPO profile {r0.get('profile', 'reference')}"
     head = (f"{task} ({r0.get('variant', 'project')} dynamics, {r0.get('terrain', 'plane')}, {sim}) on {r0['card']} "
             f"({r0['device']}, {mode}); env-steps/s")
     vision = results[0].get("vision")
@@ -230,6 +235,7 @@ def main() -> None:
         cmd += [f"--method={args.method}"] if args.method else []
         cmd += [f"--backend={args.backend}"] if args.backend else []
         cmd += [f"--threads={args.threads}"] if args.threads else []
+        cmd += [f"--profile={args.profile}"] if args.profile else []
         proc = subprocess.run(cmd, capture_output=True, text=True)
         line = [ln for ln in proc.stdout.splitlines() if ln.startswith("BENCHMARK_JSON ")]
         if proc.returncode != 0 or not line:

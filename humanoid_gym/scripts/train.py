@@ -77,19 +77,18 @@ def train(args) -> str | None:
         # make_alg_runner loads the checkpoint checked here, not one that -1 finds later
         train_cfg.runner.load_run = os.path.basename(run)
         train_cfg.runner.checkpoint = next(it for it, path in runs.checkpoints(run) if path == resume_path)
-    profile = resolve_ppo_profile(train_cfg, args.device, getattr(args, "profile", None))
-    if layers is not None and profile is not None:
-        layers.record(f"PPO profile: {profile}", env_cfg, train_cfg)
     if vision is not None:
         env_cfg.vision.groups = list(vision)
     if layers is not None:
         update_cfg_from_args(env_cfg, None, args)
         layers.record("command line", env_cfg, train_cfg)
+    profile = resolve_ppo_profile(train_cfg, args.device, getattr(args, "profile", None))
+    if layers is not None:
+        if profile is not None:
+            layers.record(f"PPO profile: {profile}", None, train_cfg)
         print(layers.yaml(f"train.py --task={args.task}: " + (f"resuming {where}" if resume_path else "a new run")),
               end="")
         return None
-    if profile is not None and train_cfg.method.name != "dreamerv3":
-        print(f"PPO profile: {profile}", flush=True)
     if train_cfg.runner.max_iterations < 1:
         raise UserError(f"max_iterations must be at least 1 ({where} says {train_cfg.runner.max_iterations})")
     check_values(*config_dicts(env_cfg, train_cfg), where)
@@ -106,7 +105,8 @@ def train(args) -> str | None:
                                                           log_dir=run_dir)
         if run_dir is not None:
             runs.save_config(run_dir, args.task, *config_dicts(env_cfg, train_cfg))
-            print(f"run folder: {run_dir}", flush=True)
+            profiled = f" (PPO profile: {profile})" if profile is not None and train_cfg.method.name != "dreamerv3" else ""
+            print(f"run folder: {run_dir}{profiled}", flush=True)
         try:
             runner.learn(train_cfg.runner.max_iterations, init_at_random_ep_len=True)
         except KeyboardInterrupt:  # Ctrl-C (or timeout --signal=INT) keeps what was learned so far
