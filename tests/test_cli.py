@@ -121,6 +121,15 @@ def test_a_wrong_typed_config_value_names_the_key(run_copy, monkeypatch, capsys)
               "env.control.decimation", "'two'", "int")
 
 
+def test_a_wrong_typed_value_inside_a_mapping_names_the_key(run_copy, monkeypatch, capsys):
+    path = os.path.join(run_copy, "config.yaml")
+    saved = yaml.safe_load(open(path))
+    saved["env"]["init_state"]["default_joint_angles"]["hip_pitch"] = "minus"
+    yaml.safe_dump(saved, open(path, "w"), sort_keys=False)
+    one_error(run_script("play", "--task=h1_walking", "--no_video", *CPU, monkeypatch=monkeypatch, capsys=capsys),
+              "env.init_state.default_joint_angles.hip_pitch", "'minus'", "a number")
+
+
 def test_invalid_yaml_is_one_line(run_copy, monkeypatch, capsys):
     with open(os.path.join(run_copy, "config.yaml"), "a") as f:
         f.write("env: [unclosed\n")

@@ -83,7 +83,7 @@ def test_every_skill_env_puts_its_goal_first_in_the_observation(skill_env, task)
     # homes: wrists in front of the pelvis and feet below it, mirrored left/right at the exact
     # default pose; each env's own homes are taken with the reset's joint noise, so they differ
     assert (env.wrist_home[..., 0] > 0.1).all() and (env.foot_home[..., 2] < -0.6).all()
-    wrist, foot = (env._sites_at_default_pose(sites)[0] for sites in (env.wrist_sites, env.foot_sites))
+    wrist, foot = env.wrist_stance, env.foot_stance
     assert wrist[0, 1] > 0.1 and torch.allclose(wrist[0, 1], -wrist[1, 1], atol=1e-4)
     assert foot[0, 1] > 0.05 and torch.allclose(foot[0, 1], -foot[1, 1], atol=1e-4)
     spread = (env.foot_home - foot).norm(dim=-1)
@@ -113,7 +113,7 @@ def test_goal_markers_are_the_goals_in_the_world_frame(skill_env):
 
 def test_home_feet_are_the_published_default_stance(skill_env):
     env = skill_env("h1_stepping")
-    foot = env._sites_at_default_pose(env.foot_sites)[0]  # without the reset's joint noise
+    foot = env.foot_stance  # without the reset's joint noise
     # robots.md: feet 0.406 m apart, ankle-body origin 0.070 m above the sole, pelvis 0.981 m
     assert abs(float(foot[0, 1] - foot[1, 1]) - 0.406) < 0.003
     assert abs(float(foot[0, 2]) - (0.070 - 0.981)) < 0.003
@@ -174,8 +174,10 @@ def test_stepping_moves_one_foot_on_the_circle_and_keeps_the_other(skill_env):
     angles = torch.atan2(moving[:, 1], moving[:, 0])
     counts = torch.histc(angles, bins=4, min=-math.pi, max=math.pi)
     assert (counts > 0.2 * 20000).all()  # every direction
-    # feet kept at home score the mean |offset| component: the stop rule's idle level
-    assert abs(float(offsets.abs().mean()) - env.idle_error()) < 0.002
+    # feet kept at the stance score the mean |offset| component (r/pi with exact homes) plus what the
+    # homes' joint noise adds: the stop rule's idle level
+    assert abs(float(offsets.abs().mean()) - 0.25 / math.pi) < 0.002
+    assert 0.25 / math.pi < env.idle_error() < 0.25 / math.pi + 0.05
 
 
 # ------------------------------------------------------------------------- targets and frames

@@ -48,14 +48,26 @@ def check_saved_types(cfg, saved: dict, where: str, path: str = "") -> None:
         if expected == "group" and found == "dict":
             check_saved_types(current, value, where, name + ".")
             continue
+        if expected == "dict" and found == "dict" and _numbers_only(current):
+            # a free-form mapping of numbers (joint angles, reward scales): its entries stay numbers
+            for entry, item in value.items():
+                if isinstance(item, bool) or not isinstance(item, (int, float)):
+                    raise UserError(f"{where}: '{name}.{entry}' is {item!r}, but the config expects a number "
+                                    f"there (as in {dict(list(current.items())[:2])!r}); fix the value in the file")
+            continue
         if expected in ("none", "dict") or found == "none" and expected != "group":
-            continue  # optional values, and free-form dicts (reward scales, skills), take any content
+            continue  # optional values, and free-form dicts (skills), take any content
         if expected == "float" and found == "int" or expected in _FITS.get(found, ()):
             continue
         if key in _NAME_OR_INDEX and found in ("int", "str"):
             continue
         raise UserError(f"{where}: '{name}' is {value!r} ({found}), but the config expects a {expected} "
                         f"like {current!r}; fix the value in the file")
+
+
+def _numbers_only(mapping: dict) -> bool:
+    values = list(mapping.values())
+    return bool(values) and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values)
 
 
 # keys whose value divides time or counts worlds: zero or less has no meaning

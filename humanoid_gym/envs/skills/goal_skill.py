@@ -68,6 +68,9 @@ class TimedGoals:
         noise = getattr(self.cfg.goals, "home_joint_noise", 0.0)
         self.wrist_home = self._sites_at_default_pose(self.wrist_sites, noise)
         self.foot_home = self._sites_at_default_pose(self.foot_sites, noise)
+        # (2, 3) the same at the exact default pose: the robot's stance, without the noise
+        self.wrist_stance = self._sites_at_default_pose(self.wrist_sites)[0]
+        self.foot_stance = self._sites_at_default_pose(self.foot_sites)[0]
 
     def _resample_goals(self, mask: torch.Tensor) -> None:
         """Draw new targets for the masked envs (vectorised: all are drawn, the masked are kept)."""

@@ -90,10 +90,14 @@ class SteppingEnv(GoalSkillEnv):
         return self.kernel(self.foot_error())
 
     def idle_error(self) -> float:
-        """Feet kept at home: one of the four components is off by r·|cos θ| or r·|sin θ| for a
-        uniform θ, the others by 0, so the mean is r·(4/π)/4 = r/π (H1: 0.080 m). A policy that has
-        learned to stand but not yet to step sits here, and must not be stopped as plateaued."""
-        return self.cfg.goals.feet_max_radius / math.pi
+        """Feet kept at the default stance: with exact homes one of the four components is off by
+        r·|cos θ| or r·|sin θ| for a uniform θ, the others by 0, so the mean is r/π (H1: 0.080 m);
+        each env's homes are also off the stance by its joint noise, so the level is estimated over
+        these envs' homes and 64 draws of the offsets. A policy that has learned to stand but not
+        yet to step sits here, and must not be stopped as plateaued."""
+        stance = self.foot_stance[:, :2]
+        draws = torch.stack([self.sample_offsets(self.num_envs) for _ in range(64)])
+        return float((self.foot_home[None, ..., :2] + draws - stance).abs().mean())
 
     def evaluation_error(self) -> torch.Tensor:
         """Mean |foot xy − target xy| over both feet [m]."""
