@@ -70,3 +70,19 @@ def test_a_goal_skill_closes_on_its_goal(skill, error):
     # halved, or already inside the threshold where a goal happened to start close
     assert ((last < 0.5 * first) | (last < 0.02)).all(), f"{skill}: error {first.tolist()} -> {last.tolist()}"
     assert last.mean() < 0.05
+
+
+@pytest.mark.parametrize("skill", ["reaching", "squatting"])
+def test_the_readme_command_evaluates_a_shipped_skill_file(skill, monkeypatch, capsys):
+    """`evaluate.py --skill=<file>`, as the README's Results give it, on a few rollouts."""
+    from helpers import run_script
+
+    path = default_skill_file(ROBOT, skill)
+    if not os.path.isfile(path):
+        pytest.skip(f"no shipped {skill} skill ({path})")
+    code, out, err = run_script("evaluate", f"--skill={path}", "--device=cpu", "--rollouts=4", "--num_envs=2",
+                                monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 0, err
+    row = next(line for line in out.splitlines() if line.startswith(f"| {ROBOT}_{skill} "))
+    error = float(row.split("|")[3].split("±")[0])
+    assert error < 0.05, row

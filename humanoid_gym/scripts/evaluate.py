@@ -38,6 +38,9 @@ EXTRA = [
     {"name": "--rollouts", "type": int, "default": 20, "min": 1, "help": "rollouts per run (default: 20, as the paper)"},
     {"name": "--runs", "type": str, "default": None,
      "help": "several runs in one table: task:run[:checkpoint],... (run -1 = the latest)"},
+    {"name": "--skill", "type": str, "default": None,
+     "help": "a skill file (export_skill.py's, e.g. resources/checkpoints/h1/squatting.pt) instead of a run: "
+             "evaluated in its skill's env as the task's config classes build it today"},
     {"name": "--out", "type": str, "default": None, "help": "folder for the combined table of all runs"},
     {"name": "--protocol", "type": str, "default": "paper", "choices": PROTOCOLS,
      "help": "paper: the reference's evaluation, for tables next to the paper's; strict: this project's (default: paper)"},
@@ -108,6 +111,39 @@ def evaluate_run(args) -> tuple[str, dict]:
     return label, summary
 
 
+def evaluate_skill_file(args) -> tuple[str, dict]:
+    """Evaluate a skill file in `<robot>_<skill>` built from the config classes (no run folder)."""
+    from types import SimpleNamespace
+
+    from humanoid_gym.registry import disable_training_randomisation, task_registry
+    from humanoid_gym.rl.skills import load_skill, read_skill, resolve_skills
+    from humanoid_gym.utils import metrics
+
+    if not os.path.isfile(args.skill):
+        raise UserError(f"--skill={args.skill}: no such file")
+    arch, _ = read_skill(args.skill, None)
+    task = f"{arch['robot']}_{arch['skill']}"
+    protocol = getattr(args, "protocol", None) or "paper"
+    env_cfg, _ = task_registry.get_cfgs(task)
+    disable_training_randomisation(env_cfg)
+    apply_evaluation_overrides(env_cfg, protocol, getattr(args, "terrain", None), parse_command(args.command))
+    world = SimpleNamespace(num_envs=args.num_envs or DEFAULT_NUM_ENVS, device=args.device, seed=args.seed,
+                            threads=args.threads, backend=args.backend)
+    env, env_cfg = task_registry.make_env(task, world, env_cfg)
+    entry = resolve_skills({arch["skill"]: {"file": args.skill, "clamp": [-1.0, 1.0]}}, arch["robot"], env.num_actions)
+    skill = load_skill(arch["skill"], entry[arch["skill"]], arch["robot"], env.num_actions)
+    rules = getattr(env_cfg.evaluation, protocol)
+    rollouts = run_rollouts(env, lambda obs: skill(obs["policy"]), args.rollouts,
+                            skip_first_rollouts=rules.skip_first_rollouts, skip_first_steps=rules.skip_first_steps)
+    summary = metrics.summarize(rollouts, env_cfg.evaluation.success_threshold, falls_in_error=rules.falls_in_error,
+                                protocol=protocol)
+    summary.update(task=task, method="skill file", run=os.path.basename(args.skill), terrain=terrain_label(env_cfg),
+                   env_steps=None)
+    label = f"{task} {args.skill}" + (f" ({summary['terrain']})" if summary["terrain"] != "flat" else "")
+    print(f"evaluated {args.skill} ({protocol} protocol): {summary['rollouts']} rollouts on {env.num_envs} envs")
+    return label, summary
+
+
 def run_specs(args) -> list[tuple[str, str, int | None]]:
     """(task, load_run, checkpoint) from --runs, or from --task with a comma list in --load_run."""
     if args.runs:
@@ -128,7 +164,9 @@ def evaluate(args) -> list[tuple[str, dict]]:
     from humanoid_gym.utils import comparison, metrics
 
     rows = []
-    for task, run, checkpoint in run_specs(args):
+    if getattr(args, "skill", None):
+        rows.append(evaluate_skill_file(args))
+    for task, run, checkpoint in ([] if getattr(args, "skill", None) else run_specs(args)):
         one = copy.copy(args)
         one.task, one.load_run, one.checkpoint = task, run, checkpoint
         rows.append(evaluate_run(one))
