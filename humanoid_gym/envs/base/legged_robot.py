@@ -173,8 +173,8 @@ class LeggedRobot(VecEnv):
             lo, hi = dr.friction_range
             self.friction_coeffs = lo + (hi - lo) * torch.rand(n, 1, device=dev)
         if dr.randomize_friction or dr.combine_with_ground is not None:
-            # the robot geoms have contact priority, so MuJoCo's contact takes their friction alone;
-            # PhysX (the reference) averaged the shape's with its ground's: written here as that mean
+            # the feet have contact priority, so MuJoCo's foot-ground contact takes their friction
+            # alone; PhysX (the reference) averaged the shape's with its ground's: written as that mean
             ground = dr.combine_with_ground
             contact = self.friction_coeffs if ground is None else (self.friction_coeffs + ground) / 2
             self.sim.geom_friction[:, self.robot_geoms, 0] = contact
