@@ -74,7 +74,7 @@ def test_plateau_waits_for_the_minimum_budget_of_env_steps():
 def test_skills_state_their_minimum_budget():
     budgets = {t: task_registry.get_cfgs(t)[1].runner.min_env_steps for t in
                ("h1_walking", "h1_stepping", "h1_reaching", "h1_squatting", "h1_buttonpress")}
-    assert all(budgets[t] >= 1_000_000 for t in budgets if t != "h1_buttonpress") and budgets["h1_buttonpress"] == 0
+    assert all(budgets[t] >= 1_000_000 for t in budgets)
 
 
 def test_threshold_rule_needs_k_evaluations_in_a_row_under_the_threshold():

@@ -23,11 +23,11 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TRAIN = os.path.join(ROOT, "humanoid_gym", "scripts", "train.py")
 
 
-def start_run(args, logs: str) -> subprocess.Popen:
+def start_run(args, logs: str, name: str) -> subprocess.Popen:
     env = {k: v for k, v in os.environ.items() if k != "OMP_NUM_THREADS"}
     env.update(HUMANOID_GYM_LOGS=logs, PYTHONUNBUFFERED="1")
     cmd = ["timeout", "--signal=INT", str(args.seconds), sys.executable, TRAIN, "--task=h1_reaching",
-           "--num_envs=128", "--device=cpu", f"--backend={args.backend}"]
+           "--num_envs=128", "--device=cpu", f"--backend={args.backend}", f"--run_name={name}"]
     return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
 
 
@@ -47,10 +47,10 @@ def main() -> None:
                         help="what pytest runs beside the third measurement")
     args = parser.parse_args()
     logs = tempfile.mkdtemp(prefix="cpu_threads_")
-    alone = rate(start_run(args, logs))
-    pair = [start_run(args, logs), start_run(args, logs)]
+    alone = rate(start_run(args, logs, "alone"))
+    pair = [start_run(args, logs, "pair_a"), start_run(args, logs, "pair_b")]
     both = [rate(p) for p in pair]
-    run = start_run(args, logs)
+    run = start_run(args, logs, "beside_tests")
     suite = subprocess.Popen([sys.executable, "-m", "pytest", "-q", "-x", *args.tests.split()], cwd=ROOT,
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     beside_tests = rate(run)

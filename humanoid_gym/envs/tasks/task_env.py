@@ -55,6 +55,9 @@ class TaskCfgPPO(LeggedRobotCfgPPO):
         max_iterations = 15001
         save_interval = 500
         threshold_evaluations = 3  # a task is done once it keeps meeting the paper's threshold
+        # no plateau stop before this: H1 PackageLift (SkillBlender, CPU) stopped at 2.8M env-steps on
+        # its not-yet-lifting level (0.44 m, the mean goal lift 0.45 m); the reference trains 1.5e9+
+        min_env_steps = 20_000_000
 
     class policy(LeggedRobotCfgPPO.policy):
         actor_class_name = "humanoid_gym.rl.blend:BlendActorCritic"

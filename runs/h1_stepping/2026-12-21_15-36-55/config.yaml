@@ -1,5 +1,5 @@
 task: h1_stepping
-started: '2026-12-17T03:30:35.956529'
+started: '2026-12-21T15:36:56.480077'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -60,6 +60,7 @@ env:
     added_mass_range:
     - -5.0
     - 5.0
+    combine_with_ground: 0.6
     friction_range:
     - 0.1
     - 2.0
@@ -98,6 +99,7 @@ env:
     success_threshold: 0.05
   goals:
     feet_max_radius: 0.25
+    home_joint_noise: 0.1
     resampling_time: 1.0
   init_state:
     default_joint_angles:
@@ -153,7 +155,7 @@ env:
     - waist
     - arms
   sim:
-    backend: warp
+    backend: mujoco
     capture_env_step: false
     cone: pyramidal
     dt: 0.005
@@ -162,6 +164,7 @@ env:
     ls_iterations: 20
     nconmax: 32
     njmax: 192
+    threads: 1
     use_graphs: true
   terrain:
     border_size: 25.0
@@ -217,8 +220,8 @@ train:
     lam: 0.9
     learning_rate: 0.001
     max_grad_norm: 1.0
-    num_learning_epochs: 5
-    num_mini_batches: 4
+    num_learning_epochs: 2
+    num_mini_batches: 1
     optimizer: adam
     schedule: adaptive
     use_clipped_value_loss: true
@@ -264,18 +267,20 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 2059
+    checkpoint: 2569
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_stepping
     full_log_interval: 50
-    load_run: 2026-12-17_02-09-56
+    load_run: 2026-12-17_03-30-31
     logger: tensorboard
     max_iterations: 37503
+    min_env_steps: 15000000
     num_steps_per_env: 24
     plateau_min_improvement: 0.05
     plateau_patience: 5
+    profile: cpu
     resume: true
     run_name: ''
     save_interval: 100
@@ -284,5 +289,5 @@ train:
   seed: 5
 ended:
   how: interrupted
-  at: '2026-12-17T03:57:37'
-  env_steps: 7895040
+  at: '2026-12-21T16:44:47'
+  env_steps: 11793408

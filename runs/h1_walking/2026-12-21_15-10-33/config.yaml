@@ -1,5 +1,5 @@
-task: h1_squatting
-started: '2026-12-16T22:09:51.487913'
+task: h1_walking
+started: '2026-12-21T15:10:34.549712'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -44,13 +44,35 @@ env:
     - torso
     - shoulder
     - elbow
-    - hip
-    - knee
     torso_site: torso
     variant: project
     wrist_sites:
     - left_wrist
     - right_wrist
+  commands:
+    curriculum: true
+    curriculum_clips: false
+    curriculum_step: 0.5
+    curriculum_threshold: 0.8
+    fixed: null
+    heading_command: true
+    heading_yaw_clip: null
+    max_curriculum: 1.0
+    min_norm_xy: 0.2
+    ranges:
+      ang_vel_yaw:
+      - -1.0
+      - 1.0
+      heading:
+      - -3.141592653589793
+      - 3.141592653589793
+      lin_vel_x:
+      - -1.0
+      - 2.0
+      lin_vel_y:
+      - -1.0
+      - 1.0
+    resampling_time: 8.0
   control:
     action_scale: 0.25
     decimation: 2
@@ -60,6 +82,7 @@ env:
     added_mass_range:
     - -5.0
     - 5.0
+    combine_with_ground: 0.6
     friction_range:
     - 0.1
     - 2.0
@@ -72,14 +95,27 @@ env:
   env:
     critic_frame_stack: 3
     episode_length_s: 24.0
+    final_observations: false
     num_envs: 128
   evaluation:
-    overrides: {}
+    overrides:
+      terrain:
+        mesh_type: heightfield
+        num_rows: 5
+        num_cols: 5
+        curriculum: false
+        random_difficulty: uniform
+        respawn: same_tile
     paper:
       falls_in_error: true
       overrides:
-        env:
-          episode_length_s: 8.0
+        commands:
+          fixed:
+          - 1.0
+          - 0.0
+          - 0.0
+          - 0.0
+          heading_command: true
       skip_first_rollouts: 0
       skip_first_steps: 0
     rough_terrain:
@@ -87,19 +123,20 @@ env:
       num_rows: 5
       num_cols: 5
       curriculum: false
+      random_difficulty: uniform
+      respawn: same_tile
     strict:
       falls_in_error: false
-      overrides: {}
+      overrides:
+        commands:
+          fixed:
+          - 1.0
+          - 0.0
+          - 0.0
+          heading_command: false
       skip_first_rollouts: 0
       skip_first_steps: 0
-    success_threshold: 0.05
-  goals:
-    height_mean: 0.89
-    height_range:
-    - 0.2
-    - 0.971
-    height_std: 0.2
-    resampling_time: 1.0
+    success_threshold: 0.2
   init_state:
     default_joint_angles:
       hip_pitch: -0.4
@@ -138,17 +175,33 @@ env:
     cycle_time: 0.64
     max_contact_force: 700.0
     max_feet_dist: 0.5
+    max_knee_dist: 0.5
     min_feet_dist: 0.2
     only_positive_rewards: true
     scales:
+      action_smoothness: -0.002
+      base_acc: 0.2
+      base_height: 0.2
+      collision: -1.0
       default_joint_pos: 0.5
       dof_acc: -1.0e-07
       dof_vel: -0.0005
-      feet_distance: 0.5
+      feet_air_time: 1.0
+      feet_clearance: 2.0
+      feet_contact_forces: -0.01
+      feet_contact_number: 2.4
+      feet_distance: 0.2
+      foot_slip: -0.05
+      joint_pos: 1.6
+      knee_distance: 0.2
+      low_speed: 0.2
       orientation: 1.0
-      squatting: 5.0
       torques: -1.0e-05
-      upper_body_pos: 1.0
+      track_vel_hard: 1.0
+      tracking_ang_vel: 2.2
+      tracking_lin_vel: 2.4
+      upper_body_pos: 0.5
+      vel_mismatch_exp: 0.5
     target_feet_height: 0.06
     target_joint_pos_scale: 0.17
     tracking_sigma: 5.0
@@ -156,15 +209,16 @@ env:
     - waist
     - arms
   sim:
-    backend: warp
+    backend: mujoco
     capture_env_step: false
     cone: pyramidal
     dt: 0.005
     integrator: implicitfast
     iterations: 10
     ls_iterations: 20
-    nconmax: 32
+    nconmax: 48
     njmax: 192
+    threads: 1
     use_graphs: true
   terrain:
     border_size: 25.0
@@ -177,7 +231,7 @@ env:
     max_obstacle_height: 0.04
     max_slope: 0.15
     max_stair_height: 0.15
-    mesh_type: plane
+    mesh_type: heightfield
     min_stair_height: 0.05
     noise_cell: 0.2
     num_cols: 20
@@ -220,8 +274,8 @@ train:
     lam: 0.9
     learning_rate: 0.001
     max_grad_norm: 1.0
-    num_learning_epochs: 5
-    num_mini_batches: 4
+    num_learning_epochs: 2
+    num_mini_batches: 1
     optimizer: adam
     schedule: adaptive
     use_clipped_value_loss: true
@@ -229,8 +283,11 @@ train:
   method:
     actor_class_name: MLPModel
     composes_skills: false
+    from_scratch: true
     name: ppo
     options: {}
+    requires: []
+    runner_class_name: humanoid_gym.rl.runner:Runner
     without: []
   policy:
     activation: elu
@@ -264,18 +321,20 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 3012
+    checkpoint: 2295
     eval_interval: 100
     eval_rollouts: 20
-    eval_worlds: 20
-    experiment_name: h1_squatting
+    eval_worlds: 4
+    experiment_name: h1_walking
     full_log_interval: 50
-    load_run: 2026-12-16_21-01-34
+    load_run: 2026-12-21_13-13-35
     logger: tensorboard
     max_iterations: 37503
+    min_env_steps: 20000000
     num_steps_per_env: 24
     plateau_min_improvement: 0.05
     plateau_patience: 5
+    profile: cpu
     resume: true
     run_name: ''
     save_interval: 100
@@ -283,6 +342,6 @@ train:
     threshold_evaluations: null
   seed: 5
 ended:
-  how: 'stopped: evaluation Error plateaued at 0.01569 (no 5% improvement in 5 evaluations)'
-  at: '2026-12-16T23:51:57'
-  env_steps: 11980800
+  how: interrupted
+  at: '2026-12-21T16:44:47'
+  env_steps: 9830400
