@@ -1,5 +1,5 @@
-task: h1_walking
-started: '2026-12-21T15:10:34.549712'
+task: h1_stepping
+started: '2026-12-21T17:00:08.440925'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -44,35 +44,13 @@ env:
     - torso
     - shoulder
     - elbow
+    - hip
+    - knee
     torso_site: torso
     variant: project
     wrist_sites:
     - left_wrist
     - right_wrist
-  commands:
-    curriculum: true
-    curriculum_clips: false
-    curriculum_step: 0.5
-    curriculum_threshold: 0.8
-    fixed: null
-    heading_command: true
-    heading_yaw_clip: null
-    max_curriculum: 1.0
-    min_norm_xy: 0.2
-    ranges:
-      ang_vel_yaw:
-      - -1.0
-      - 1.0
-      heading:
-      - -3.141592653589793
-      - 3.141592653589793
-      lin_vel_x:
-      - -1.0
-      - 2.0
-      lin_vel_y:
-      - -1.0
-      - 1.0
-    resampling_time: 8.0
   control:
     action_scale: 0.25
     decimation: 2
@@ -98,24 +76,12 @@ env:
     final_observations: false
     num_envs: 128
   evaluation:
-    overrides:
-      terrain:
-        mesh_type: heightfield
-        num_rows: 5
-        num_cols: 5
-        curriculum: false
-        random_difficulty: uniform
-        respawn: same_tile
+    overrides: {}
     paper:
-      falls_in_error: true
+      falls_in_error: false
       overrides:
-        commands:
-          fixed:
-          - 1.0
-          - 0.0
-          - 0.0
-          - 0.0
-          heading_command: true
+        env:
+          episode_length_s: 8.0
       skip_first_rollouts: 0
       skip_first_steps: 0
     rough_terrain:
@@ -127,16 +93,14 @@ env:
       respawn: same_tile
     strict:
       falls_in_error: false
-      overrides:
-        commands:
-          fixed:
-          - 1.0
-          - 0.0
-          - 0.0
-          heading_command: false
+      overrides: {}
       skip_first_rollouts: 0
       skip_first_steps: 0
-    success_threshold: 0.2
+    success_threshold: 0.05
+  goals:
+    feet_max_radius: 0.25
+    home_joint_noise: 0.1
+    resampling_time: 1.0
   init_state:
     default_joint_angles:
       hip_pitch: -0.4
@@ -175,33 +139,15 @@ env:
     cycle_time: 0.64
     max_contact_force: 700.0
     max_feet_dist: 0.5
-    max_knee_dist: 0.5
     min_feet_dist: 0.2
     only_positive_rewards: true
     scales:
-      action_smoothness: -0.002
-      base_acc: 0.2
-      base_height: 0.2
-      collision: -1.0
-      default_joint_pos: 0.5
       dof_acc: -1.0e-07
       dof_vel: -0.0005
-      feet_air_time: 1.0
-      feet_clearance: 2.0
-      feet_contact_forces: -0.01
-      feet_contact_number: 2.4
-      feet_distance: 0.2
-      foot_slip: -0.05
-      joint_pos: 1.6
-      knee_distance: 0.2
-      low_speed: 0.2
+      feet_pos: 5.0
       orientation: 1.0
       torques: -1.0e-05
-      track_vel_hard: 1.0
-      tracking_ang_vel: 2.2
-      tracking_lin_vel: 2.4
       upper_body_pos: 0.5
-      vel_mismatch_exp: 0.5
     target_feet_height: 0.06
     target_joint_pos_scale: 0.17
     tracking_sigma: 5.0
@@ -216,7 +162,7 @@ env:
     integrator: implicitfast
     iterations: 10
     ls_iterations: 20
-    nconmax: 48
+    nconmax: 32
     njmax: 192
     threads: 1
     use_graphs: true
@@ -231,7 +177,7 @@ env:
     max_obstacle_height: 0.04
     max_slope: 0.15
     max_stair_height: 0.15
-    mesh_type: heightfield
+    mesh_type: plane
     min_stair_height: 0.05
     noise_cell: 0.2
     num_cols: 20
@@ -321,16 +267,16 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 2295
+    checkpoint: 3838
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
-    experiment_name: h1_walking
+    experiment_name: h1_stepping
     full_log_interval: 50
-    load_run: 2026-12-21_13-13-35
+    load_run: 2026-12-21_15-36-55
     logger: tensorboard
     max_iterations: 37503
-    min_env_steps: 20000000
+    min_env_steps: 15000000
     num_steps_per_env: 24
     plateau_min_improvement: 0.05
     plateau_patience: 5
@@ -343,5 +289,5 @@ train:
   seed: 5
 ended:
   how: interrupted
-  at: '2026-12-21T16:44:47'
-  env_steps: 9830400
+  at: '2026-12-21T17:15:52'
+  env_steps: 13105152

@@ -1,5 +1,5 @@
 task: h1_packagelift
-started: '2026-12-21T15:36:55.285827'
+started: '2026-12-21T17:00:08.302915'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -327,13 +327,13 @@ train:
           activation: elu
           obs_normalization: true
   runner:
-    checkpoint: -1
+    checkpoint: 899
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_packagelift
     full_log_interval: 50
-    load_run: -1
+    load_run: 2026-12-21_15-36-54_skillblender
     logger: tensorboard
     max_iterations: 30001
     min_env_steps: 20000000
@@ -341,13 +341,13 @@ train:
     plateau_min_improvement: 0.05
     plateau_patience: 5
     profile: cpu
-    resume: false
+    resume: true
     run_name: ''
     save_interval: 500
     stop_rule: evaluation
     threshold_evaluations: 3
   seed: 5
 ended:
-  how: 'stopped: evaluation Error plateaued at 0.4381 (no 5% improvement in 5 evaluations)'
-  at: '2026-12-21T16:44:31'
-  env_steps: 2764800
+  how: interrupted
+  at: '2026-12-21T17:15:52'
+  env_steps: 3714048
