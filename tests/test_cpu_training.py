@@ -57,7 +57,6 @@ def test_profile_resolution_by_device_and_bad_names():
 
 
 def test_training_on_the_c_engine_records_its_backend_and_evaluates_under_warp(logs_root):
-    from humanoid_gym.scripts.evaluate import main as evaluate_main  # noqa: F401 (imports cleanly)
     from humanoid_gym.registry import resolve_run
 
     run = train("--backend=mujoco")
