@@ -56,7 +56,7 @@ def test_profile_resolution_by_device_and_bad_names():
         resolve_ppo_profile(cfg, "cpu", "fast")
 
 
-def test_training_on_the_c_engine_records_its_backend_and_evaluates_under_warp(logs_root):
+def test_training_on_the_c_engine_records_its_backend_and_rebuilds_with_it(logs_root):
     from humanoid_gym.registry import resolve_run
 
     run = train("--backend=mujoco")
