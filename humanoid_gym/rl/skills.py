@@ -213,23 +213,23 @@ def load_skill(name: str, entry: dict, robot: str, num_actions: int) -> FrozenSk
     return skill
 
 
-def skill_file_target(run_dir: str, out: str | None = None, skill: str | None = None) -> tuple[str, str]:
-    """(the file a skill run is written to: `out` or resources/checkpoints/<robot>/<skill>.pt, the skill)."""
+def skill_file_target(run_dir: str, out: str | None = None, skill: str | None = None) -> tuple[str, str, str]:
+    """(the file a skill run is written to: `out` or resources/checkpoints/<robot>/<skill>.pt, the skill,
+    the robot)."""
     saved = runs.load_config(run_dir)
     robot = saved["env"]["asset"]["name"]
     task = saved.get("task", "")
     skill = skill or (task[len(robot) + 1 :] if task.startswith(robot + "_") else task)
     if skill not in SKILL_GOAL_DIMS:
         raise UserError(f"run {run_dir} trained '{task}', which is not a skill ({', '.join(SKILL_GOAL_DIMS)})")
-    return out or default_skill_file(robot, skill), skill
+    return out or default_skill_file(robot, skill), skill, robot
 
 
 def write_skill_file(run_dir: str, checkpoint: int = -1, out: str | None = None, skill: str | None = None,
                      replace: bool = False) -> str:
     """Write a run's actor as a self-contained skill file (default resources/checkpoints/<robot>/<skill>.pt).
     An existing file is replaced only with `replace` (the shipped skills are tracked results)."""
-    target, skill = skill_file_target(run_dir, out, skill)
-    robot = runs.load_config(run_dir)["env"]["asset"]["name"]
+    target, skill, robot = skill_file_target(run_dir, out, skill)
     if os.path.exists(target) and not replace:
         raise UserError(f"{target} exists (trained from {skill_file_source(target)}): add --replace to overwrite it, "
                         "or --out=PATH to write elsewhere")

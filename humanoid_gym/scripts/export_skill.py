@@ -28,7 +28,7 @@ def export_skill(args) -> str:
     _, train_cfg = task_registry.get_cfgs(args.task)
     run_dir = runs.find_run(args.experiment_name or train_cfg.runner.experiment_name,
                             args.load_run if args.load_run is not None else -1)
-    target, _ = skill_file_target(run_dir, args.out)
+    target, _, _ = skill_file_target(run_dir, args.out)
     replaced = skill_file_source(target) if args.replace and os.path.exists(target) else None
     path = write_skill_file(run_dir, args.checkpoint if args.checkpoint is not None else -1, target, replace=args.replace)
     print(f"wrote {path} from {run_dir}" + (f" (replaced the skill trained from {replaced})" if replaced else ""))

@@ -63,28 +63,22 @@ class PlainSimulator(ModelLookup):
         self._written = {}  # qpos / qvel as last read back: what the env changed since differs from it
         self._bad = torch.zeros(num_worlds, dtype=torch.bool)
         self._host_models: dict[int, mujoco.MjModel] = {}  # host_state's per-world models, until they change
-        self._stale = np.zeros(num_worlds, dtype=bool)  # worlds whose derived rows need a forward pass
         self.batch.reset()
         self._read()
 
     # ----------------------------------------------------------------------- torch <-> the rows
-    def _write(self) -> np.ndarray:
-        """Write what the env changed into the rows; returns the worlds whose qpos or qvel changed."""
-        worlds = np.zeros(self.num_worlds, dtype=bool)
+    def _write(self) -> None:
         for name in ("qpos", "qvel"):
             now = getattr(self, name).numpy()
             changed = now != self._written[name]
             if changed.any():
                 self._rows[name][changed] = now[changed]
-                worlds |= changed.any(axis=1)
         self._rows["ctrl"][:] = self.ctrl.numpy()
         friction = self.geom_friction.numpy()
         if not np.array_equal(friction, self._friction_written):
             self._model_rows["geom_friction"][:] = friction
             self._friction_written = friction.copy()
             self._host_models.clear()
-            worlds[:] = True
-        return worlds
 
     def _read(self) -> None:
         for name in STATE_VIEWS + DERIVED_VIEWS:
@@ -106,26 +100,18 @@ class PlainSimulator(ModelLookup):
         except mujoco.batch.SimulationError as e:  # those worlds kept their state: bad, as a blow-up is
             self._bad[torch.as_tensor(e.ids, dtype=torch.long)] = True
         self._bad |= torch.from_numpy((self._bad_warning_counts() != before).any(axis=1))
-        # the derived rows are the last substep's forward pass, one integration behind the state: the
-        # next forward or kinematics pass recomputes every world, as Warp's does
-        self._stale[:] = True
         self._read()
 
     def forward(self) -> None:
-        """Recompute derived quantities (xpos, site_xpos, contact forces, ...) after writing qpos/qvel:
-        in the worlds whose state the env changed (the others' are already those of their state)."""
-        self._forward_changed(_STAGE.mjSTAGE_ACC)
+        """Recompute derived quantities (xpos, site_xpos, contact forces, ...) after writing qpos/qvel."""
+        self._write()
+        self.batch.forward(stage=_STAGE.mjSTAGE_ACC)
+        self._read()
 
     def refresh_kinematics(self) -> None:
         """Body and site poses from qpos (as Simulator.refresh_kinematics)."""
-        self._forward_changed(_STAGE.mjSTAGE_POS)
-
-    def _forward_changed(self, stage) -> None:
-        changed = self._write() | self._stale
-        if changed.any():
-            self.batch.forward(changed, stage=stage)
-            # poses alone leave the velocity- and force-dependent rows for a later full forward
-            self._stale = changed if stage == _STAGE.mjSTAGE_POS else np.zeros_like(changed)
+        self._write()
+        self.batch.forward(stage=_STAGE.mjSTAGE_POS)
         self._read()
 
     def reset_worlds(self, mask: torch.Tensor) -> None:
@@ -136,7 +122,6 @@ class PlainSimulator(ModelLookup):
             return
         self._write()
         self.batch.reset(ids, stage=_STAGE.mjSTAGE_NONE)
-        self._stale[ids] = True  # their derived rows still describe the state before the reset
         self._bad[torch.from_numpy(ids).long()] = False
         self._read()
 
