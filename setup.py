@@ -4,7 +4,12 @@ setup(
     name="humanoid_gym",
     version="0.1.0",
     description="SkillBlender and SkillBench for humanoid whole-body loco-manipulation on MuJoCo Warp",
-    packages=find_packages(include=["humanoid_gym", "humanoid_gym.*"]),
+    # The robot models and shipped skills live in resources/ of the checkout; a wheel carries them as
+    # humanoid_gym/resources/ (humanoid_gym.RESOURCES_DIR finds either).
+    packages=find_packages(include=["humanoid_gym", "humanoid_gym.*"]) + ["humanoid_gym.resources"],
+    package_dir={"humanoid_gym.resources": "resources"},
+    package_data={"humanoid_gym.resources": ["robots/*/*.xml", "checkpoints/*/*.pt"]},
+    include_package_data=False,
     python_requires=">=3.11",
     # Bounded to the releases the tests ran on (CPU: warp-lang 1.20.1, rsl-rl-lib 5.5.2; GPU: warp-lang
     # 1.19.0 / 1.20.1); a new minor release is admitted only after the suite has passed on it.
@@ -19,6 +24,10 @@ setup(
         "pyyaml>=6,<7",
         "tensorboard>=2.14,<3",
     ],
+    entry_points={"console_scripts": [
+        f"humanoid-{name.replace('_', '-')}=humanoid_gym.scripts.{name}:main"
+        for name in ("train", "play", "evaluate", "export_skill", "sim2sim", "benchmark", "view")
+    ]},
     extras_require={
         "dev": ["pytest>=8,<10", "onnxruntime>=1.18,<1.33", "onnx>=1.16,<1.24", "imageio>=2.30,<3",
                 "imageio-ffmpeg>=0.5,<0.9", "matplotlib>=3.8,<3.12", "packaging>=23",
