@@ -179,6 +179,15 @@ def use_threads(threads: int) -> None:
     os.environ["OMP_NUM_THREADS"] = str(threads)  # for libraries that start their pools later
 
 
+def cpu_default_num_envs(env_cfg, args) -> int | None:
+    """CPU_NUM_ENVS where a run without --num_envs goes to the CPU with a config's thousands of worlds
+    (a laptop-sized default; the GPU default stays the config's), else None."""
+    if getattr(args, "num_envs", None) is None and torch.device(_device(args)).type == "cpu" \
+            and env_cfg.env.num_envs > 4 * CPU_NUM_ENVS:
+        return CPU_NUM_ENVS
+    return None
+
+
 def update_cfg_from_args(env_cfg, train_cfg, args):
     """legged_gym's one place where command-line values enter a config: --num_envs into `env_cfg`
     (without it, on the CPU, a config's thousands of worlds become CPU_NUM_ENVS), the run flags and
@@ -191,8 +200,8 @@ def update_cfg_from_args(env_cfg, train_cfg, args):
             env_cfg.sim.backend = args.backend
         if num_envs is not None:
             env_cfg.env.num_envs = num_envs
-        elif torch.device(_device(args)).type == "cpu" and env_cfg.env.num_envs > 4 * CPU_NUM_ENVS:
-            env_cfg.env.num_envs = CPU_NUM_ENVS  # a laptop-sized default; the GPU default stays the config's
+        elif cpu_default_num_envs(env_cfg, args) is not None:
+            env_cfg.env.num_envs = CPU_NUM_ENVS
     if train_cfg is not None and args is not None:
         r = train_cfg.runner
         for flag in ("experiment_name", "run_name", "max_iterations", "load_run", "checkpoint"):

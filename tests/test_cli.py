@@ -268,6 +268,68 @@ def test_bad_flags_are_refused_before_torch_warp_or_mujoco_load():
     assert out.stdout.strip() == "[]"
 
 
+@pytest.mark.parametrize("argv, expected", [
+    (["--load_run=x"], "add --resume"),
+    (["--method=foo"], "unknown method 'foo'"),
+    (["--task=h1_buttonpress", "--skills=walkng"], "did you mean walking"),
+    (["--vision=rgbb"], "unknown group(s) rgbb"),
+])
+def test_train_flags_are_refused_before_torch_warp_or_mujoco_load(argv, expected):
+    code = (
+        "import sys\n"
+        "from humanoid_gym.scripts import train\n"
+        "from humanoid_gym.utils.cli import get_args\n"
+        "from humanoid_gym.utils.errors import UserError\n"
+        "try:\n"
+        f"    get_args(argv={argv!r}, extra=train.EXTRA, flags=train.TRAIN_FLAGS, check=train.check_flags)\n"
+        "except UserError as e:\n"
+        "    print(e)\n"
+        "print(sorted(m for m in ('torch', 'warp', 'mujoco', 'mujoco_warp') if m in sys.modules))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    assert out.returncode == 0, out.stderr
+    message, loaded = out.stdout.strip().splitlines()
+    assert expected in message
+    assert loaded == "[]"
+
+
+def test_a_missing_run_lists_the_newest_runs_there(run_copy, monkeypatch, capsys):
+    root = os.path.dirname(run_copy)
+    for i, name in enumerate(["a_old", "b_old", "c_old", "d_old", "e_old", "f_old"]):
+        shutil.copytree(run_copy, os.path.join(root, name))
+        saved = yaml.safe_load(open(os.path.join(root, name, "config.yaml")))
+        saved["started"] = f"2020-01-0{i + 1}T00:00:00.000000"
+        yaml.safe_dump(saved, open(os.path.join(root, name, "config.yaml"), "w"), sort_keys=False)
+    code, _, err = run_script("play", "--task=h1_walking", "--load_run=nope", *CPU, monkeypatch=monkeypatch,
+                              capsys=capsys)
+    assert code == 2 and len(err) == 1
+    listed = err[0].split("the newest runs there: ")[1].split(", ")
+    assert listed == [os.path.basename(run_copy), "f_old", "e_old", "d_old", "c_old"]
+
+
+def test_a_newest_run_with_broken_yaml_is_called_so(run_copy, capsys):
+    from humanoid_gym.utils import runs
+
+    broken = os.path.join(os.path.dirname(run_copy), "broken")
+    shutil.copytree(run_copy, broken)
+    with open(os.path.join(broken, "config.yaml"), "a") as f:
+        f.write("env: [unclosed\n")
+    os.utime(os.path.join(broken, "config.yaml"))  # newest by its file time: its record cannot be read
+    assert runs.find_run("h1_walking", -1) == run_copy
+    out = capsys.readouterr().out
+    assert "broken has a config.yaml that is not valid YAML" in out and "killed" not in out
+
+
+def test_print_config_names_the_cpu_default_not_the_command_line(monkeypatch, capsys):
+    code, out, err = run_script("train", "--task=h1_walking", "--device=cpu", "--print_config",
+                                monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 0, err
+    assert "num_envs: 16  # CPU default (no --num_envs)" in out
+    code, out, err = run_script("train", "--task=h1_walking", "--device=cpu", "--num_envs=16", "--print_config",
+                                monkeypatch=monkeypatch, capsys=capsys)
+    assert "num_envs: 16  # command line" in out
+
+
 def test_the_task_names_read_from_the_catalog_are_the_registry_s():
     from humanoid_gym.utils.cli import catalog_task_names
     from humanoid_gym.utils import task_registry

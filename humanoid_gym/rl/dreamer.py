@@ -34,7 +34,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from humanoid_gym.envs.base.vision import IMAGE_GROUPS
+from humanoid_gym.envs.base.vision_groups import IMAGE_GROUPS
 from humanoid_gym.rl.evaluator import judge
 from humanoid_gym.rl.logger import iteration_line
 from humanoid_gym.rl.runner import shape_mismatches

@@ -176,6 +176,9 @@ def parse_skills(text: str | None) -> list[str] | None:
     names = [s.strip() for s in text.split(",") if s.strip()]
     if not names:
         raise UserError("--skills needs at least one skill name, e.g. --skills=walking,reaching")
+    for name in names:  # which of them the task has is checked once its config is loaded
+        if name not in SKILL_GOALS:
+            raise UserError(f"--skills: unknown skill '{name}'{did_you_mean(name, SKILL_GOALS)}")
     return names
 
 

@@ -14,7 +14,7 @@ from rsl_rl.utils import check_nan
 from rsl_rl.utils.utils import resolve_callable
 
 from humanoid_gym.envs.base.base_config import to_dict
-from humanoid_gym.envs.base.vision import IMAGE_GROUPS
+from humanoid_gym.envs.base.vision_groups import IMAGE_GROUPS
 from humanoid_gym.rl.evaluator import judge
 from humanoid_gym.rl.logger import CompactLogger
 from humanoid_gym.rl.skills import resolve_skills

@@ -66,7 +66,7 @@ def measure(args) -> dict:
     # torch, warp and mujoco load here, after the flags are parsed: a bad flag answers at once
     import torch
 
-    from humanoid_gym.envs.base.vision import parse_groups
+    from humanoid_gym.envs.base.vision_groups import parse_groups
     from humanoid_gym.rl.profiles import resolve_ppo_profile
     from humanoid_gym.sim import synchronize
     from humanoid_gym.utils import task_registry

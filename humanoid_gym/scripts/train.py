@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import os
 
+from humanoid_gym.envs.base.vision_groups import parse_groups
 from humanoid_gym.rl.distributed import local_device_and_seed
-from humanoid_gym.rl.methods import method_label, parse_skills, saved_method
+from humanoid_gym.rl.methods import method_cfg, method_label, parse_skills, saved_method
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.cli import TRAIN_FLAGS, check_seed, get_args, run_main
 from humanoid_gym.utils.config_check import check_values
@@ -32,20 +33,28 @@ EXTRA = [
 ]
 
 
-def train(args) -> str | None:
-    """Returns the run folder (None for --print_config, which builds nothing)."""
-    # torch, warp and mujoco load here, after the flags are parsed: a bad flag answers at once
-    from humanoid_gym.envs.base.vision import parse_groups
-    from humanoid_gym.registry import (config_dicts, config_layers, locate_run, run_folder_name, task_registry,
-                                       update_cfg_from_args)
-    from humanoid_gym.rl.profiles import resolve_ppo_profile
-    from humanoid_gym.rl.skills import check_skill_sources
-
+def check_flags(args) -> None:
+    """What the flags alone can tell, before torch, warp and mujoco load (seconds)."""
     if not args.resume and (args.load_run is not None or args.checkpoint is not None):
         raise UserError("--load_run and --checkpoint choose what to continue: add --resume "
                         "(a new run always starts from scratch)")
+    parse_skills(getattr(args, "skills", None))
+    if getattr(args, "method", None) is not None:
+        method_cfg(args.method)
+    parse_groups(getattr(args, "vision", None))
+
+
+def train(args) -> str | None:
+    """Returns the run folder (None for --print_config, which builds nothing)."""
+    check_flags(args)
     method, skills = getattr(args, "method", None), parse_skills(getattr(args, "skills", None))
     vision = parse_groups(getattr(args, "vision", None))
+
+    from humanoid_gym.registry import (config_dicts, config_layers, cpu_default_num_envs, locate_run, run_folder_name,
+                                       task_registry, update_cfg_from_args)
+    from humanoid_gym.rl.profiles import resolve_ppo_profile
+    from humanoid_gym.rl.skills import check_skill_sources
+
     layers = config_layers() if getattr(args, "print_config", False) else None
     # fails fast on an unknown task, method or skill
     env_cfg, train_cfg = task_registry.get_cfgs(args.task, method=method, skills=skills, layers=layers)
@@ -80,6 +89,9 @@ def train(args) -> str | None:
     if vision is not None:
         env_cfg.vision.groups = list(vision)
     if layers is not None:
+        if cpu_default_num_envs(env_cfg, args) is not None:  # its own layer: no flag set it
+            update_cfg_from_args(env_cfg, None, args)
+            layers.record("CPU default (no --num_envs)", env_cfg, None)
         update_cfg_from_args(env_cfg, None, args)
         layers.record("command line", env_cfg, train_cfg)
     profile = resolve_ppo_profile(train_cfg, args.device, getattr(args, "profile", None))
@@ -128,7 +140,8 @@ def train(args) -> str | None:
 
 
 def main() -> None:
-    train(get_args("Train a humanoid_gym skill or task with PPO.", EXTRA, flags=TRAIN_FLAGS, example=EXAMPLE))
+    train(get_args("Train a humanoid_gym skill or task with PPO.", EXTRA, flags=TRAIN_FLAGS, example=EXAMPLE,
+                   check=check_flags))
 
 
 if __name__ == "__main__":

@@ -176,8 +176,9 @@ def _columns(names: list[str], width: int = 76) -> list[str]:
 
 
 def get_args(description: str = "", extra: list[dict] | None = None, argv=None, flags=ALL_FLAGS,
-             example: str = "", defaults: dict | None = None) -> argparse.Namespace:
-    """Parse and check the flags: a bad value is a UserError (one line, exit 2 under run_main)."""
+             example: str = "", defaults: dict | None = None, check=None) -> argparse.Namespace:
+    """Parse and check the flags: a bad value is a UserError (one line, exit 2 under run_main).
+    `check(args)`, a script's own checks of its flags, runs before the device check loads torch."""
     want_help = argv is None and any(a in ("-h", "--help") for a in sys.argv[1:])
     parser = build_parser(description, flags, extra, example, defaults, task_list=want_help)
     args = parser.parse_args(argv)
@@ -199,6 +200,8 @@ def get_args(description: str = "", extra: list[dict] | None = None, argv=None, 
                 raise UserError(f"--{name} must be at least {spec['min']} (got {value})")
     if getattr(args, "task", None) is not None:
         check_task(args.task)
+    if check is not None:
+        check(args)
     args.seed = check_seed(args.seed)
     args.device = check_device(args.device)
     configure_output(args.verbose)

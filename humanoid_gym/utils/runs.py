@@ -73,9 +73,10 @@ def find_run(experiment_name: str, load_run: str | int = -1) -> str:
     if str(load_run) not in ("-1", ""):
         path = load_run if os.path.isabs(str(load_run)) else os.path.join(root, str(load_run))
         if not os.path.isdir(path):
-            known = sorted(d for d in os.listdir(root) if os.path.isdir(os.path.join(root, d))) if os.path.isdir(root) else []
+            known = [os.path.join(root, d) for d in os.listdir(root)] if os.path.isdir(root) else []
+            newest = sorted((r for r in known if os.path.isdir(r)), key=started_at, reverse=True)[:5]
             raise UserError(f"run '{load_run}' not found: looked for {path}"
-                            + (f"; runs there: {', '.join(known[-5:])}" if known else ""))
+                            + (f"; the newest runs there: {', '.join(map(os.path.basename, newest))}" if newest else ""))
         return path
     runs = [os.path.join(root, d) for d in os.listdir(root)] if os.path.isdir(root) else []
     runs = [r for r in runs if os.path.isdir(r) and checkpoints(r)]
@@ -89,7 +90,8 @@ def find_run(experiment_name: str, load_run: str | int = -1) -> str:
     # "the newest run" means to a user; it is still one --load_run=<name> away
     chosen = max(ended, key=started_at) if ended else newest
     also = f"; using {os.path.basename(chosen)}, the newest that did" if chosen is not newest else ""
-    print(f"note: the newest run {os.path.basename(newest)} did not end (killed?){also}; "
+    why = "has a config.yaml that is not valid YAML" if not _readable_record(newest) else "did not end (killed?)"
+    print(f"note: the newest run {os.path.basename(newest)} {why}{also}; "
           f"--load_run={os.path.basename(newest)} takes it", flush=True)
     return chosen
 
@@ -139,6 +141,15 @@ def mark_ended(run_dir: str, how: str, env_steps: int | None = None) -> None:
     with open(tmp, "w") as f:  # written whole, then swapped in: a kill now leaves the old file
         yaml.safe_dump(record, f, sort_keys=False)
     os.replace(tmp, path)
+
+
+def _readable_record(run_dir: str) -> bool:
+    try:
+        with open(os.path.join(run_dir, CONFIG_FILE)) as f:
+            yaml.safe_load(f)
+    except (OSError, yaml.YAMLError):
+        return False
+    return True
 
 
 def ended_how(run_dir: str) -> str | None:

@@ -17,23 +17,10 @@ from __future__ import annotations
 import numpy as np
 import torch
 
+from humanoid_gym.envs.base.vision_groups import VISION_GROUPS
 from humanoid_gym.sim.cameras import BatchCameras, segment_classes
 from humanoid_gym.sim.scene import HEAD_CAMERA
 from humanoid_gym.utils.errors import UserError
-
-VISION_GROUPS = ("rgb", "depth", "segmentation", "points")
-IMAGE_GROUPS = ("rgb", "depth", "segmentation")
-
-
-def parse_groups(flag: str | None) -> list[str] | None:
-    """A --vision flag (comma-separated groups, or none) -> the groups; None when not given."""
-    if flag is None:
-        return None
-    groups = [g.strip() for g in flag.split(",") if g.strip() and g.strip() != "none"]
-    unknown = [g for g in groups if g not in VISION_GROUPS]
-    if unknown:
-        raise UserError(f"--vision: unknown group(s) {', '.join(unknown)}; known: {', '.join(VISION_GROUPS)}, none")
-    return groups
 
 
 def check_vision_cfg(cfg) -> list[str]:
