@@ -206,14 +206,16 @@ def test_training_output_is_quiet_and_plain_when_piped(tmp_path):
     assert "MLPModel(" not in text  # no layer listing
     lines = out.stdout.splitlines()
     assert lines[0].startswith("run folder: " + str(tmp_path / "logs" / "h1_walking"))
-    compact = [line for line in lines if line.startswith("it 2/3 ")]
+    compact = [line for line in lines if line.startswith("it 1/3 ")]
     assert compact and "steps/s" in compact[0] and "ETA" in compact[0]
     # the reward and Error once an episode has ended; before, a plain word instead of a held 0
     assert ("reward" in compact[0]) != ("no episode ended yet" in compact[0])
     assert "no episode ended yet" not in compact[0] or "error" not in compact[0]
-    # one base for the compact lines and rsl_rl's blocks: the first and the last of three iterations
+    # rsl_rl's numbering for the compact lines and its blocks: the first and the last of three
+    # iterations, 0 and 2, the last written as model_2.pt
     blocks = re.findall(r"Learning iteration (\d+/\d+)", out.stdout)
-    assert blocks == ["1/3", "3/3"], blocks
+    assert blocks == ["0/3", "2/3"], blocks
+    assert "model_2.pt" in os.listdir(lines[0].split("run folder: ")[1].split(" ")[0])
 
 
 def test_episode_reward_terms_average_over_ended_episodes():

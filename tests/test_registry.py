@@ -267,7 +267,7 @@ def test_print_config_round_trips_and_names_the_robot_and_method_layers(monkeypa
     assert "    pos: [0.0, 0.0, 0.75]  # robot: g1" in lines
     assert "      skill_std: 0.5  # method: mcp" in lines  # an MCP option, rl/methods.py
     assert "    max_iterations: 3  # command line" in lines
-    assert "    num_envs: 16  # command line" in lines  # the CPU's default
+    assert "    num_envs: 16  # CPU default (no --num_envs)" in lines
     assert "    experiment_name: g1_buttonpress  # registry" in lines
     assert "    action_scale: 0.25" in lines  # the base class's value: no mark
     assert any(line.endswith("# task: ButtonPressCfg") for line in lines)

@@ -54,3 +54,17 @@ def test_runs_record_how_they_ended_and_minus_one_skips_a_killed_run(logs_root, 
     note = capsys.readouterr().out
     assert "did not end" in note and os.path.basename(killed) in note
     assert runs.find_run("h1_reaching", os.path.basename(killed)) == killed  # by name it is still there
+
+
+def test_two_runs_started_in_the_same_second_get_their_own_folders(logs_root, monkeypatch):
+    from datetime import datetime
+
+    class Frozen(datetime):
+        @classmethod
+        def now(cls, tz=None):
+            return datetime(2026, 1, 2, 3, 4, 5)
+
+    monkeypatch.setattr(runs, "datetime", Frozen)
+    first, second = runs.new_run_dir("h1_walking", "x"), runs.new_run_dir("h1_walking", "x")
+    assert os.path.basename(first) == "2026-01-02_03-04-05_x"
+    assert os.path.basename(second) == "2026-01-02_03-04-05-2_x"

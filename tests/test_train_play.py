@@ -1,12 +1,14 @@
 """train.py / play.py end to end on the CPU: checkpoints, resume, export, and clear errors."""
 
 import os
+import re
 import subprocess
 import sys
 
 import numpy as np
 import pytest
 import torch
+import yaml
 
 from humanoid_gym.utils.cli import get_args
 
@@ -21,15 +23,21 @@ def run_train(*extra):
     return train(get_args(argv=FAST + list(extra)))
 
 
-def test_two_iterations_write_a_checkpoint_and_resume_continues(logs_root):
+def test_two_iterations_write_a_checkpoint_and_resume_continues(logs_root, capsys):
     run = run_train("--max_iterations=2", "--run_name=first")
     assert {"config.yaml", "model_0.pt", "model_1.pt"} <= set(os.listdir(run))
     assert torch.load(os.path.join(run, "model_1.pt"), weights_only=False)["iter"] == 1
 
+    capsys.readouterr()
     resumed = run_train("--max_iterations=2", "--resume", "--load_run=-1", "--run_name=second")
     assert resumed != run
     final = torch.load(os.path.join(resumed, "model_3.pt"), weights_only=False)
     assert final["iter"] == 3  # iterations 2 and 3 ran after the loaded iteration 1
+    # one count of env-steps: rsl_rl's block, the checkpoint and config.yaml go on from the first run's
+    steps = 4 * 4 * 24  # four iterations of 4 worlds x 24 steps
+    assert final["infos"]["env_steps"] == steps
+    assert re.findall(r"Total steps:\s+(\d+)", capsys.readouterr().out)[-1] == str(steps)
+    assert yaml.safe_load(open(os.path.join(resumed, "config.yaml")))["ended"]["env_steps"] == steps
     first = torch.load(os.path.join(run, "model_1.pt"), weights_only=False)
     assert not torch.equal(first["actor_state_dict"]["mlp.0.weight"], final["actor_state_dict"]["mlp.0.weight"])
 

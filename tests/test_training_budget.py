@@ -100,11 +100,11 @@ def test_training_evaluates_logs_eval_and_stops_on_the_plateau(logs_root, capsys
     task_registry.register("h1_squatting_eval_stop", SquattingEnv, ShortSquattingCfg(), EvaluateEveryIterationPPO())
     task_registry.register("h1_squatting_budget", SquattingEnv, ShortSquattingCfg(), FixedBudgetPPO())
     run = train(get_args(argv=["--task=h1_squatting_eval_stop", "--num_envs=4", "--device=cpu", "--max_iterations=20"]))
-    # evaluations after iterations 1 and 2; the second is no improvement: stop, saved there
+    # evaluations at iterations 0 and 1; the second is no improvement: stop, saved there
     assert sorted(f for f in os.listdir(run) if f.startswith("model_")) == ["model_0.pt", "model_1.pt"]
     out = capsys.readouterr().out
-    assert out.count("evaluation after iteration") == 2
-    assert "stopped after iteration 2 (192 env-steps): evaluation Error plateaued" in out
+    assert out.count("evaluation at iteration") == 2
+    assert "stopped at iteration 1 (192 env-steps): evaluation Error plateaued" in out
     ended = yaml.safe_load(open(os.path.join(run, "config.yaml")))["ended"]
     assert ended["how"].startswith("stopped: evaluation Error plateaued") and ended["env_steps"] == 2 * 4 * 24
     # the checkpoint keeps them too: a resumed run counts on from there, tables report them

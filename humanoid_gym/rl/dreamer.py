@@ -364,7 +364,7 @@ class DreamerV3Runner:
             self.save(os.path.join(self.log_dir, f"model_{self.current_learning_iteration}.pt"))
             self.writer.flush()
         if self.stopped_at is not None:
-            print(f"stopped after iteration {self.stopped_at + 1} ({self.env_steps:,} env-steps): "
+            print(f"stopped at iteration {self.stopped_at} ({self.env_steps:,} env-steps): "
                   f"{self.stop_reason}", flush=True)
 
     def train_steps(self, steps: int) -> None:

@@ -101,7 +101,7 @@ def judge(evaluator: Evaluator, stop_rule: StopRule | None, policy, writer, it: 
     if writer is not None:
         for key in ("error_mean", "success_rate", "falls"):
             writer.add_scalar(f"Eval/{key.removesuffix('_mean')}", result[key], it)
-    print(f"evaluation after iteration {it + 1}: Error {result['error_mean']:.4g}, success "
+    print(f"evaluation at iteration {it}: Error {result['error_mean']:.4g}, success "
           f"{result['success_rate']:.0%}, falls {result['falls']}/{result['rollouts']}", flush=True)
     falls = result["falls"] / max(result["rollouts"], 1)
     reason = stop_rule.update(result["error_mean"], falls, env_steps) if stop_rule is not None else None

@@ -15,17 +15,16 @@ import sys
 from rsl_rl.utils.logger import Logger
 
 _ESCAPES = re.compile(r"\x1b\[[0-9;]*m")
-# rsl_rl's block counts iterations from 0 ("Learning iteration 4/5" is the fifth of five): the compact
-# lines count from 1, so the block is given the same base
-_BLOCK_ITERATION = re.compile(r"Learning iteration (\d+)/(\d+)")
 
 
 def iteration_line(it: int, total_it: int, fps: float, rewards, lengths, error: float | None, eta_s: float,
                    progress: str = "") -> str:
-    """The compact console line of an iteration (`it` counted from 0): `rewards` and `lengths` of
+    """The compact console line of iteration `it`, numbered as rsl_rl numbers it, from 0 ("it 4/5" is the
+    fifth of five, as rsl_rl's "Learning iteration 4/5"; its checkpoint is model_4.pt, its TensorBoard
+    step 4): `rewards` and `lengths` of
     the episodes ended lately (empty: none yet), the logged Error (None: nothing measured yet), and
     `progress`, the learner's own words after the rate."""
-    line = f"it {it + 1}/{total_it}  {fps:,.0f} steps/s" + (f"  {progress}" if progress else "")
+    line = f"it {it}/{total_it}  {fps:,.0f} steps/s" + (f"  {progress}" if progress else "")
     if rewards:
         line += f"  reward {statistics.mean(rewards):.2f}  ep len {statistics.mean(lengths):.0f}"
     else:  # a held Error would read 0 here: nothing has been measured yet
@@ -72,7 +71,6 @@ class CompactLogger(Logger):
             return
         done = it + 1 - start_it
         if self.verbose or done == 1 or (it + 1) % self.full_log_interval == 0 or it + 1 == total_it:
-            block = _BLOCK_ITERATION.sub(lambda m: f"Learning iteration {int(m.group(1)) + 1}/{m.group(2)}", block)
             print(block if sys.stdout.isatty() else _ESCAPES.sub("", block), end="", flush=True)
             return
         steps = self.cfg["num_steps_per_env"] * self.num_envs * self.gpu_world_size

@@ -195,7 +195,7 @@ class Runner(OnPolicyRunner):
             raise
         self.logger.stop_logging_writer()
         if self.stopped_at is not None:
-            print(f"stopped after iteration {self.stopped_at + 1} ({self.env_steps:,} env-steps): "
+            print(f"stopped at iteration {self.stopped_at} ({self.env_steps:,} env-steps): "
                   f"{self.stop_reason}", flush=True)
 
     def _evaluate_and_judge(self, it: int) -> bool:
@@ -220,7 +220,7 @@ class Runner(OnPolicyRunner):
     @property
     def env_steps(self) -> int:
         """Env-steps this policy has trained on: its resumed chunks' and this process's."""
-        return self.env_steps_before + int(self.logger.tot_timesteps)
+        return int(self.logger.tot_timesteps)
 
     def save(self, path: str, infos: dict | None = None) -> None:
         """rsl_rl's checkpoint, its infos holding the env-steps so far (tables report them)."""
@@ -242,4 +242,6 @@ class Runner(OnPolicyRunner):
         # the run never changed its env count)
         estimate = self.current_learning_iteration * self.cfg["num_steps_per_env"] * self.env.num_envs
         self.env_steps_before = int(infos.get("env_steps", estimate))
+        # rsl_rl's "Total steps" counts on from there, as the checkpoints and config.yaml's `ended` do
+        self.logger.tot_timesteps = self.env_steps_before
         return loaded.get("infos")

@@ -25,17 +25,18 @@ def experiment_dir(experiment_name: str) -> str:
 def new_run_dir(experiment_name: str, run_name: str = "") -> str:
     """Create logs/<experiment>/<date>_<run>/ now, so an unwritable log folder fails before any work."""
     stamp = datetime.now().strftime("%Y-%m-%d_%H-%M-%S")
-    name = f"{stamp}_{run_name}" if run_name else stamp
-    path = os.path.join(experiment_dir(experiment_name), name)
     existed = os.path.isdir(experiment_dir(experiment_name))
+    # a second run started in the same second (a resume right after its run) gets the stamp -2, -3, ...
+    for n in range(1, 1000):
+        name = (stamp if n == 1 else f"{stamp}-{n}") + (f"_{run_name}" if run_name else "")
+        path = os.path.join(experiment_dir(experiment_name), name)
+        if not os.path.exists(path):
+            break
     try:
         os.makedirs(path)
         probe = os.path.join(path, ".write_test")
         open(probe, "w").close()
         os.remove(probe)
-    except FileExistsError:
-        raise UserError(f"run folder {path} exists already (two runs started in the same second?); "
-                        "pass --run_name to tell them apart") from None
     except OSError as e:
         if os.path.isdir(path):
             shutil.rmtree(path, ignore_errors=True)
