@@ -131,6 +131,7 @@ class TaskRegistry:
         seed = getattr(args, "seed", None)
         set_seed(seed if seed is not None else self.train_cfgs[name].seed)
         use_threads(env_cfg.sim.threads)
+        print(building_line(name, env_cfg, _device(args)), flush=True)
         env = task_class(cfg=env_cfg, device=_device(args))
         return env, env_cfg
 
@@ -163,6 +164,12 @@ class TaskRegistry:
             runner.load(resume_path)
             print(f"resuming from {resume_path} at iteration {runner.current_learning_iteration}", flush=True)
         return runner, train_cfg
+
+
+def building_line(what: str, env_cfg, device: str) -> str:
+    """The line printed before an env is built (seconds: the scene, then MuJoCo Warp's kernels)."""
+    engine = "MuJoCo's C engine" if env_cfg.sim.backend == "mujoco" else "MuJoCo Warp"
+    return f"building {what}: {int(env_cfg.env.num_envs):,} worlds on {device}, {engine}"
 
 
 def _device(args) -> str:
@@ -241,6 +248,7 @@ def make_evaluator(env, train_cfg) -> tuple[Evaluator | None, StopRule | None]:
     apply_evaluation_overrides(cfg, "paper")
     cfg.env.num_envs = int(r.eval_worlds)
     paper, threshold = cfg.evaluation.paper, cfg.evaluation.success_threshold
+    print(building_line("the in-training evaluation", cfg, str(env.device)), flush=True)
     evaluator = Evaluator(type(env)(cfg=cfg, device=str(env.device)), int(r.eval_rollouts), threshold,
                           paper.falls_in_error, paper.skip_first_rollouts, paper.skip_first_steps)
     # the idle level under the protocol's own goals (walking: its fixed evaluation command)

@@ -205,7 +205,10 @@ def test_training_output_is_quiet_and_plain_when_piped(tmp_path):
     assert "\x1b[" not in text  # no escape codes in a redirected log
     assert "MLPModel(" not in text  # no layer listing
     lines = out.stdout.splitlines()
-    assert lines[0].startswith("run folder: " + str(tmp_path / "logs" / "h1_walking"))
+    # a line per stage before the first iteration: the seconds of imports and env builds are not silent
+    assert lines[:3] == ["loading torch, warp and mujoco", "building h1_walking: 2 worlds on cpu, MuJoCo Warp",
+                         "building the in-training evaluation: 4 worlds on cpu, MuJoCo Warp"]
+    assert lines[3].startswith("run folder: " + str(tmp_path / "logs" / "h1_walking"))
     compact = [line for line in lines if line.startswith("it 1/3 ")]
     assert compact and "steps/s" in compact[0] and "ETA" in compact[0]
     # the reward and Error once an episode has ended; before, a plain word instead of a held 0
@@ -215,7 +218,7 @@ def test_training_output_is_quiet_and_plain_when_piped(tmp_path):
     # iterations, 0 and 2, the last written as model_2.pt
     blocks = re.findall(r"Learning iteration (\d+/\d+)", out.stdout)
     assert blocks == ["0/3", "2/3"], blocks
-    assert "model_2.pt" in os.listdir(lines[0].split("run folder: ")[1].split(" ")[0])
+    assert "model_2.pt" in os.listdir(lines[3].split("run folder: ")[1].split(" ")[0])
 
 
 def test_episode_reward_terms_average_over_ended_episodes():

@@ -85,6 +85,7 @@ def test_a_dreamer_run_is_recorded_like_the_others(dreamer_run):
     assert saved["train"]["method"]["options"]["batch_size"] == 2  # the recipe the run trained with
     assert saved["env"]["env"]["final_observations"] is True
     assert any(f.startswith("events.out.tfevents") for f in os.listdir(run))
+    assert any(f.endswith(".diff") for f in os.listdir(os.path.join(run, "git")))  # the commit it ran, as PPO's
     assert runs.checkpoints(run)[-1][0] == ITERATIONS - 1
     assert runner.env_steps == WORLDS * STEPS * ITERATIONS
     assert runner.gradient_steps > 0  # the replay ratio's steps after the random ones
@@ -159,3 +160,17 @@ def test_dreamer_trains_skills_too_and_other_methods_still_refuse_them():
     assert run_folder_name(env_cfg, train_cfg).startswith("dreamerv3")
     with pytest.raises(UserError, match="ppo or dreamerv3"):
         task_registry.get_cfgs("h1_reaching", method="mcp")
+
+
+def test_a_run_that_ends_before_its_first_gradient_step_says_so(tmp_path, monkeypatch, capsys):
+    from humanoid_gym import registry
+    from humanoid_gym.scripts.train import EXTRA, train
+
+    monkeypatch.setenv("HUMANOID_GYM_LOGS", str(tmp_path / "logs"))
+    monkeypatch.setitem(methods.METHODS, "dreamerv3", SmallDreamerV3Cfg)
+    monkeypatch.setattr(registry.task_registry.train_cfgs["h1_buttonpress"].runner, "num_steps_per_env", STEPS)
+    train(get_args(argv=["--task=h1_buttonpress", "--method=dreamerv3", f"--num_envs={WORLDS}", "--device=cpu",
+                         "--max_iterations=1"], extra=EXTRA))
+    out = capsys.readouterr().out
+    # 1 x 8 x 4 = 32 env-steps: the replay buffer is full only at the end, too late for a gradient step
+    assert "note: no gradient step yet: DreamerV3 trains from 32 env-steps on" in out

@@ -49,6 +49,22 @@ def test_on_a_terminal_the_line_is_rewritten_in_place():
     assert out.count("\r") == 5 and out.rstrip().endswith("video: 40/100 frames, 0.50 s each, ETA 30s")
 
 
+def test_a_quiet_loop_reports_only_once_it_has_run_longer_than_quiet_s():
+    def loop(seconds_each):
+        clock, stream = Clock(), io.StringIO()
+        progress = Progress(10, "rollouts", unit="rollouts", every_s=15.0, stream=stream, clock=clock, quiet_s=10.0)
+        for done in range(1, 11):
+            clock.now = seconds_each * done
+            progress.update(done)
+        progress.finish()
+        return stream.getvalue().splitlines()
+
+    assert loop(0.5) == []  # 5 s in all: nothing said
+    assert loop(4.0) == ["rollouts: 3/10 rollouts, 4.00 s each, ETA 28s",
+                         "rollouts: 7/10 rollouts, 4.00 s each, ETA 12s",
+                         "rollouts: 10/10 rollouts, 4.00 s each, 40s in all"]
+
+
 def test_a_finished_run_says_how_long_it_took():
     clock = Clock()
     stream = io.StringIO()

@@ -40,6 +40,8 @@ from humanoid_gym.rl.logger import iteration_line
 from humanoid_gym.rl.runner import shape_mismatches
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
+from humanoid_gym.utils.progress import Progress
+from humanoid_gym.utils.runs import store_code_state
 
 SCREEN = 64  # DreamerV3's image encoder: a power of two, square, 4 x 4 after its last stage
 
@@ -289,6 +291,7 @@ class DreamerV3Runner:
             env.episode_length_buf = torch.randint_like(env.episode_length_buf, high=int(env.max_episode_length))
         if self.log_dir is not None and self.writer is None:
             self.writer = SummaryWriter(log_dir=self.log_dir, flush_secs=10)
+            store_code_state(self.log_dir)
         sequence = int(self.options.sequence_length)
         rows = self._rows(env.get_observations())
         zeros = np.zeros((1, n, 1), dtype=np.float32)
@@ -363,6 +366,10 @@ class DreamerV3Runner:
         if self.writer is not None:
             self.save(os.path.join(self.log_dir, f"model_{self.current_learning_iteration}.pt"))
             self.writer.flush()
+        if self.gradient_steps == 0:
+            print(f"note: no gradient step yet: DreamerV3 trains from {self.train_from:,} env-steps on "
+                  f"(algo.learning_starts; this run has {self.policy_steps:,}), so its policy is the untrained "
+                  "one", flush=True)
         if self.stopped_at is not None:
             print(f"stopped at iteration {self.stopped_at} ({self.env_steps:,} env-steps): "
                   f"{self.stop_reason}", flush=True)
@@ -375,7 +382,10 @@ class DreamerV3Runner:
         from sheeprl.algos.dreamer_v3.dreamer_v3 import train
 
         critic_cfg = self.cfg.algo.critic
-        for batch in sample_batches(self.fabric, self.cfg, self.buffer, steps) if steps > 0 else ():
+        # an iteration's gradient steps take minutes on a CPU: past 30 s they report their progress
+        progress = Progress(steps, "DreamerV3 gradient steps", unit="steps", every_s=30.0, quiet_s=30.0)
+        for done, batch in enumerate(sample_batches(self.fabric, self.cfg, self.buffer, steps) if steps > 0 else ()):
+            progress.update(done)
             if self.gradient_steps % critic_cfg.per_rank_target_network_update_freq == 0:
                 tau = 1.0 if self.gradient_steps == 0 else critic_cfg.tau
                 for p, target in zip(self.critic.module.parameters(), self.target_critic.parameters()):
@@ -384,6 +394,7 @@ class DreamerV3Runner:
                   self.actor_optimizer, self.critic_optimizer, batch, self.aggregator, self.cfg, True,
                   (self.env.num_actions,), self.moments)
             self.gradient_steps += 1
+        progress.finish(max(steps, 0))
 
     def world_model_step(self, batch: dict[str, torch.Tensor]) -> float:
         """One update of the world model alone on `batch` (sequence, batch, ...); its loss before

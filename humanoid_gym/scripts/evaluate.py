@@ -79,7 +79,7 @@ def evaluate_run(args) -> tuple[str, dict]:
         policy = BlendWeightRecorder(policy)
     try:
         rollouts = run_rollouts(env, policy, args.rollouts, skip_first_rollouts=rules.skip_first_rollouts,
-                                skip_first_steps=rules.skip_first_steps)
+                                skip_first_steps=rules.skip_first_steps, label=f"{protocol} protocol")
     except NotImplementedError as e:
         raise UserError(f"task '{args.task}' cannot be evaluated: {e}") from None
     if len(rollouts) < args.rollouts:
@@ -134,7 +134,8 @@ def evaluate_skill_file(args) -> tuple[str, dict]:
     skill = load_skill(arch["skill"], entry[arch["skill"]], arch["robot"], env.num_actions)
     rules = getattr(env_cfg.evaluation, protocol)
     rollouts = run_rollouts(env, lambda obs: skill(obs["policy"]), args.rollouts,
-                            skip_first_rollouts=rules.skip_first_rollouts, skip_first_steps=rules.skip_first_steps)
+                            skip_first_rollouts=rules.skip_first_rollouts, skip_first_steps=rules.skip_first_steps,
+                            label=f"{protocol} protocol")
     summary = metrics.summarize(rollouts, env_cfg.evaluation.success_threshold, falls_in_error=rules.falls_in_error,
                                 protocol=protocol)
     summary.update(task=task, method="skill file", run=os.path.basename(args.skill), terrain=terrain_label(env_cfg),

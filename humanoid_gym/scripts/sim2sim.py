@@ -55,7 +55,8 @@ def sim2sim(args) -> dict:
     if not os.path.isfile(onnx_path):  # play.py writes it; a run that was never played is exported here
         export_onnx(runner.exportable_policy(), onnx_path)
 
-    warp = run_rollouts(env, runner.get_inference_policy(device=str(env.device)), args.rollouts)
+    warp = run_rollouts(env, runner.get_inference_policy(device=str(env.device)), args.rollouts,
+                        label="MuJoCo Warp (training simulator)")
     # the same env class on plain MuJoCo, as many worlds on the CPU and built from the same seed, so
     # both simulators score the same goals (one world there once drew other squat heights: the mean
     # root height then differed by 0.1 m while both tracked their own targets)
@@ -65,7 +66,8 @@ def sim2sim(args) -> dict:
     def film(step):
         if video is not None and step <= args.video_steps:
             video.capture(markers=plain_env.goal_markers()[0].cpu().numpy())
-    plain = run_rollouts(plain_env, s2s.OnnxPolicy(onnx_path), args.rollouts, on_step=film)
+    plain = run_rollouts(plain_env, s2s.OnnxPolicy(onnx_path), args.rollouts, on_step=film,
+                         label="plain MuJoCo (ONNX)")
 
     threshold = env_cfg.evaluation.success_threshold
     train, other = env_cfg.sim, plain_cfg.sim

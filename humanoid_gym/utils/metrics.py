@@ -26,6 +26,8 @@ from dataclasses import dataclass, field
 import numpy as np
 import torch
 
+from humanoid_gym.utils.progress import Progress
+
 STEP_QUANTITIES = ("tilt", "height", "torque", "power", "joint_speed")
 STEP_ERROR = "step_error/"  # prefix of a per-step error's sums in Rollout.sums (and of its squares, + "^2")
 
@@ -108,17 +110,18 @@ class RolloutCollector:
 
 
 def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_first_rollouts: int = 0,
-                 skip_first_steps: int = 0, on_step=None):
+                 skip_first_steps: int = 0, on_step=None, label: str | None = None):
     """Step `env` with `policy` (obs -> actions; its `reset(dones)`, if it has one, after each
     step) until `rollouts` rollouts have ended (after the skipped ones, see RolloutCollector);
     returns them (metrics.Rollout). `on_step(step)`, if given, runs after each env step (a video's
-    frame)."""
+    frame). With a `label`, rollouts that take more than 10 s report their progress."""
     collector = RolloutCollector(env.num_envs, device=env.device, skip_first_rollouts=skip_first_rollouts,
                                  skip_first_steps=skip_first_steps)
     if max_steps is None:  # every env ends a rollout at least once an episode
         per_env = math.ceil(rollouts / env.num_envs) + skip_first_rollouts + 1
         max_steps = skip_first_steps + per_env * env.max_episode_length
     obs = env.get_observations()
+    progress = Progress(rollouts, label, unit="rollouts", every_s=15.0, quiet_s=10.0) if label else None
     reset = getattr(policy, "reset", None)  # a recurrent policy (DreamerV3) starts the ended worlds' next episode
     # no_grad, not inference_mode: buffers the env re-creates here must stay usable outside
     with torch.no_grad():
@@ -131,6 +134,10 @@ def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_
                              env.evaluation_step_errors())
             if on_step is not None:
                 on_step(collector.step)
+            if progress is not None:
+                progress.update(min(len(collector.rollouts), rollouts))
+    if progress is not None:
+        progress.finish(min(len(collector.rollouts), rollouts))
     return collector.rollouts[:rollouts]
 
 

@@ -18,15 +18,17 @@ def duration(seconds: float) -> str:
 
 class Progress:
     """`update(done)` reports `label: done/total, time per item, ETA` at most every `every_s` seconds,
-    and at once for the first item (which shows what one costs); `finish()` reports the last count.
+    and at once for the first item (which shows what one costs), or, with `quiet_s`, not before that
+    many seconds have passed (a loop that is quick says nothing); `finish()` reports the last count
+    (of a loop that reported at all, with `quiet_s`).
 
     On a terminal the report rewrites one line in place; anywhere else (a log file, a pipe, a CI
     log) each report is a plain line of its own, with no control characters.
     """
 
     def __init__(self, total: int, label: str, unit: str = "frames", every_s: float = 5.0, stream=None,
-                 clock=time.monotonic) -> None:
-        self.total, self.label, self.unit, self.every_s = total, label, unit, every_s
+                 clock=time.monotonic, quiet_s: float | None = None) -> None:
+        self.total, self.label, self.unit, self.every_s, self.quiet_s = total, label, unit, every_s, quiet_s
         self.stream = stream if stream is not None else sys.stdout
         self.clock = clock
         self.start = clock()
@@ -48,6 +50,8 @@ class Progress:
 
     def update(self, done: int) -> None:
         now = self.clock()
+        if self._last is None and self.quiet_s is not None and now - self.start < self.quiet_s:
+            return
         if self._last is not None and now - self._last < self.every_s:
             return
         self._last = now
@@ -55,6 +59,8 @@ class Progress:
 
     def finish(self, done: int | None = None) -> None:
         """The final count (`total` unless given), ending the in-place line."""
+        if self.quiet_s is not None and self._last is None:
+            return
         self._last = self.clock()
         self._write(self.line(self.total if done is None else done))
         self.end_line()

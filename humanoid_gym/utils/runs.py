@@ -10,7 +10,7 @@ from datetime import datetime
 
 import yaml
 
-from humanoid_gym import ROOT_DIR, logs_dir
+from humanoid_gym import PACKAGE_DIR, ROOT_DIR, logs_dir
 from humanoid_gym.utils.errors import UserError
 
 CONFIG_FILE = "config.yaml"
@@ -207,3 +207,22 @@ def remove_if_unfinished(run_dir: str) -> None:
         parent = os.path.dirname(run_dir)
         if os.path.isdir(parent) and not os.listdir(parent):
             os.rmdir(parent)
+
+
+def store_code_state(run_dir: str) -> None:
+    """git/<checkout>.diff in a run folder: this project's commit, status and diff, as rsl_rl's
+    runner writes it for PPO runs (runners of our own call this); nothing outside a git checkout."""
+    try:
+        import git
+
+        repo = git.Repo(PACKAGE_DIR, search_parent_directories=True)
+        commit = repo.head.commit
+    except Exception:  # an installed copy, or git missing: the run is still a run
+        return
+    folder = os.path.join(run_dir, "git")
+    os.makedirs(folder, exist_ok=True)
+    path = os.path.join(folder, f"{os.path.basename(repo.working_dir)}.diff")
+    if not os.path.isfile(path):
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(f"--- git commit ---\n{commit.hexsha}\n\n\n--- git status ---\n{repo.git.status()} \n\n\n"
+                    f"--- git diff ---\n{repo.git.diff(commit.tree)}")
