@@ -169,7 +169,8 @@ class TaskRegistry:
 def building_line(what: str, env_cfg, device: str) -> str:
     """The line printed before an env is built (seconds: the scene, then MuJoCo Warp's kernels)."""
     engine = "MuJoCo's C engine" if env_cfg.sim.backend == "mujoco" else "MuJoCo Warp"
-    return f"building {what}: {int(env_cfg.env.num_envs):,} worlds on {device}, {engine}"
+    worlds = int(env_cfg.env.num_envs)
+    return f"building {what}: {worlds:,} world{'s' if worlds != 1 else ''} on {device}, {engine}"
 
 
 def _device(args) -> str:

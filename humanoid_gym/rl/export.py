@@ -34,3 +34,13 @@ def export_onnx(model, path: str) -> str:
         torch.onnx.export(model, model.get_dummy_inputs(), path, export_params=True, opset_version=18,
                           input_names=model.input_names, output_names=model.output_names, dynamo=False)
     return path
+
+
+def export_policy_as_jit(actor_critic, path: str) -> str:
+    """legged_gym's helper: <path>/policy_1.pt, the TorchScript of the policy (observation normaliser
+    and actor) of `actor_critic`, a runner's `alg.actor_critic` (or `alg`)."""
+    model = actor_critic.get_policy().as_jit().to("cpu")
+    os.makedirs(path, exist_ok=True)
+    out = os.path.join(path, "policy_1.pt")
+    torch.jit.script(model).save(out)
+    return out

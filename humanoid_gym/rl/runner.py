@@ -9,6 +9,7 @@ import os
 import time
 
 import torch
+from rsl_rl.algorithms import PPO as RslPPO
 from rsl_rl.runners import OnPolicyRunner
 from rsl_rl.utils import check_nan
 from rsl_rl.utils.utils import resolve_callable
@@ -100,6 +101,15 @@ def rollout_bytes(env, num_steps: int) -> int:
     obs = env.get_observations()
     per_world = sum(v[0].numel() * v.element_size() for v in obs.values(include_nested=True, leaves_only=True))
     return num_steps * env.num_envs * (per_world + 4 * (3 * env.num_actions + 6))
+
+
+class PPO(RslPPO):
+    """rsl_rl's PPO; `actor_critic` is legged_gym's name for what holds the actor (rsl_rl 5 split it into
+    `actor` and `critic` on the algorithm): `export_policy_as_jit(runner.alg.actor_critic, path)` runs."""
+
+    @property
+    def actor_critic(self) -> RslPPO:
+        return self
 
 
 class Runner(OnPolicyRunner):
@@ -216,6 +226,11 @@ class Runner(OnPolicyRunner):
     def exportable_policy(self):
         """The actor as rsl_rl exports it to ONNX (inputs, outputs and dummy inputs named)."""
         return self.alg.get_policy().as_onnx()
+
+    @property
+    def log_dir(self) -> str | None:
+        """The run folder (legged_gym scripts read `ppo_runner.log_dir`; rsl_rl 5 keeps it on its logger)."""
+        return self.logger.log_dir
 
     @property
     def env_steps(self) -> int:

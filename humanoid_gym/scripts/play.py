@@ -8,6 +8,7 @@ from __future__ import annotations
 import os
 
 from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main
+from humanoid_gym.utils.errors import UserError
 from humanoid_gym.utils.progress import Progress
 
 EXTRA = [
@@ -38,9 +39,13 @@ def play(args) -> dict:
     if not args.no_export:
         written.update(export_policy(runner, out_dir, tag))
 
+    v = env_cfg.viewer
+    world = int(v.ref_env)  # the world the video shows and the blend weights are kept of
+    if not 0 <= world < env.num_envs:
+        raise UserError(f"viewer.ref_env is {world}, but the env has {env.num_envs} worlds (--num_envs)")
     video, frames = None, 0
     if not args.no_video:
-        video = WorldVideo(env.sim)
+        video = WorldVideo(env.sim, world=world, view=None if v.follow else (v.pos, v.lookat))
         stride = video.frame_stride(env.dt)
         written["video"] = os.path.join(out_dir, f"{tag}.mp4")
         os.makedirs(out_dir, exist_ok=True)
@@ -57,10 +62,10 @@ def play(args) -> dict:
                 policy.reset(dones)
                 total_reward += rew
                 if getattr(policy, "blend_weights", None) is not None:
-                    blend_weights.append(policy.blend_weights[0].cpu())
+                    blend_weights.append(policy.blend_weights[world].cpu())
                 if video is not None and step % stride == 0:
-                    video.capture(env.vision.view(0) if env.vision is not None else None,
-                                  markers=env.goal_markers()[0].cpu().numpy())
+                    video.capture(env.vision.view(world) if env.vision is not None else None,
+                                  markers=env.goal_markers()[world].cpu().numpy())
                     frames += 1
                     progress.update(frames)
     except KeyboardInterrupt:  # Ctrl-C: keep the video so far, a playable file; run_main exits 130
@@ -85,7 +90,7 @@ def play(args) -> dict:
 
 
 def main() -> None:
-    play(get_args("Play a trained policy: record an mp4 of env 0, export TorchScript and ONNX.", EXTRA,
+    play(get_args("Play a trained policy: record an mp4 of env 0 (viewer.ref_env), export TorchScript and ONNX.", EXTRA,
                   flags=(*RUN_FLAGS, "print_config"), example=EXAMPLE, defaults={"num_envs": 1, "load_run": -1}))
 
 

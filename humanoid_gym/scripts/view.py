@@ -6,6 +6,9 @@ walking command or a new goal, and the blend weights per joint of a blended task
 
 from __future__ import annotations
 
+import os
+import sys
+
 from humanoid_gym.evaluation import apply_evaluation_overrides
 from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main
 from humanoid_gym.utils.errors import UserError
@@ -50,10 +53,14 @@ def main() -> None:
     viewer = open_viewer(args)
     try:
         viewer.run(args.steps)
-    except KeyboardInterrupt:
-        pass
-    finally:
+    except KeyboardInterrupt:  # exit status 130, as train.py and play.py
         viewer.close()
+        print(f"interrupted after {viewer.steps} policy steps", flush=True)
+        sys.stderr.flush()
+        # a viewer has nothing to save, and the interpreter's teardown of torch, warp and mujoco
+        # takes seconds under load (25 s seen): leave at once
+        os._exit(130)
+    viewer.close()
 
 
 if __name__ == "__main__":

@@ -136,10 +136,28 @@ class FramingCamera:
         return math.degrees(math.atan2(x_axis[1], x_axis[0])) + 135.0
 
 
+def fixed_camera(position, lookat) -> mujoco.MjvCamera:
+    """A free camera at `position` looking at `lookat` (world coordinates, metres)."""
+    pos, target = np.asarray(position, dtype=np.float64), np.asarray(lookat, dtype=np.float64)
+    forward = target - pos
+    distance = float(np.linalg.norm(forward))
+    if not np.isfinite(distance) or distance < 1e-6:
+        raise UserError(f"viewer.pos {list(pos)} and viewer.lookat {list(target)} must be two different points")
+    cam = mujoco.MjvCamera()
+    cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+    cam.lookat[:] = target
+    cam.distance = distance
+    cam.azimuth = math.degrees(math.atan2(forward[1], forward[0]))
+    cam.elevation = math.degrees(math.asin(forward[2] / distance))
+    return cam
+
+
 class WorldVideo:
     """Renders world `world` of a Simulator, by default from a FramingCamera.
 
-    `camera` names a camera of the model instead (e.g. the scene's "track"). The frame is
+    `camera` names a camera of the model instead (e.g. the scene's "track"), and `view` = (position,
+    look-at point), world coordinates in metres, fixes a free camera there (legged_gym's
+    `viewer.pos` / `viewer.lookat`). The frame is
     `width` x `height`, by default 640 x 480 (320 x 240 in software OpenGL). After `record(path,
     fps)` frames go to that mp4 as they come (`close()` finishes it); before, they collect in `frames`.
     """
@@ -154,6 +172,7 @@ class WorldVideo:
         azimuth: float | None = None,
         elevation: float = -15.0,
         ground_radius: float = 16.0,
+        view=None,
     ) -> None:
         self.sim, self.world, self.camera = sim, world, camera
         self.software = software_gl()
@@ -176,7 +195,9 @@ class WorldVideo:
             self.renderer = mujoco.Renderer(model, height=height, width=width)
         except Exception as e:  # no GL platform on this machine
             raise UserError(f"cannot render offscreen ({e}); set MUJOCO_GL=egl or osmesa, or pass --no_video") from e
-        self.framing = None if camera is not None else FramingCamera(model, width / height, azimuth, elevation)
+        self.fixed = None if view is None else fixed_camera(*view)
+        self.framing = None if camera is not None or view is not None else \
+            FramingCamera(model, width / height, azimuth, elevation)
         self.option = mujoco.MjvOption()
         self.option.geomgroup[:] = 1  # colliders (group 3) are the robot's only shapes
         self.option.geomgroup[HIDDEN_GROUP] = 0
@@ -205,10 +226,13 @@ class WorldVideo:
         far = np.linalg.norm(gap, axis=1) > self._radius
         self.model.geom_group[self._pieces] = np.where(far, HIDDEN_GROUP, self._piece_group)
 
+    def _free_camera(self, data: mujoco.MjData):
+        return self.fixed if self.fixed is not None else self.framing.update(data) if self.framing is not None else None
+
     def _camera_position(self, data: mujoco.MjData) -> np.ndarray:
-        if self.framing is None:
+        cam = self.fixed if self.fixed is not None else self.framing.cam if self.framing is not None else None
+        if cam is None:
             return data.cam_xpos[mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_CAMERA, self.camera)]
-        cam = self.framing.cam
         az, el = math.radians(cam.azimuth), math.radians(cam.elevation)
         forward = np.array([math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el)])
         return cam.lookat - cam.distance * forward
@@ -216,7 +240,8 @@ class WorldVideo:
     def render(self, data: mujoco.MjData, markers: np.ndarray | None = None) -> np.ndarray:
         """One RGB frame of `data` (which must have been through mj_kinematics or a step), with a
         red sphere at each world point of `markers` (k, 3), the env's goals."""
-        camera = self.camera if self.framing is None else self.framing.update(data)
+        free = self._free_camera(data)
+        camera = self.camera if free is None else free
         head = self._camera_position(data)
         # MuJoCo's clip planes are multiples of the scene's extent, which a terrain grid makes a few
         # hundred metres: the near plane stood metres out, in front of the robot. The robot's
@@ -228,8 +253,8 @@ class WorldVideo:
         if self._pieces.size:
             self._show_ground_near(head)
         self.renderer.update_scene(data, camera=camera, scene_option=self.option)
-        if self.framing is not None:
-            self._aim_lights(data, self.framing.cam.azimuth)
+        if free is not None:
+            self._aim_lights(data, free.azimuth)
         if markers is not None:
             self._add_markers(markers)
         return self.renderer.render().copy()

@@ -41,6 +41,10 @@ COMMON_FLAGS = {
     "threads": dict(type=int, default=None,
                     help="CPU threads of this process: torch's and the C engine's (default: the config's sim.threads, 1)"),
     "verbose": dict(action="store_true", help="show kernel loading, warnings and rsl_rl's full block every iteration"),
+    "import": dict(type=str, default=None, dest="import_modules", metavar="MODULES",
+                   help="modules to import first, comma-separated (from this folder or the Python path): tasks "
+                        "of your own that they register with task_registry.register can then be trained, "
+                        "played and evaluated by name"),
     "print_config": dict(action="store_true",
                          help="print the resolved config as YAML, each value that differs from LeggedRobotCfg / "
                               "LeggedRobotCfgPPO marked with the layer that set it, and exit (nothing is built)"),
@@ -49,7 +53,7 @@ COMMON_FLAGS = {
 ALL_FLAGS = tuple(name for name in COMMON_FLAGS if name != "print_config")
 TRAIN_FLAGS = (*ALL_FLAGS, "print_config")
 RUN_FLAGS = ("task", "num_envs", "load_run", "checkpoint", "experiment_name", "seed", "device", "backend", "threads",
-             "verbose")
+             "verbose", "import")
 # the legged_gym flag that scripts here accept and ignore (rendering is always offscreen)
 _IGNORED = ("--headless",)
 
@@ -182,9 +186,9 @@ def get_args(description: str = "", extra: list[dict] | None = None, argv=None, 
     want_help = argv is None and any(a in ("-h", "--help") for a in sys.argv[1:])
     parser = build_parser(description, flags, extra, example, defaults, task_list=want_help)
     args = parser.parse_args(argv)
-    for name in COMMON_FLAGS:  # scripts and library code read these whether or not a script takes them
-        if not hasattr(args, name):
-            setattr(args, name, False if COMMON_FLAGS[name].get("action") == "store_true" else None)
+    for name, spec in COMMON_FLAGS.items():  # scripts and library code read these whether or not a script takes them
+        if not hasattr(args, spec.get("dest", name)):
+            setattr(args, spec.get("dest", name), False if spec.get("action") == "store_true" else None)
     _check_positive(args, "num_envs")
     _check_positive(args, "max_iterations")
     _check_positive(args, "threads")
@@ -198,14 +202,33 @@ def get_args(description: str = "", extra: list[dict] | None = None, argv=None, 
             value = getattr(args, name, None)
             if value is not None and value < spec["min"]:
                 raise UserError(f"--{name} must be at least {spec['min']} (got {value})")
-    if getattr(args, "task", None) is not None:
-        check_task(args.task)
     if check is not None:
         check(args)
+    import_user_modules(args.import_modules)  # after the flags' own checks: a module may load torch
+    if getattr(args, "task", None) is not None:
+        check_task(args.task)
     args.seed = check_seed(args.seed)
     args.device = check_device(args.device)
     configure_output(args.verbose)
     return args
+
+
+def import_user_modules(names: str | None) -> None:
+    """--import=a,b: import each module (this folder first, then the Python path), so that the tasks it
+    registers are known by name; one error line for a module that is not there or fails."""
+    if not names:
+        return
+    import importlib
+
+    if os.getcwd() not in sys.path:
+        sys.path.insert(0, os.getcwd())  # as `python -m` would: a user's module next to their work
+    for name in (n.strip().removesuffix(".py") for n in names.split(",") if n.strip()):
+        try:
+            importlib.import_module(name)
+        except ModuleNotFoundError as e:
+            if not name.startswith(str(e.name)):  # the module is there; something it imports is not
+                raise
+            raise UserError(f"--import: no module '{name}' here ({os.getcwd()}) or on the Python path") from None
 
 
 def configure_output(verbose: bool) -> None:

@@ -190,6 +190,11 @@ class LeggedRobot(VecEnv):
     def episode_length_buf(self) -> torch.Tensor:
         return self._episode_length
 
+    @property
+    def feet_indices(self) -> torch.Tensor:
+        """legged_gym's name for the foot bodies (rows of `contact_forces`)."""
+        return self.foot_bodies
+
     @episode_length_buf.setter
     def episode_length_buf(self, value: torch.Tensor) -> None:
         # rsl_rl assigns a new tensor (random initial lengths); a captured step graph reads this
@@ -241,6 +246,7 @@ class LeggedRobot(VecEnv):
             clip = self.cfg.normalization.clip_observations
             self.extras["final_observations"] = TensorDict(
                 {"policy": self.final_policy_obs.clamp(-clip, clip)}, batch_size=[self.num_envs], device=self.device)
+        self.extras["episode"] = self.extras["log"]  # legged_gym's key for the same dict (rsl_rl reads one)
         return self.get_observations(), self.rew_buf.clone(), self.reset_buf.long(), self.extras
 
     def _post_physics_step(self) -> None:

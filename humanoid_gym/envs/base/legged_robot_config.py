@@ -151,6 +151,15 @@ class LeggedRobotCfg(BaseConfig):
             ang_vel = 0.1
             gravity = 0.03
 
+    class viewer:
+        # play.py's video (legged_gym's viewer group): the world it shows, and with follow = False a
+        # camera fixed at `pos` looking at `lookat` (world coordinates [m]) instead of the framing
+        # camera that keeps the robot and its objects in view
+        ref_env = 0
+        follow = True
+        pos = [2.5, -2.5, 1.8]
+        lookat = [0.0, 0.0, 0.8]
+
     class evaluation:
         success_threshold = None  # a rollout succeeds when its Error is below this (the env's units)
         overrides = {}  # nested config values evaluate.py sets on top of the run's, under either protocol
@@ -238,7 +247,7 @@ class LeggedRobotCfgPPO(BaseConfig):
         min_env_steps = 0
 
     class algorithm:
-        class_name = "PPO"
+        class_name = "humanoid_gym.rl.runner:PPO"  # rsl_rl's PPO, with legged_gym's `actor_critic` name
         learning_rate = 1e-3
         schedule = "adaptive"
         desired_kl = 0.01
