@@ -1,4 +1,4 @@
-"""The package's layers (.importlinter, README "Architecture"): scripts -> registry | evaluation |
+"""The package's layers (.importlinter, docs/architecture.md): scripts -> registry | evaluation |
 sim2sim | viewer -> rl -> envs -> sim -> utils, nothing the other way, and only sim/ imports mujoco,
 mujoco_warp and warp. import-linter sees imports inside functions too."""
 

@@ -191,7 +191,7 @@ def test_bad_terrain_config_is_one_user_error():
 
 @pytest.mark.parametrize("task", ["g1_walking", "h1_2_walking"])
 def test_random_actions_on_the_rough_grid_make_no_bogus_contacts(task):
-    """The heightfield blow-up (README): 32 worlds x 2 s of random targets over the whole action
+    """The heightfield blow-up (docs/architecture.md): 32 worlds x 2 s of random targets over the whole action
     clip on the task's 20 x 20 grid. With the grid as one heightfield G1 and H1-2 lost 4 and 15
     worlds per 1,000 world-seconds, each after a contact metres deep, and such contacts came in most
     worlds within 2 s: this test failed for both (-21 m, -31 m). 128 world-seconds cannot show a
@@ -211,7 +211,7 @@ def test_random_actions_on_the_rough_grid_make_no_bogus_contacts(task):
 
 
 def test_heightfield_pieces_hold_the_height_map_edge_to_edge():
-    """Pieces of at most 16 m along tile edges (README, the heightfield blow-up): together they hold
+    """Pieces of at most 16 m along tile edges (docs/architecture.md, the heightfield blow-up): together they hold
     every sample at its height and place, neighbours sharing their edge samples."""
     cfg = small_grid(WalkingCfg(), rows=3, cols=5)
     grid = T.generate(cfg.terrain)

@@ -4,7 +4,7 @@ The config classes hold the reference's settings, made for thousands of GPU worl
 mini-batches of each 24-step rollout. On a CPU core with ~128 worlds a mini-batch is 768 samples,
 the adaptive learning rate falls to its 1e-5 floor within the first update and stays there (80-90 %
 of iterations in the committed CPU runs), and the update takes 70 % of an iteration. In the
-README's table (tools/cpu_profiles.py) the profiles tried learn alike per minute of wall-clock; "cpu"
+docs/cpu_training.md's table (tools/cpu_profiles.py) the profiles tried learn alike per minute of wall-clock; "cpu"
 is chosen for its 1.75x env-steps per minute, with its learning rate never at the floor.
 
 A new run resolves "auto" (the default) to "cpu" on a CPU device and "reference" elsewhere; the
@@ -19,7 +19,7 @@ from humanoid_gym.utils.errors import UserError
 PPO_PROFILES: dict[str, dict[str, dict]] = {
     "reference": {},  # the config classes as written
     "cpu": {"algorithm": {"num_learning_epochs": 2, "num_mini_batches": 1}},
-    # measured against "cpu" and "reference" (README, CPU training); not chosen
+    # measured against "cpu" and "reference" (docs/cpu_training.md); not chosen
     "cpu_5x2": {"algorithm": {"num_learning_epochs": 5, "num_mini_batches": 2, "desired_kl": 0.02}},
 }
 

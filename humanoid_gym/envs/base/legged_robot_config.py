@@ -18,7 +18,7 @@ class LeggedRobotCfg(BaseConfig):
     class terrain:
         # "plane": flat ground (the tasks); "heightfield" or "boxes": the reference's rough tile grid
         # (sim/terrain.py) as one MuJoCo heightfield or as boxes; the heightfield collides faster
-        # (README, Benchmark), boxes are for comparison on small grids
+        # (docs/benchmark.md), boxes are for comparison on small grids
         mesh_type = "plane"
         friction = 1.0  # robot geoms' friction is randomised; feet have contact priority over the ground
         num_rows = 20  # difficulty levels: row i has difficulty i / num_rows
@@ -191,7 +191,7 @@ class LeggedRobotCfg(BaseConfig):
         backend = "warp"
         # CPU threads of this process: torch's intra-op pool and the C engine's (backend "mujoco").
         # One by default: torch's default (every core) collapses 3-7x as soon as a second run or
-        # the test suite shares the machine (README, CPU training); train.py --threads sets it
+        # the test suite shares the machine (docs/cpu_training.md); train.py --threads sets it
         threads = 1
         dt = 0.005
         integrator = "implicitfast"
