@@ -1,5 +1,5 @@
 task: h1_walking
-started: '2026-12-21T17:00:09.793566'
+started: '2026-12-21T18:26:21.284508'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -96,7 +96,7 @@ env:
     critic_frame_stack: 3
     episode_length_s: 24.0
     final_observations: false
-    num_envs: 128
+    num_envs: 4096
   evaluation:
     overrides:
       terrain:
@@ -209,7 +209,7 @@ env:
     - waist
     - arms
   sim:
-    backend: mujoco
+    backend: warp
     capture_env_step: false
     cone: pyramidal
     dt: 0.005
@@ -257,6 +257,17 @@ env:
     stair_width: 0.3
     tile_size: 8.0
     vertical_scale: 0.005
+  viewer:
+    follow: true
+    lookat:
+    - 0.0
+    - 0.0
+    - 0.8
+    pos:
+    - 2.5
+    - -2.5
+    - 1.8
+    ref_env: 0
   vision:
     groups: []
     height: 48
@@ -321,20 +332,20 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 3199
+    checkpoint: 3399
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_walking
     full_log_interval: 50
-    load_run: 2026-12-21_15-10-33
+    load_run: 2026-12-21_17-00-08
     logger: tensorboard
     max_iterations: 37503
     min_env_steps: 20000000
     num_steps_per_env: 24
     plateau_min_improvement: 0.05
     plateau_patience: 5
-    profile: cpu
+    profile: reference
     resume: true
     run_name: ''
     save_interval: 100
@@ -343,5 +354,5 @@ train:
   seed: 5
 ended:
   how: interrupted
-  at: '2026-12-21T17:15:52'
-  env_steps: 10444800
+  at: '2026-12-21T18:41:36'
+  env_steps: 42590208

@@ -1,5 +1,5 @@
 task: h1_stepping
-started: '2026-12-21T17:00:08.440925'
+started: '2026-12-21T18:26:21.021324'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -74,7 +74,7 @@ env:
     critic_frame_stack: 3
     episode_length_s: 24.0
     final_observations: false
-    num_envs: 128
+    num_envs: 4096
   evaluation:
     overrides: {}
     paper:
@@ -155,7 +155,7 @@ env:
     - waist
     - arms
   sim:
-    backend: mujoco
+    backend: warp
     capture_env_step: false
     cone: pyramidal
     dt: 0.005
@@ -203,6 +203,17 @@ env:
     stair_width: 0.3
     tile_size: 8.0
     vertical_scale: 0.005
+  viewer:
+    follow: true
+    lookat:
+    - 0.0
+    - 0.0
+    - 0.8
+    pos:
+    - 2.5
+    - -2.5
+    - 1.8
+    ref_env: 0
   vision:
     groups: []
     height: 48
@@ -267,20 +278,20 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 3838
+    checkpoint: 4265
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_stepping
     full_log_interval: 50
-    load_run: 2026-12-21_15-36-55
+    load_run: 2026-12-21_17-00-08
     logger: tensorboard
     max_iterations: 37503
     min_env_steps: 15000000
     num_steps_per_env: 24
     plateau_min_improvement: 0.05
     plateau_patience: 5
-    profile: cpu
+    profile: reference
     resume: true
     run_name: ''
     save_interval: 100
@@ -288,6 +299,6 @@ train:
     threshold_evaluations: null
   seed: 5
 ended:
-  how: interrupted
-  at: '2026-12-21T17:15:52'
-  env_steps: 13105152
+  how: 'stopped: evaluation Error plateaued at 0.07785 (no 5% improvement in 5 evaluations)'
+  at: '2026-12-21T18:37:46'
+  env_steps: 134412288
