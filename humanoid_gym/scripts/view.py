@@ -50,12 +50,14 @@ def main() -> None:
     args = get_args("Watch a trained policy live in the browser (viser).", EXTRA, flags=RUN_FLAGS, example=EXAMPLE,
                     defaults={"num_envs": 1, "load_run": -1})
     check_viewer_installed()
-    viewer = open_viewer(args)
+    viewer = None
     try:
+        viewer = open_viewer(args)
         viewer.run(args.steps)
     except KeyboardInterrupt:  # exit status 130, as train.py and play.py
-        viewer.close()
-        print(f"interrupted after {viewer.steps} policy steps", flush=True)
+        if viewer is not None:
+            viewer.close()
+        print(f"interrupted after {viewer.steps if viewer is not None else 0} policy steps", flush=True)
         sys.stderr.flush()
         # a viewer has nothing to save, and the interpreter's teardown of torch, warp and mujoco
         # takes seconds under load (25 s seen): leave at once
