@@ -16,9 +16,9 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 @pytest.fixture(scope="session")
 def h1_walking_env():
     """One small CPU env shared by the tests that only read it or reset it."""
-    import humanoid_gym.envs  # noqa: F401
     from types import SimpleNamespace
 
+    import humanoid_gym.envs  # noqa: F401
     from humanoid_gym.utils import task_registry
 
     cfg, _ = task_registry.get_cfgs("h1_walking")
@@ -38,9 +38,9 @@ def logs_root(tmp_path, monkeypatch):
 def skill_env():
     """`skill_env(task)`: a 4-world CPU env of any task, built once per session and shared; tests
     that change its state reset it."""
-    import humanoid_gym.envs  # noqa: F401
     from types import SimpleNamespace
 
+    import humanoid_gym.envs  # noqa: F401
     from humanoid_gym.utils import task_registry
 
     cache = {}

@@ -5,12 +5,12 @@ import numpy as np
 import pytest
 import torch
 from tensordict import TensorDict
+from test_blend import DIST, GOAL, D, random_skill
 from torch.distributions import Normal
 
 from humanoid_gym.rl import baselines
 from humanoid_gym.rl.skills import proprio_dim, save_skill
 from humanoid_gym.utils.errors import UserError
-from test_blend import DIST, D, GOAL, random_skill
 
 N = 8
 CLAMPS = {"walking": [-2.0, 2.0], "reaching": [-0.5, 0.5]}

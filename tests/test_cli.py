@@ -10,7 +10,6 @@ import sys
 import pytest
 import torch
 import yaml
-
 from helpers import run_script
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -223,9 +222,9 @@ def test_training_output_is_quiet_and_plain_when_piped(tmp_path):
 
 def test_episode_reward_terms_average_over_ended_episodes():
     """A step where no episode ended keeps the last mean instead of logging a zero."""
-    import humanoid_gym.envs  # noqa: F401
     from types import SimpleNamespace
 
+    import humanoid_gym.envs  # noqa: F401
     from humanoid_gym.utils import task_registry
 
     env, _ = task_registry.make_env("h1_walking", SimpleNamespace(num_envs=2, device="cpu", seed=0))
@@ -236,11 +235,10 @@ def test_episode_reward_terms_average_over_ended_episodes():
 
 
 def test_dependencies_are_bounded_and_installed_within_bounds():
+    import re
     from importlib.metadata import version
 
     from packaging.requirements import Requirement
-
-    import re
 
     setup_py = open(os.path.join(ROOT, "setup.py")).read()
     reqs = {}
@@ -336,8 +334,8 @@ def test_print_config_names_the_cpu_default_not_the_command_line(monkeypatch, ca
 
 
 def test_the_task_names_read_from_the_catalog_are_the_registry_s():
-    from humanoid_gym.utils.cli import catalog_task_names
     from humanoid_gym.utils import task_registry
+    from humanoid_gym.utils.cli import catalog_task_names
 
     assert catalog_task_names() == task_registry.task_names()
 

@@ -28,7 +28,7 @@ def test_feasibility_is_per_task_with_the_papers_power_beside_the_true_one():
     # skillblender's two tasks keep their own Tilt (0.1 and 0.3), not their mean 0.2; each row its env-steps
     assert lines[start + 2] == "| skillblender | h1_farreach | 0.100 | 0.900 | 12.00 | 40.00 | 30.00 | 1.5M |"
     assert lines[start + 3] == "| skillblender | h1_buttonpress | 0.300 | 0.900 | 12.00 | 40.00 | 30.00 | 1.5M |"
-    assert len([l for l in lines[start + 2:] if l.startswith("|")]) == len(ROWS)
+    assert len([line for line in lines[start + 2:] if line.startswith("|")]) == len(ROWS)
 
 
 def test_csv_and_latex_carry_the_same_cells():

@@ -16,7 +16,8 @@ FAST = ["--task=h1_reaching", "--num_envs=4", "--device=cpu", "--max_iterations=
 
 
 def train(*extra):
-    from humanoid_gym.scripts.train import EXTRA, train as run
+    from humanoid_gym.scripts.train import EXTRA
+    from humanoid_gym.scripts.train import train as run
 
     return run(get_args(extra=EXTRA, argv=FAST + list(extra)))
 

@@ -115,7 +115,8 @@ def test_reaching_and_squatting_train_and_evaluate_in_one_table(logs_root, tmp_p
         with open(os.path.join(run, "evaluation", "model_1_paper_rollouts.csv")) as f:
             assert len(list(csv.DictReader(f))) == 4
     combined = (out / "evaluation_paper.md").read_text().splitlines()
-    assert len(combined) == 4 and combined[2].startswith("| h1_reaching ") and "model_1 (192 env-steps) | paper |" in combined[2] and combined[3].startswith("| h1_squatting")
+    assert len(combined) == 4 and combined[2].startswith("| h1_reaching ") and combined[3].startswith("| h1_squatting")
+    assert "model_1 (192 env-steps) | paper |" in combined[2]
 
 
 def test_stepping_trains_and_evaluates(logs_root):
@@ -134,11 +135,11 @@ def test_stepping_trains_and_evaluates(logs_root):
 
 def test_walking_can_be_evaluated_at_a_turn_or_sideways_command():
     """--command holds (v_x, v_y, yaw rate) through the rollout; the heading controller stays off."""
-    import humanoid_gym.envs  # noqa: F401
     from types import SimpleNamespace
 
-    from humanoid_gym.utils.errors import UserError
+    import humanoid_gym.envs  # noqa: F401
     from humanoid_gym.utils import task_registry
+    from humanoid_gym.utils.errors import UserError
 
     env_cfg, _ = task_registry.get_cfgs("h1_walking")
     apply_evaluation_overrides(env_cfg, "paper", "flat", parse_command("0,0,0.5"))

@@ -7,11 +7,11 @@ import os
 import pytest
 import torch
 import yaml
+from test_task_train_play import stand_in_skill
 
 from humanoid_gym.rl.methods import METHODS, MCPCfg, apply_method, method_label, register_method
 from humanoid_gym.utils.cli import get_args
 from humanoid_gym.utils.errors import UserError
-from test_task_train_play import stand_in_skill
 
 pytestmark = pytest.mark.slow  # end-to-end: in .ci/run's full suite, not the quick default
 
@@ -97,9 +97,9 @@ def test_runs_of_several_methods_make_the_papers_table(method_runs, tmp_path):
 
 
 def _cfg(task="h1_buttonpress"):
-    from humanoid_gym.registry import task_registry
-
     import copy
+
+    from humanoid_gym.registry import task_registry
 
     return copy.deepcopy(task_registry.train_cfgs[task])
 

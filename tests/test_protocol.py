@@ -126,9 +126,9 @@ def test_farreach_reference_sampler_draws_ahead_left_at_the_reference_heights(sk
 
 
 def test_an_unknown_farreach_sampler_is_one_clear_error():
-    import humanoid_gym.envs  # noqa: F401
     from types import SimpleNamespace
 
+    import humanoid_gym.envs  # noqa: F401
     from humanoid_gym.utils import task_registry
 
     env_cfg, _ = task_registry.get_cfgs("h1_farreach")

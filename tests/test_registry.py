@@ -13,12 +13,11 @@ from types import SimpleNamespace
 
 import pytest
 import yaml
+from helpers import run_script
 
 import humanoid_gym.utils
 from humanoid_gym import ROOT_DIR
 from humanoid_gym.utils.errors import UserError
-
-from helpers import run_script
 
 UP_IMPORT = re.compile(r"^\s*(from|import) humanoid_gym(\.registry| import registry|\.utils import .*task_registry)",
                        re.M)

@@ -11,9 +11,9 @@ pytestmark = pytest.mark.slow  # end-to-end: in .ci/run's full suite, not the qu
 
 
 def _env(task, variant_values, num_envs=8):
-    import humanoid_gym.envs  # noqa: F401
     from types import SimpleNamespace
 
+    import humanoid_gym.envs  # noqa: F401
     from humanoid_gym.utils import task_registry
 
     cfg, _ = task_registry.get_cfgs(task)

@@ -80,8 +80,8 @@ def test_plain_mujoco_env_equals_the_warp_env(task):
 
 def test_bad_input_is_one_clear_error():
     from humanoid_gym import sim2sim as s2s
-    from humanoid_gym.sim import make_simulator
     from humanoid_gym.registry import task_registry
+    from humanoid_gym.sim import make_simulator
     from humanoid_gym.utils.errors import UserError
 
     cfg, _ = task_registry.get_cfgs("h1_squatting")

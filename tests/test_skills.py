@@ -10,8 +10,8 @@ import humanoid_gym.envs  # noqa: F401
 from humanoid_gym.envs.skills.reaching import ReachingEnv, sample_sphere_in_box
 from humanoid_gym.envs.skills.squatting import SquattingEnv
 from humanoid_gym.envs.skills.stepping import SteppingEnv
-from humanoid_gym.utils.math import yaw_quat
 from humanoid_gym.utils import task_registry
+from humanoid_gym.utils.math import yaw_quat
 
 ROBOTS = ("h1", "g1", "h1_2")
 SKILLS = {"reaching": ReachingEnv, "squatting": SquattingEnv, "stepping": SteppingEnv}

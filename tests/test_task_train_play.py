@@ -65,8 +65,8 @@ def test_training_learns_the_high_level_net_and_stores_the_frozen_skills(farreac
 
 
 def test_a_task_run_plays_and_exports_without_its_skill_files(farreach_run):
-    from humanoid_gym.scripts.play import EXTRA, play
     from humanoid_gym.registry import load_run
+    from humanoid_gym.scripts.play import EXTRA, play
 
     written = play(get_args(argv=FAST + ["--load_run=-1", "--steps=20", "--no_video", "--num_envs=1"], extra=EXTRA))
     assert os.path.getsize(written["blend_weights"]) > 10_000  # the PNG of the per-joint weights

@@ -8,8 +8,8 @@ import pytest
 import torch
 
 import humanoid_gym.envs  # noqa: F401
-from humanoid_gym.utils.math import world_to_heading, yaw_quat
 from humanoid_gym.utils import task_registry
+from humanoid_gym.utils.math import world_to_heading, yaw_quat
 
 GOAL_DIMS = {"farreach": 6, "buttonpress": 3, "cabinetclose": 8, "footballshoot": 6,
              "boxpush": 9, "packagelift": 9, "boxtransfer": 9, "packagecarry": 9}

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 import torch
 
-from humanoid_gym.utils.errors import UserError
 from humanoid_gym.utils import task_registry
+from humanoid_gym.utils.errors import UserError
 
 pytestmark = pytest.mark.slow  # end-to-end: in .ci/run's full suite, not the quick default
 
@@ -124,8 +124,8 @@ def test_two_iterations_with_rgb_train_play_and_export(logs_root, monkeypatch):
 
     from humanoid_gym.scripts.play import play
     from humanoid_gym.scripts.train import EXTRA, train
-    from humanoid_gym.utils.cli import get_args
     from humanoid_gym.utils import runs
+    from humanoid_gym.utils.cli import get_args
 
     cfg = task_registry.env_cfgs["h1_walking"]
     monkeypatch.setattr(cfg.vision, "width", 16)

@@ -10,14 +10,14 @@ import numpy as np
 import pytest
 import torch
 from tensordict import TensorDict
+from test_blend import DIST, GOAL, D, random_skill
+from test_task_train_play import stand_in_skill
 
 from humanoid_gym.rl.blend import BlendActorCritic
 from humanoid_gym.rl.skills import proprio_dim, save_skill
+from humanoid_gym.utils import task_registry
 from humanoid_gym.utils.cli import get_args
 from humanoid_gym.utils.errors import UserError
-from humanoid_gym.utils import task_registry
-from test_blend import DIST, D, GOAL, random_skill
-from test_task_train_play import stand_in_skill
 
 pytestmark = pytest.mark.slow  # end-to-end: in .ci/run's full suite, not the quick default
 
@@ -186,7 +186,8 @@ def test_two_iterations_of_a_blended_task_with_rgb_train_play_and_export(tmp_pat
     import onnxruntime
 
     from humanoid_gym.registry import load_run
-    from humanoid_gym.scripts.play import EXTRA as PLAY_EXTRA, play
+    from humanoid_gym.scripts.play import EXTRA as PLAY_EXTRA
+    from humanoid_gym.scripts.play import play
     from humanoid_gym.scripts.train import EXTRA, train
     from humanoid_gym.utils import runs
 

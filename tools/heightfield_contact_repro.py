@@ -146,7 +146,8 @@ def main() -> None:
                 first[engine][new] = k
                 news += [f"{engine} world {i}: first bogus contact, depth {w[i]:.3f} m" for i in new]
             if k % args.print_every == 0 or news:
-                fmt = lambda x: f"{x:9.4f}" if np.isfinite(x) else f"{'none':>9}"
+                def fmt(x):
+                    return f"{x:9.4f}" if np.isfinite(x) else f"{'none':>9}"
                 print(f"{k:5d} {k * args.dt:6.3f}  {'':16} {fmt(worst['mujoco'].min())} {fmt(worst['warp'].min())}"
                       + ("   " + "; ".join(news) if news else ""))
     for engine in ("mujoco", "warp"):

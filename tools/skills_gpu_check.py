@@ -15,9 +15,9 @@ from humanoid_gym.utils.cli import get_args  # noqa: E402
 
 
 def main(task: str, seconds: float, out: str, device: str) -> None:
+    from humanoid_gym.registry import config_dicts, task_registry
     from humanoid_gym.scripts.evaluate import EXTRA, evaluate
     from humanoid_gym.utils import runs
-    from humanoid_gym.registry import config_dicts, task_registry
 
     args = get_args(argv=[f"--task={task}", f"--device={device}"])
     env_cfg, train_cfg = task_registry.get_cfgs(task)

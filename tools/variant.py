@@ -20,8 +20,8 @@ SCRIPTS = ("train", "evaluate", "play")
 def main(argv: list[str]) -> None:
     from humanoid_gym.envs.base.base_config import derive
     from humanoid_gym.envs.robots.robot import DYNAMICS
-    from humanoid_gym.utils.errors import UserError
     from humanoid_gym.utils import task_registry
+    from humanoid_gym.utils.errors import UserError
 
     if not argv or argv[0] not in SCRIPTS:
         raise UserError(f"the first argument is one of {', '.join(SCRIPTS)}")

@@ -28,8 +28,15 @@ from __future__ import annotations
 import copy
 import os
 
-from humanoid_gym.evaluation import (PROTOCOLS, TERRAINS, apply_evaluation_overrides, parse_command, run_rollouts,
-                                     terrain_label, write_tables)
+from humanoid_gym.evaluation import (
+    PROTOCOLS,
+    TERRAINS,
+    apply_evaluation_overrides,
+    parse_command,
+    run_rollouts,
+    terrain_label,
+    write_tables,
+)
 from humanoid_gym.rl.methods import method_label
 from humanoid_gym.utils.cli import RUN_FLAGS, check_task, get_args, run_main
 from humanoid_gym.utils.errors import UserError

@@ -52,8 +52,15 @@ def train(args) -> str | None:
 
     if not getattr(args, "print_config", False):  # that output is YAML alone
         print("loading torch, warp and mujoco", flush=True)
-    from humanoid_gym.registry import (config_dicts, config_layers, cpu_default_num_envs, locate_run, run_folder_name,
-                                       task_registry, update_cfg_from_args)
+    from humanoid_gym.registry import (
+        config_dicts,
+        config_layers,
+        cpu_default_num_envs,
+        locate_run,
+        run_folder_name,
+        task_registry,
+        update_cfg_from_args,
+    )
     from humanoid_gym.rl.profiles import resolve_ppo_profile
     from humanoid_gym.rl.skills import check_skill_sources
 

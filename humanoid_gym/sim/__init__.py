@@ -9,8 +9,8 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 import torch  # noqa: E402
 import warp as wp  # noqa: E402
 
-from humanoid_gym.sim.scene import build_scene  # noqa: E402
 from humanoid_gym.sim.plain import PlainSimulator  # noqa: E402
+from humanoid_gym.sim.scene import build_scene  # noqa: E402
 from humanoid_gym.sim.simulator import CapturedStep, Simulator  # noqa: E402
 from humanoid_gym.utils.errors import UserError  # noqa: E402
 

@@ -144,7 +144,8 @@ def reference_dynamics(spec: mujoco.MjSpec, foot_box: list[float] | None = None)
 def _up(forward: list[float]) -> list[float]:
     """The camera's y axis: world-up made perpendicular to `forward` (right = forward x up)."""
     right = [forward[1], -forward[0], 0.0]  # forward x z
-    up = [right[1] * forward[2] - right[2] * forward[1], right[2] * forward[0] - right[0] * forward[2], right[0] * forward[1] - right[1] * forward[0]]
+    up = [right[1] * forward[2] - right[2] * forward[1], right[2] * forward[0] - right[0] * forward[2],
+          right[0] * forward[1] - right[1] * forward[0]]
     n = math.sqrt(sum(u * u for u in up))
     return [u / n for u in up]
 

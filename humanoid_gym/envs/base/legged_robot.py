@@ -15,9 +15,9 @@ from rsl_rl.env import VecEnv
 from tensordict import TensorDict
 
 from humanoid_gym import project_path
+from humanoid_gym.envs import observations as obs_fn
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
-from humanoid_gym.envs import observations as obs_fn
 from humanoid_gym.envs.base.terrain import TerrainLevels
 from humanoid_gym.envs.base.vision import VisionObservations, check_vision_cfg
 from humanoid_gym.envs.skills.contract import SKILL_GOALS
@@ -93,7 +93,8 @@ class LeggedRobot(VecEnv):
             self.vision = VisionObservations(self, vision_groups)
             self.vision.update()
         if self.skill is not None and self.goal_dim != SKILL_GOALS[self.skill].dim:
-            raise ValueError(f"{type(self).__name__}: goal of {self.goal_dim}, the {self.skill} contract says {SKILL_GOALS[self.skill].dim}")
+            raise ValueError(f"{type(self).__name__}: goal of {self.goal_dim}, "
+                             f"the {self.skill} contract says {SKILL_GOALS[self.skill].dim}")
 
     # =================================================================================== setup
     def _make_terrain_grid(self):

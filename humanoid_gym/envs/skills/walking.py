@@ -10,9 +10,9 @@ import math
 
 import torch
 
+from humanoid_gym.envs import observations as obs_fn
 from humanoid_gym.envs.base.legged_robot import LeggedRobot
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
-from humanoid_gym.envs import observations as obs_fn
 from humanoid_gym.utils.math import wrap_to_pi
 
 

@@ -113,7 +113,8 @@ class CabinetCloseEnv(TaskEnv):
         return self.wrist_targets.expand(self.num_envs, 2, 3)
 
     def _critic_extras(self) -> torch.Tensor:
-        return torch.cat((self.sim.qvel[:, self.door_dadr] * 0.05, self.to_heading(self.wrist_targets - self.root_pos[:, None]).reshape(self.num_envs, 6)), dim=1)
+        wrists = self.to_heading(self.wrist_targets - self.root_pos[:, None]).reshape(self.num_envs, 6)
+        return torch.cat((self.sim.qvel[:, self.door_dadr] * 0.05, wrists), dim=1)
 
     def _reward_wrist_arti_obj_distance(self):
         return self.kernel(self.wrist_error())

@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import torch
 
-from humanoid_gym.envs.tasks.package_lift import PackageLiftCfg
 from humanoid_gym.envs.skills.contract import skill_set
+from humanoid_gym.envs.tasks.package_lift import PackageLiftCfg
 from humanoid_gym.envs.tasks.task_env import BoxTaskCfg, BoxTaskEnv, TaskCfgPPO, uniform
 
 
