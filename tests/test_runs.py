@@ -68,3 +68,32 @@ def test_two_runs_started_in_the_same_second_get_their_own_folders(logs_root, mo
     first, second = runs.new_run_dir("h1_walking", "x"), runs.new_run_dir("h1_walking", "x")
     assert os.path.basename(first) == "2026-01-02_03-04-05_x"
     assert os.path.basename(second) == "2026-01-02_03-04-05-2_x"
+
+
+def test_collect_chunks_keeps_one_chunk_per_task_and_method(tmp_path):
+    import subprocess
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    project = tmp_path / "project"
+    (project / "tools").mkdir(parents=True)
+    shutil.copy(os.path.join(root, "tools", "collect_chunks.sh"), project / "tools")
+
+    def run_folder(parent, name, iteration):
+        folder = parent / name
+        folder.mkdir(parents=True)
+        (folder / "config.yaml").write_text("task: h1_packagelift\n")
+        (folder / f"model_{iteration}.pt").write_bytes(b"x")
+        return folder
+
+    def collect(folder):
+        subprocess.run(["bash", str(project / "tools" / "collect_chunks.sh"), str(folder)], check=True, capture_output=True)
+        return sorted(p.name for p in (project / "runs" / "h1_packagelift").iterdir())
+
+    logs = tmp_path / "logs" / "h1_packagelift"
+    assert collect(run_folder(logs, "2026-01-01_00-00-00_skillblender", 5)) == ["2026-01-01_00-00-00_skillblender"]
+    # PPO beside the blender: both stay
+    assert collect(run_folder(logs, "2026-01-01_00-00-01_ppo", 7)) == ["2026-01-01_00-00-00_skillblender",
+                                                                       "2026-01-01_00-00-01_ppo"]
+    # a newer blender chunk replaces the older one only
+    assert collect(run_folder(logs, "2026-01-02_00-00-00-2_skillblender", 9)) == ["2026-01-01_00-00-01_ppo",
+                                                                                  "2026-01-02_00-00-00-2_skillblender"]

@@ -2,9 +2,10 @@
 # Makes a run the committed chunk that the next GPU machine (or the CPU) continues; then commit runs/.
 #   bash tools/collect_chunks.sh FILES_AT            the <task>.tgz that a call of tools/gpu_runs.sh returned
 #   bash tools/collect_chunks.sh logs/<task>/<run>   a run trained here (e.g. on the CPU)
-# runs/<task>/<run>/ keeps one run per task: the newest checkpoint (optimiser state included), its
-# config.yaml, and the TensorBoard events of this run and of every chunk before it, so the curves
-# stay whole across machines.
+# runs/<task>/<run>/ keeps one run per task and method (the run folder's name after its date stamp:
+# '' for a skill, _skillblender, _ppo, _skillblender_wo_walking, ...): the newest checkpoint
+# (optimiser state included), its config.yaml, and the TensorBoard events of this run and of every
+# chunk before it, so the curves stay whole across machines.
 set -euo pipefail
 from=$(realpath "$1")
 cd "$(dirname "$0")/.."
@@ -14,6 +15,8 @@ if [ -f "$from/config.yaml" ]; then  # a run folder: pack it as gpu_runs.sh pack
   (cd "$from/.." && tar czf "$packed/$task.tgz" "$name/config.yaml" ${last:+"$name/$last"} $(cd "$from/.." && ls -d "$name"/events.out.tfevents.* 2>/dev/null))
   from=$packed
 fi
+# a run folder's name without its date stamp (YYYY-MM-DD_HH-MM-SS, perhaps -2, ...): the method and run name
+method_tag() { sed -E 's/^[0-9]{4}-[0-9]{2}-[0-9]{2}_[0-9]{2}-[0-9]{2}-[0-9]{2}(-[0-9]+)?//' <<< "$1"; }
 for tgz in "$from"/*.tgz; do
   [ -e "$tgz" ] || continue
   task=$(basename "$tgz" .tgz)
@@ -21,8 +24,10 @@ for tgz in "$from"/*.tgz; do
   tmp=$(mktemp -d)
   tar xzf "$tgz" -C "$tmp"
   grep -q '/model_[0-9]*\.pt$' <<< "$listing" || { echo "$task: no checkpoint in $tgz, kept the old chunk"; rm -rf "$tmp"; continue; }
+  tag=$(method_tag "$name")
   for old in runs/"$task"/*/; do
     [ -d "$old" ] || continue
+    [ "$(method_tag "$(basename "$old")")" = "$tag" ] || continue  # another method's chunk stays
     # the same run collected again (a run trained on in place) carries the earlier chunks' events too
     cp -n "$old"/events.out.tfevents.* "$tmp/$name/" 2>/dev/null || true
     [ "$(basename "$old")" != "$name" ] || continue
