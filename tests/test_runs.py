@@ -74,15 +74,19 @@ def test_collect_chunks_keeps_one_chunk_per_task_and_method(tmp_path):
     import subprocess
 
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    import torch
+
     project = tmp_path / "project"
     (project / "tools").mkdir(parents=True)
-    shutil.copy(os.path.join(root, "tools", "collect_chunks.sh"), project / "tools")
+    for tool in ("collect_chunks.sh", "slim_chunk.py"):
+        shutil.copy(os.path.join(root, "tools", tool), project / "tools")
 
     def run_folder(parent, name, iteration):
         folder = parent / name
         folder.mkdir(parents=True)
         (folder / "config.yaml").write_text("task: h1_packagelift\n")
-        (folder / f"model_{iteration}.pt").write_bytes(b"x")
+        torch.save({"actor_state_dict": {"w": torch.ones(3)}, "optimizer_state_dict": {"state": {}}, "iter": iteration,
+                    "infos": {"env_steps": 10}}, folder / f"model_{iteration}.pt")
         return folder
 
     def collect(folder):
@@ -97,3 +101,6 @@ def test_collect_chunks_keeps_one_chunk_per_task_and_method(tmp_path):
     # a newer blender chunk replaces the older one only
     assert collect(run_folder(logs, "2026-01-02_00-00-00-2_skillblender", 9)) == ["2026-01-01_00-00-01_ppo",
                                                                                   "2026-01-02_00-00-00-2_skillblender"]
+    # a chunk keeps its networks, iteration and env-steps, not the optimiser state
+    chunk = torch.load(project / "runs" / "h1_packagelift" / "2026-01-02_00-00-00-2_skillblender" / "model_9.pt")
+    assert chunk["iter"] == 9 and chunk["infos"]["env_steps"] == 10 and "optimizer_state_dict" not in chunk

@@ -148,3 +148,14 @@ def test_two_iteration_training_on_the_other_robots(logs_root, task):
     assert {"config.yaml", "model_0.pt", "model_1.pt"} <= set(os.listdir(run))
     saved = torch.load(os.path.join(run, "model_1.pt"), weights_only=False)
     assert saved["actor_state_dict"]["mlp.6.weight"].shape[0] == 21  # 21 joint targets
+
+
+def test_a_chunk_without_optimiser_state_resumes(logs_root, capsys):
+    from tools.slim_chunk import slim
+
+    run = run_train("--max_iterations=1", "--run_name=first")
+    before, after = slim(os.path.join(run, "model_0.pt"))
+    assert after < before / 2  # Adam's moments are two thirds of a PPO checkpoint
+    resumed = run_train("--max_iterations=1", "--resume", f"--load_run={os.path.basename(run)}")
+    assert "model_0.pt holds no optimiser state; the optimiser starts afresh" in capsys.readouterr().out
+    assert torch.load(os.path.join(resumed, "model_1.pt"), weights_only=False)["iter"] == 1

@@ -4,8 +4,8 @@
 #   bash tools/collect_chunks.sh logs/<task>/<run>   a run trained here (e.g. on the CPU)
 # runs/<task>/<run>/ keeps one run per task and method (the run folder's name after its date stamp:
 # '' for a skill, _skillblender, _ppo, _skillblender_wo_walking, ...): the newest checkpoint
-# (optimiser state included), its config.yaml, and the TensorBoard events of this run and of every
-# chunk before it, so the curves stay whole across machines.
+# (networks, iteration, env-steps; its optimiser state dropped), its config.yaml, and the TensorBoard
+# events of this run and of every chunk before it, so the curves stay whole across machines.
 set -euo pipefail
 from=$(realpath "$1")
 cd "$(dirname "$0")/.."
@@ -35,5 +35,7 @@ for tgz in "$from"/*.tgz; do
     rm -rf "$old"
   done
   rm -rf "runs/$task/$name" && mkdir -p "runs/$task" && mv "$tmp/$name" "runs/$task/" && rm -rf "$tmp"
+  # the networks only (tools/slim_chunk.py): a resume starts the optimiser afresh, and runs/ fits a GPU call
+  python3 tools/slim_chunk.py runs/"$task"/"$name"/model_*.pt > /dev/null
   echo "$task: runs/$task/$name/$(ls "runs/$task/$name" | grep -E '^model_' | sort -t_ -k2 -n | tail -1)"
 done

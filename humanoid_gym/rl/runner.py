@@ -249,6 +249,10 @@ class Runner(OnPolicyRunner):
             diffs = shape_mismatches(model.state_dict(), loaded.get(f"{part}_state_dict", {}))
             if diffs:
                 raise UserError(f"checkpoint {path} does not fit this env ({part}): " + "; ".join(diffs))
+        if load_cfg is None and "optimizer_state_dict" not in loaded:
+            # a committed chunk (tools/collect_chunks.sh) keeps the networks only: Adam starts afresh
+            load_cfg = {"actor": True, "critic": True, "iteration": True, "rnd": True}
+            print(f"note: {os.path.basename(path)} holds no optimiser state; the optimiser starts afresh", flush=True)
         self.alg.load(loaded, load_cfg, strict)
         # model_<it>.pt is written after iteration it: the next one is it + 1
         self.current_learning_iteration = int(loaded["iter"]) + 1
