@@ -27,8 +27,8 @@ from humanoid_gym.envs.base.base_config import to_dict, update_from_dict
 from humanoid_gym.envs.base.config_layers import ConfigLayers, source_of
 from humanoid_gym.envs.base.legged_robot import LeggedRobot
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
-from humanoid_gym.envs.base.protocol import apply_evaluation_overrides
-from humanoid_gym.rl.evaluator import STOP_RULES, Evaluator, StopRule
+from humanoid_gym.evaluation.evaluator import STOP_RULES, Evaluator, StopRule
+from humanoid_gym.evaluation.protocol import apply_evaluation_overrides
 from humanoid_gym.rl.methods import apply_method, run_tag, saved_method
 from humanoid_gym.rl.runner import Runner, rsl_rl_config
 from humanoid_gym.utils import runs
@@ -48,7 +48,7 @@ def set_seed(seed: int) -> None:
 # settings runs saved before they were removed (nothing read them): dropped when such a run is rebuilt.
 # (terrain.mesh_type was retired once and is read again since rough terrain came: it is kept.)
 RETIRED_ENV_KEYS = (("env", "send_timeouts"),)
-# the stop on the training log's Task/error, replaced by runner.stop_rule (rl/evaluator.py)
+# the stop on the training log's Task/error, replaced by runner.stop_rule (evaluation/evaluator.py)
 RETIRED_TRAIN_KEYS = (("runner", "stop_at_threshold"), ("runner", "stop_at_error"), ("runner", "stop_patience"))
 
 
@@ -236,7 +236,7 @@ def build_runner(env, train_cfg, log_dir: str | None = None, evaluator=None, sto
 
 
 def make_evaluator(env, train_cfg) -> tuple[Evaluator | None, StopRule | None]:
-    """A training run's periodic evaluation (rl/evaluator.py): the paper protocol on
+    """A training run's periodic evaluation (evaluation/evaluator.py): the paper protocol on
     runner.eval_worlds worlds of `env`'s class and config, and the stop rule that reads it; (None,
     None) for the fixed budget (stop_rule "none") or an env without an Error."""
     r = train_cfg.runner

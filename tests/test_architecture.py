@@ -1,5 +1,5 @@
-"""The package's layers (.importlinter, docs/architecture.md): scripts -> registry | evaluation |
-sim2sim | viewer -> rl -> envs -> sim -> utils, nothing the other way, and only sim/ imports mujoco,
+"""The package's layers (.importlinter, docs/architecture.md): scripts -> registry | sim2sim | viewer ->
+rl -> evaluation -> envs -> sim -> utils, nothing the other way, and only sim/ imports mujoco,
 mujoco_warp and warp. import-linter sees imports inside functions too."""
 
 import ast
@@ -42,11 +42,9 @@ def _imports_in_functions(path: str):
 
 
 def test_imports_of_the_package_inside_functions_only_defer_torch_in_the_scripts():
-    """A script imports what loads torch, warp and mujoco after its flags are parsed (and evaluation.py,
-    which scripts import first, imports torch only to step or to write a table); utils/__init__.py
+    """A script imports what loads torch, warp and mujoco after its flags are parsed; utils/__init__.py
     reaches the registry as legged_gym's address. Anywhere else such an import belongs at the top."""
-    allowed = (os.path.join(PACKAGE, "scripts"), os.path.join(PACKAGE, "evaluation.py"),
-               os.path.join(PACKAGE, "utils", "__init__.py"))
+    allowed = (os.path.join(PACKAGE, "scripts"), os.path.join(PACKAGE, "utils", "__init__.py"))
     elsewhere = []
     for folder, _, files in os.walk(PACKAGE):
         for name in sorted(files):

@@ -1,7 +1,7 @@
-"""The paper's Table 1 (utils/comparison.py) from evaluation summaries: methods x tasks, success
+"""The paper's Table 1 (evaluation/comparison.py) from evaluation summaries: methods x tasks, success
 marked, and the feasibility of each method on each task apart, the paper's P beside the true one."""
 
-from humanoid_gym.utils import comparison
+from humanoid_gym.evaluation import comparison
 
 
 def summary(task, method, error, threshold=0.05, tilt=0.1):

@@ -7,10 +7,10 @@ import pytest
 import torch
 
 from humanoid_gym.envs.base.legged_robot import LeggedRobot
-from humanoid_gym.evaluation import apply_evaluation_overrides, parse_command, run_rollouts
+from humanoid_gym.evaluation.protocol import apply_evaluation_overrides, parse_command
+from humanoid_gym.evaluation.rollouts import run_rollouts, summarize
 from humanoid_gym.scripts.evaluate import EXTRA, evaluate, run_specs
 from humanoid_gym.utils.cli import get_args
-from humanoid_gym.utils.metrics import summarize
 
 FAST = ["--num_envs=4", "--device=cpu"]
 

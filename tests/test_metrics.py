@@ -1,4 +1,4 @@
-"""utils/metrics.py on a synthetic trajectory whose numbers are worked out by hand."""
+"""evaluation/rollouts.py on a synthetic trajectory whose numbers are worked out by hand."""
 
 import csv
 import io
@@ -7,7 +7,8 @@ import math
 import pytest
 import torch
 
-from humanoid_gym.utils.metrics import RolloutCollector, csv_table, latex_table, markdown_table, step_quantities, summarize
+from humanoid_gym.evaluation.rollouts import RolloutCollector, step_quantities, summarize
+from humanoid_gym.evaluation.tables import csv_table, latex_table, markdown_table
 
 # two envs, six steps. env 0: goals end at steps 2 and 5. env 1: falls at step 3 (its state there
 # is already the next episode's), starts over, and times out at step 5 without a boundary.

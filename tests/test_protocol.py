@@ -3,11 +3,12 @@
 import pytest
 import torch
 
-from humanoid_gym.evaluation import PROTOCOLS, apply_evaluation_overrides
+from humanoid_gym.evaluation.protocol import PROTOCOLS, apply_evaluation_overrides
+from humanoid_gym.evaluation.rollouts import RolloutCollector, step_quantities, summarize
+from humanoid_gym.evaluation.tables import markdown_table
 from humanoid_gym.scripts.evaluate import EXTRA
 from humanoid_gym.utils.cli import get_args
 from humanoid_gym.utils.errors import UserError
-from humanoid_gym.utils.metrics import RolloutCollector, markdown_table, step_quantities, summarize
 
 SHORT_TASKS = ("boxpush", "boxtransfer", "buttonpress", "packagelift", "footballshoot", "packagecarry", "cabinetclose")
 

@@ -23,7 +23,7 @@ def skill_env(skill: str):
     if not os.path.isfile(path):
         pytest.skip(f"no shipped {skill} skill ({path}): train it with "
                     f"`train.py --task={ROBOT}_{skill}` and write it with `export_skill.py --task={ROBOT}_{skill}`")
-    from humanoid_gym.evaluation import apply_evaluation_overrides
+    from humanoid_gym.evaluation.protocol import apply_evaluation_overrides
     from humanoid_gym.registry import disable_training_randomisation
 
     env_cfg, _ = task_registry.get_cfgs(f"{ROBOT}_{skill}")

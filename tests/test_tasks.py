@@ -200,7 +200,7 @@ def test_object_masses_are_drawn_per_world():
 
 
 def test_farreach_paper_targets_stay_anchored_at_the_reset_pose_as_the_reference():
-    from humanoid_gym.evaluation import apply_evaluation_overrides
+    from humanoid_gym.evaluation.protocol import apply_evaluation_overrides
 
     env_cfg, _ = task_registry.get_cfgs("h1_farreach")
     assert env_cfg.goals.anchor == "current"  # training: goals around where the robot stands

@@ -11,7 +11,7 @@ import torch
 import humanoid_gym.envs  # noqa: F401
 from humanoid_gym.envs.base.terrain import TerrainLevels
 from humanoid_gym.envs.skills.walking import WalkingCfg
-from humanoid_gym.evaluation import apply_evaluation_overrides, terrain_label
+from humanoid_gym.evaluation.protocol import apply_evaluation_overrides, terrain_label
 from humanoid_gym.sim import terrain as T
 from humanoid_gym.utils import task_registry
 from humanoid_gym.utils.errors import UserError

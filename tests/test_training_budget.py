@@ -11,7 +11,7 @@ import yaml
 
 from humanoid_gym.envs.catalog import H1SquattingCfg, H1SquattingCfgPPO
 from humanoid_gym.envs.skills.squatting import SquattingEnv
-from humanoid_gym.rl.evaluator import StopRule
+from humanoid_gym.evaluation.evaluator import StopRule
 from humanoid_gym.utils import task_registry
 from humanoid_gym.utils.cli import get_args
 

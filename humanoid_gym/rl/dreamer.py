@@ -35,7 +35,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from humanoid_gym.envs.base.vision_groups import IMAGE_GROUPS
-from humanoid_gym.rl.evaluator import judge
+from humanoid_gym.evaluation.evaluator import judge
 from humanoid_gym.rl.logger import iteration_line
 from humanoid_gym.rl.runner import shape_mismatches
 from humanoid_gym.utils import runs
@@ -199,7 +199,7 @@ class DreamerV3Runner:
     counters; the replay buffer is not saved, so a resumed run refills it with its policy for
     `learning_starts` steps before it trains again, as sheeprl does without a buffer checkpoint),
     `get_inference_policy`, `export_policy_to_jit` and `exportable_policy`, and the periodic
-    evaluation with its stop rule (rl/evaluator.py)."""
+    evaluation with its stop rule (evaluation/evaluator.py)."""
 
     def __init__(self, env, train_cfg, log_dir: str | None = None, device: str = "cpu", evaluator=None,
                  stop_rule=None, eval_interval: int = 100, verbose: bool = False) -> None:

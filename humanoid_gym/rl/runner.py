@@ -1,5 +1,5 @@
 """rsl_rl 5 glue: our PPO config classes as rsl_rl's dict, and a runner that resumes cleanly and
-stops by its evaluations (rl/evaluator.py)."""
+stops by its evaluations (evaluation/evaluator.py)."""
 
 from __future__ import annotations
 
@@ -16,7 +16,7 @@ from rsl_rl.utils.utils import resolve_callable
 
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.vision_groups import IMAGE_GROUPS
-from humanoid_gym.rl.evaluator import judge
+from humanoid_gym.evaluation.evaluator import judge
 from humanoid_gym.rl.logger import CompactLogger
 from humanoid_gym.rl.skills import resolve_skills
 from humanoid_gym.sim.memory import check_fits

@@ -28,15 +28,7 @@ from __future__ import annotations
 import copy
 import os
 
-from humanoid_gym.evaluation import (
-    PROTOCOLS,
-    TERRAINS,
-    apply_evaluation_overrides,
-    parse_command,
-    run_rollouts,
-    terrain_label,
-    write_tables,
-)
+from humanoid_gym.evaluation.protocol import PROTOCOLS, TERRAINS, apply_evaluation_overrides, parse_command, terrain_label
 from humanoid_gym.rl.methods import method_label
 from humanoid_gym.utils.cli import RUN_FLAGS, check_task, get_args, run_main
 from humanoid_gym.utils.errors import UserError
@@ -64,8 +56,9 @@ EXAMPLE = ("python humanoid_gym/scripts/evaluate.py --task=h1_reaching --load_ru
 def evaluate_run(args) -> tuple[str, dict]:
     """Evaluate --task/--load_run/--checkpoint; writes its tables, returns (label, summary)."""
     # torch, warp and mujoco (and numpy) load here, after the flags are parsed: a bad flag answers at once
+    from humanoid_gym.evaluation.rollouts import run_rollouts, summarize
+    from humanoid_gym.evaluation.tables import env_steps_text, rollouts_csv, write_tables
     from humanoid_gym.registry import load_run, print_run_config
-    from humanoid_gym.utils import metrics
     from humanoid_gym.utils.plots import BlendWeightRecorder
 
     protocol = getattr(args, "protocol", None) or "paper"
@@ -91,14 +84,14 @@ def evaluate_run(args) -> tuple[str, dict]:
         raise UserError(f"task '{args.task}' cannot be evaluated: {e}") from None
     if len(rollouts) < args.rollouts:
         print(f"warning: only {len(rollouts)} of {args.rollouts} rollouts ended within the step limit")
-    summary = metrics.summarize(rollouts, env_cfg.evaluation.success_threshold, falls_in_error=rules.falls_in_error,
+    summary = summarize(rollouts, env_cfg.evaluation.success_threshold, falls_in_error=rules.falls_in_error,
                                 protocol=protocol)
     summary.update(task=args.task, method=method_label(train_cfg), run=os.path.basename(run_dir),
                    terrain=terrain_label(env_cfg), env_steps=runner.env_steps_before or None)
     tag = os.path.splitext(os.path.basename(checkpoint))[0]
     label = f"{args.task} {os.path.basename(run_dir)} {tag}"
     if summary["env_steps"]:  # what the policy trained on (checkpoints from before this was saved: unknown)
-        label += f" ({metrics.env_steps_text(summary['env_steps'])} env-steps)"
+        label += f" ({env_steps_text(summary['env_steps'])} env-steps)"
     if terrain or summary["terrain"] != "flat":  # flat is every task's ground: named only when asked for
         label += f" ({summary['terrain']})"
     tag += f"_{protocol}"  # file names: both protocols' tables can sit side by side
@@ -110,7 +103,7 @@ def evaluate_run(args) -> tuple[str, dict]:
     out_dir = os.path.join(run_dir, "evaluation")
     write_tables(out_dir, tag, [(label, summary)])
     with open(os.path.join(out_dir, f"{tag}_rollouts.csv"), "w") as f:
-        f.write(metrics.rollouts_csv(rollouts))
+        f.write(rollouts_csv(rollouts))
     if isinstance(policy, BlendWeightRecorder):  # the weights over env 0's first rollout
         first = next((r.end_step + 1 for r in rollouts if r.env == 0), None)
         policy.save(env.dof_names, env.dt, os.path.join(out_dir, f"{tag}_blend_weights.png"), first)
@@ -122,9 +115,9 @@ def evaluate_skill_file(args) -> tuple[str, dict]:
     """Evaluate a skill file in `<robot>_<skill>` built from the config classes (no run folder)."""
     from types import SimpleNamespace
 
+    from humanoid_gym.evaluation.rollouts import run_rollouts, summarize
     from humanoid_gym.registry import disable_training_randomisation, task_registry
     from humanoid_gym.rl.skills import load_skill, read_skill, resolve_skills
-    from humanoid_gym.utils import metrics
 
     if not os.path.isfile(args.skill):
         raise UserError(f"--skill={args.skill}: no such file")
@@ -143,7 +136,7 @@ def evaluate_skill_file(args) -> tuple[str, dict]:
     rollouts = run_rollouts(env, lambda obs: skill(obs["policy"]), args.rollouts,
                             skip_first_rollouts=rules.skip_first_rollouts, skip_first_steps=rules.skip_first_steps,
                             label=f"{protocol} protocol")
-    summary = metrics.summarize(rollouts, env_cfg.evaluation.success_threshold, falls_in_error=rules.falls_in_error,
+    summary = summarize(rollouts, env_cfg.evaluation.success_threshold, falls_in_error=rules.falls_in_error,
                                 protocol=protocol)
     summary.update(task=task, method="skill file", run=os.path.basename(args.skill), terrain=terrain_label(env_cfg),
                    env_steps=None)
@@ -169,7 +162,8 @@ def run_specs(args) -> list[tuple[str, str, int | None]]:
 
 def evaluate(args) -> list[tuple[str, dict]]:
     # torch loads here, after the flags are parsed
-    from humanoid_gym.utils import comparison, metrics
+    from humanoid_gym.evaluation import comparison
+    from humanoid_gym.evaluation.tables import markdown_table, write_tables
 
     rows = []
     if getattr(args, "skill", None):
@@ -180,7 +174,7 @@ def evaluate(args) -> list[tuple[str, dict]]:
         rows.append(evaluate_run(one))
     if getattr(args, "print_config", False):
         return []
-    print(metrics.markdown_table(rows), end="")
+    print(markdown_table(rows), end="")
     if args.out:
         write_tables(args.out, f"evaluation_{getattr(args, 'protocol', None) or 'paper'}", rows)
     if len(rows) > 1:  # the paper's Table 1: methods x tasks

@@ -10,7 +10,7 @@ from __future__ import annotations
 import copy
 import os
 
-from humanoid_gym.evaluation import apply_evaluation_overrides, run_rollouts, write_tables
+from humanoid_gym.evaluation.protocol import apply_evaluation_overrides
 from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main
 
 EXTRA = [
@@ -40,10 +40,11 @@ def check_config(args):
 def sim2sim(args) -> dict:
     # torch, warp and mujoco load here, after the flags are parsed: a bad flag answers at once
     from humanoid_gym import sim2sim as s2s
+    from humanoid_gym.evaluation.rollouts import run_rollouts, summarize
+    from humanoid_gym.evaluation.tables import markdown_table, write_tables
     from humanoid_gym.registry import load_run, task_registry
     from humanoid_gym.rl.export import export_onnx
     from humanoid_gym.sim.render import WorldVideo
-    from humanoid_gym.utils import metrics
 
     check = check_config(args)
     env, env_cfg, runner, _, run_dir, checkpoint = load_run(
@@ -73,9 +74,9 @@ def sim2sim(args) -> dict:
     train, other = env_cfg.sim, plain_cfg.sim
     rows = [
         (f"MuJoCo Warp (training): dt {train.dt * 1000:g} ms, {train.cone}, {train.iterations} it",
-         metrics.summarize(warp, threshold)),
+         summarize(warp, threshold)),
         (f"MuJoCo (CPU, ONNX): dt {other.dt * 1000:g} ms, {other.cone}, {other.iterations} it",
-         metrics.summarize(plain, threshold)),
+         summarize(plain, threshold)),
     ]
     written = {}
     eval_dir = os.path.join(run_dir, "sim2sim")
@@ -86,7 +87,7 @@ def sim2sim(args) -> dict:
         video.save(written["video"], fps=1.0 / plain_env.dt)
     print(f"{args.task} {os.path.basename(run_dir)} {tag}: {args.rollouts} rollouts in each simulator "
           f"(Warp: {env.num_envs} envs on {env.device}; plain MuJoCo: {plain_env.num_envs} on the CPU)")
-    print(metrics.markdown_table(rows), end="")
+    print(markdown_table(rows), end="")
     for kind, path in written.items():
         print(f"  {kind}: {path}")
     return {"warp": rows[0][1], "plain": rows[1][1], **written}

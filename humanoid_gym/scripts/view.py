@@ -9,7 +9,7 @@ from __future__ import annotations
 import os
 import sys
 
-from humanoid_gym.evaluation import apply_evaluation_overrides
+from humanoid_gym.evaluation.protocol import apply_evaluation_overrides
 from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main
 from humanoid_gym.utils.errors import UserError
 

@@ -230,7 +230,7 @@ class LeggedRobotCfgPPO(BaseConfig):
         # policy (deterministic) runs the paper protocol on eval_worlds worlds of its own for
         # eval_rollouts rollouts (TensorBoard Eval/*), and the run stops once that Error has
         # stopped improving (plateau_*) or, where threshold_evaluations is set (tasks), has been
-        # under the paper's success threshold that many evaluations in a row (rl/evaluator.py).
+        # under the paper's success threshold that many evaluations in a row (evaluation/evaluator.py).
         # "none": the fixed budget max_iterations, the reference's way.
         stop_rule = "evaluation"
         eval_interval = 100  # [iterations]

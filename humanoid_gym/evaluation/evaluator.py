@@ -25,7 +25,7 @@ import math
 
 import torch
 
-from humanoid_gym.utils.metrics import run_rollouts, summarize
+from humanoid_gym.evaluation.rollouts import run_rollouts, summarize
 
 STOP_RULES = ("evaluation", "none")
 

@@ -2,7 +2,7 @@
 is under the task's success threshold, the paper's success criterion), and below it the feasibility
 of every method on every task (Tilt, h, τ, the paper's P = mean |q̇| · mean |τ| and the true mean
 joint power |τ · q̇|), each task apart: an average over tasks would mix a squat with a walk. Built
-from utils/metrics.py summaries, each tagged with its `task` and `method` (scripts/evaluate.py).
+from evaluation/rollouts.py summaries, each tagged with its `task` and `method` (scripts/evaluate.py).
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import csv
 import io
 import math
 
-from humanoid_gym.utils.metrics import _num, env_steps_text, error_cell, latex_tabular, markdown_grid
+from humanoid_gym.evaluation.tables import _num, env_steps_text, error_cell, latex_tabular, markdown_grid
 
 FEASIBILITY = (("tilt", "Tilt [rad]", r"Tilt [rad]", 3), ("height", "h [m]", r"$h$ [m]", 3),
                ("torque", "τ [N·m]", r"$\tau$ [N$\cdot$m]", 2),

@@ -1,9 +1,11 @@
 """The evaluation protocols as config edits: what evaluate.py, sim2sim.py and view.py measure with,
-and what training's periodic evaluation (rl/evaluator.py) judges a run by."""
+and what training's periodic evaluation (evaluation/evaluator.py) judges a run by; the walking
+command and terrain flags. No torch: scripts import this before their flags are parsed."""
 
 from __future__ import annotations
 
 import copy
+import math
 
 from humanoid_gym.envs.base.base_config import update_from_dict
 from humanoid_gym.utils.errors import UserError
@@ -27,3 +29,21 @@ def apply_evaluation_overrides(env_cfg, protocol: str = "paper", terrain: str | 
         if not hasattr(getattr(env_cfg, "commands", None), "fixed"):
             raise UserError("--command is for the walking skill, whose goal is a velocity command")
         env_cfg.commands.fixed, env_cfg.commands.heading_command = list(command), False
+
+
+def parse_command(flag: str | None) -> list[float] | None:
+    """--command=v_x,v_y,yaw_rate -> three finite floats."""
+    if flag is None:
+        return None
+    try:
+        values = [float(v) for v in flag.split(",")]
+    except ValueError:
+        values = []
+    if len(values) != 3 or not all(math.isfinite(v) for v in values):
+        raise UserError(f"--command={flag}: give three numbers v_x,v_y,yaw_rate, e.g. --command=0,0.5,0")
+    return values
+
+
+def terrain_label(env_cfg) -> str:
+    t = env_cfg.terrain
+    return "flat" if t.mesh_type == "plane" else f"rough {t.num_rows}x{t.num_cols}"
