@@ -248,10 +248,9 @@ def make_evaluator(env, train_cfg) -> tuple[Evaluator | None, StopRule | None]:
     disable_training_randomisation(cfg)  # as evaluate.py: the tables' protocol, not training's noise
     apply_evaluation_overrides(cfg, "paper")
     cfg.env.num_envs = int(r.eval_worlds)
-    paper, threshold = cfg.evaluation.paper, cfg.evaluation.success_threshold
+    threshold = cfg.evaluation.success_threshold
     print(building_line("the in-training evaluation", cfg, str(env.device)), flush=True)
-    evaluator = Evaluator(type(env)(cfg=cfg, device=str(env.device)), int(r.eval_rollouts), threshold,
-                          paper.falls_in_error, paper.skip_first_rollouts, paper.skip_first_steps)
+    evaluator = Evaluator(type(env)(cfg=cfg, device=str(env.device)), int(r.eval_rollouts))
     # the idle level under the protocol's own goals (walking: its fixed evaluation command)
     return evaluator, StopRule(r.plateau_patience, r.plateau_min_improvement, threshold, r.threshold_evaluations,
                                evaluator.env.idle_error(), r.min_env_steps)

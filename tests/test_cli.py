@@ -334,10 +334,13 @@ def test_print_config_names_the_cpu_default_not_the_command_line(monkeypatch, ca
 
 
 def test_the_task_names_read_from_the_catalog_are_the_registry_s():
+    from humanoid_gym.envs.catalog import CATALOG
     from humanoid_gym.utils import task_registry
     from humanoid_gym.utils.cli import catalog_task_names
 
-    assert catalog_task_names() == task_registry.task_names()
+    # the registry also holds what other tests (or a user's --import) registered beside the catalog
+    assert catalog_task_names() == sorted(e.name for e in CATALOG)
+    assert set(catalog_task_names()) <= set(task_registry.task_names())
 
 
 # ---------------------------------------------------------------------------------- seeds, devices

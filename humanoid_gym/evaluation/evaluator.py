@@ -25,7 +25,7 @@ import math
 
 import torch
 
-from humanoid_gym.evaluation.rollouts import run_rollouts, summarize
+from humanoid_gym.evaluation.rollouts import run_protocol
 
 STOP_RULES = ("evaluation", "none")
 
@@ -79,18 +79,15 @@ class StopRule:
 
 class Evaluator:
     """The paper protocol on `env` (built with the protocol's overrides): every call resets all its
-    worlds and collects `rollouts` rollouts with `policy`, returning metrics.summarize()'s dict."""
+    worlds and collects `rollouts` rollouts with `policy` (rollouts.run_protocol), returning their summary."""
 
-    def __init__(self, env, rollouts: int, threshold: float | None, falls_in_error: bool,
-                 skip_first_rollouts: int = 0, skip_first_steps: int = 0) -> None:
-        self.env, self.rollouts, self.threshold, self.falls_in_error = env, rollouts, threshold, falls_in_error
-        self.skip = {"skip_first_rollouts": skip_first_rollouts, "skip_first_steps": skip_first_steps}
+    def __init__(self, env, rollouts: int) -> None:
+        self.env, self.rollouts = env, rollouts
 
     def __call__(self, policy) -> dict:
         env = self.env
         env.reset_envs(torch.ones(env.num_envs, dtype=torch.bool, device=env.device))
-        rollouts = run_rollouts(env, policy, self.rollouts, **self.skip)
-        return summarize(rollouts, self.threshold, falls_in_error=self.falls_in_error, protocol="paper")
+        return run_protocol(env, policy, self.rollouts, "paper", report=False)[1]
 
 
 def judge(evaluator: Evaluator, stop_rule: StopRule | None, policy, writer, it: int,

@@ -177,3 +177,14 @@ def summarize(rollouts: list[Rollout], success_threshold: float | None = None, f
         "steps": steps,
         "step_errors": step_errors,  # name -> (mean, std) over every step
     }
+
+
+def run_protocol(env, policy, rollouts: int, protocol: str = "paper", report: bool = True) -> tuple[list[Rollout], dict]:
+    """`rollouts` rollouts of `policy` on `env` under the rules of its config's `evaluation.<protocol>`
+    (first rollouts or steps skipped, falls counted in the Error or not) and their summary: what
+    evaluate.py and training's periodic evaluation both measure. `report`: progress past 10 s."""
+    rules = getattr(env.cfg.evaluation, protocol)
+    found = run_rollouts(env, policy, rollouts, skip_first_rollouts=rules.skip_first_rollouts,
+                         skip_first_steps=rules.skip_first_steps, label=f"{protocol} protocol" if report else None)
+    return found, summarize(found, env.cfg.evaluation.success_threshold, falls_in_error=rules.falls_in_error,
+                            protocol=protocol)

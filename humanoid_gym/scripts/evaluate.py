@@ -56,7 +56,7 @@ EXAMPLE = ("python humanoid_gym/scripts/evaluate.py --task=h1_reaching --load_ru
 def evaluate_run(args) -> tuple[str, dict]:
     """Evaluate --task/--load_run/--checkpoint; writes its tables, returns (label, summary)."""
     # torch, warp and mujoco (and numpy) load here, after the flags are parsed: a bad flag answers at once
-    from humanoid_gym.evaluation.rollouts import run_rollouts, summarize
+    from humanoid_gym.evaluation.rollouts import run_protocol
     from humanoid_gym.evaluation.tables import env_steps_text, rollouts_csv, write_tables
     from humanoid_gym.registry import load_run, print_run_config
     from humanoid_gym.utils.plots import BlendWeightRecorder
@@ -73,19 +73,15 @@ def evaluate_run(args) -> tuple[str, dict]:
         return "", {}
     env, env_cfg, runner, train_cfg, run_dir, checkpoint = load_run(
         args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=protocol_overrides)
-    rules = getattr(env_cfg.evaluation, protocol)
     policy = runner.get_inference_policy(device=str(env.device))
     if BlendWeightRecorder.applies(policy):  # a blended task: keep env 0's per-joint skill weights
         policy = BlendWeightRecorder(policy)
     try:
-        rollouts = run_rollouts(env, policy, args.rollouts, skip_first_rollouts=rules.skip_first_rollouts,
-                                skip_first_steps=rules.skip_first_steps, label=f"{protocol} protocol")
+        rollouts, summary = run_protocol(env, policy, args.rollouts, protocol)
     except NotImplementedError as e:
         raise UserError(f"task '{args.task}' cannot be evaluated: {e}") from None
     if len(rollouts) < args.rollouts:
         print(f"warning: only {len(rollouts)} of {args.rollouts} rollouts ended within the step limit")
-    summary = summarize(rollouts, env_cfg.evaluation.success_threshold, falls_in_error=rules.falls_in_error,
-                                protocol=protocol)
     summary.update(task=args.task, method=method_label(train_cfg), run=os.path.basename(run_dir),
                    terrain=terrain_label(env_cfg), env_steps=runner.env_steps_before or None)
     tag = os.path.splitext(os.path.basename(checkpoint))[0]
@@ -115,7 +111,7 @@ def evaluate_skill_file(args) -> tuple[str, dict]:
     """Evaluate a skill file in `<robot>_<skill>` built from the config classes (no run folder)."""
     from types import SimpleNamespace
 
-    from humanoid_gym.evaluation.rollouts import run_rollouts, summarize
+    from humanoid_gym.evaluation.rollouts import run_protocol
     from humanoid_gym.registry import disable_training_randomisation, task_registry
     from humanoid_gym.rl.skills import load_skill, read_skill, resolve_skills
 
@@ -132,12 +128,7 @@ def evaluate_skill_file(args) -> tuple[str, dict]:
     env, env_cfg = task_registry.make_env(task, world, env_cfg)
     entry = resolve_skills({arch["skill"]: {"file": args.skill, "clamp": [-1.0, 1.0]}}, arch["robot"], env.num_actions)
     skill = load_skill(arch["skill"], entry[arch["skill"]], arch["robot"], env.num_actions)
-    rules = getattr(env_cfg.evaluation, protocol)
-    rollouts = run_rollouts(env, lambda obs: skill(obs["policy"]), args.rollouts,
-                            skip_first_rollouts=rules.skip_first_rollouts, skip_first_steps=rules.skip_first_steps,
-                            label=f"{protocol} protocol")
-    summary = summarize(rollouts, env_cfg.evaluation.success_threshold, falls_in_error=rules.falls_in_error,
-                                protocol=protocol)
+    _, summary = run_protocol(env, lambda obs: skill(obs["policy"]), args.rollouts, protocol)
     summary.update(task=task, method="skill file", run=os.path.basename(args.skill), terrain=terrain_label(env_cfg),
                    env_steps=None)
     label = f"{task} {args.skill}" + (f" ({summary['terrain']})" if summary["terrain"] != "flat" else "")
