@@ -360,3 +360,33 @@ def test_joint_groups_come_from_the_robot_data(skill_env, task, waist):
     assert len(arms) == 8 and all("shoulder" in n or "elbow" in n for n in arms)
     upper = [env.dof_names[i] for i in env._upper_body_joints()]
     assert upper == ([waist] if task.endswith("reaching") else sorted([waist] + arms, key=env.dof_names.index))
+
+
+def test_no_robot_entry_restates_a_default():
+    """A robot's overrides hold only numbers that differ from the skill's or task's own config class, so
+    changing a default is one edit (a restated one would silently keep the old value for that robot)."""
+    from humanoid_gym.envs.base.base_config import to_dict
+    from humanoid_gym.envs.catalog import CATALOG
+
+    def leaves(tree, path=()):
+        for key, value in tree.items():
+            if isinstance(value, dict) and value:
+                yield from leaves(value, path + (key,))
+            else:
+                yield path + (key,), value
+
+    def lookup(tree, path):
+        for key in path:
+            if not isinstance(tree, dict) or key not in tree:
+                return object()  # not in the base: a value of the robot's own
+            tree = tree[key]
+        return tree
+
+    restated = {}
+    for entry in CATALOG:
+        key = entry.name[len(entry.robot.name) + 1:]
+        base = to_dict(entry.env_cfg.__bases__[0]())
+        for path, value in leaves(entry.robot.overrides.get(key, {})):
+            if lookup(base, path) == value:
+                restated.setdefault(entry.robot.name, []).append(f"{key}: {'.'.join(path)} = {value}")
+    assert not restated, restated

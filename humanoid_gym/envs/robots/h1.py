@@ -17,9 +17,6 @@ H1 = Robot(
     overrides={
         # the reference's foot collider (its training mesh is a 0.30 x 0.03 m keel, sole at -0.070)
         "*": {"asset": {"reference_foot_box": [0.15, 0.015, 0.01, 0.05, 0.0, -0.06]}},
-        "walking": {"rewards": {"base_height_target": 0.89, "min_feet_dist": 0.2, "max_feet_dist": 0.5, "max_knee_dist": 0.5}},
-        # the squat's clips: the lowest level-pelvis squat (knee at 2.05 rad: 0.697 m, not the
-        # reference's 0.2) and the standing pelvis height 0.981 m - 1 cm (not its 1.1)
-        "squatting": {"goals": {"height_mean": 0.89, "height_range": [0.70, 0.971]}},
+        # walking's and squatting's numbers are H1's already (the skills' own config classes)
     },
 )

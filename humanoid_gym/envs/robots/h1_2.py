@@ -14,7 +14,7 @@ H1_2 = Robot(
     default_joint_angles={"hip_pitch": -0.4, "knee": 0.8, "ankle_pitch": -0.4},
     overrides={
         "*": {"asset": {"penalize_contacts_on": ["hip", "knee", "pelvis", "torso", "shoulder", "elbow"]}},
-        "walking": {"rewards": {"base_height_target": 1.0, "min_feet_dist": 0.2, "max_feet_dist": 0.5, "max_knee_dist": 0.5}},
+        "walking": {"rewards": {"base_height_target": 1.0}},
         # the reference ends H1-2's squatting and stepping as its reaching: legs may touch
         "squatting": {
             "asset": {"terminate_after_contacts_on": UPPER_BODY_FALL},
