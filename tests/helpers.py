@@ -19,3 +19,13 @@ def run_script(name, *argv, monkeypatch, capsys):
         code = e.code
     out, err = capsys.readouterr()
     return code, out, [line for line in err.splitlines() if line.strip()]
+
+
+def catalog_robots() -> list[str]:
+    """The robots of the catalog's entries (envs/catalog.py), the order they come in: tests run for each."""
+    from humanoid_gym.envs.catalog import CATALOG
+
+    return list(dict.fromkeys(e.robot.name for e in CATALOG if e.robot is not None))
+
+
+ROBOTS = catalog_robots()

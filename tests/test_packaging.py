@@ -24,7 +24,9 @@ def wheel(tmp_path_factory):
 
 def test_wheel_holds_the_robot_models_and_shipped_skills(wheel):
     names = set(zipfile.ZipFile(wheel).namelist())
-    for robot in ("h1", "g1", "h1_2"):
+    robots = os.listdir(os.path.join(ROOT, "resources", "robots"))
+    assert robots
+    for robot in robots:
         assert f"humanoid_gym/resources/robots/{robot}/{robot}.xml" in names
     shipped = {f for f in os.listdir(os.path.join(ROOT, "resources", "checkpoints", "h1")) if f.endswith(".pt")}
     assert shipped and {f"humanoid_gym/resources/checkpoints/h1/{f}" for f in shipped} <= names

@@ -9,6 +9,7 @@ from humanoid_gym.evaluation.tables import markdown_table
 from humanoid_gym.scripts.evaluate import EXTRA
 from humanoid_gym.utils.cli import get_args
 from humanoid_gym.utils.errors import UserError
+from tests.helpers import ROBOTS
 
 SHORT_TASKS = ("boxpush", "boxtransfer", "buttonpress", "packagelift", "footballshoot", "packagecarry", "cabinetclose")
 
@@ -22,7 +23,7 @@ def _cfg(task, protocol):
     return env_cfg
 
 
-@pytest.mark.parametrize("robot", ["h1", "g1", "h1_2"])
+@pytest.mark.parametrize("robot", ROBOTS)
 def test_paper_cuts_task_rollouts_to_2_5_s_strict_keeps_the_training_episode(robot):
     for task in SHORT_TASKS:
         assert _cfg(f"{robot}_{task}", "paper").env.episode_length_s == 2.5
@@ -55,7 +56,7 @@ def test_paper_counts_a_fall_in_the_error_strict_leaves_it_out():
     assert [_cfg("h1_boxpush", p).evaluation.__getattribute__(p).falls_in_error for p in PROTOCOLS] == [True, False]
 
 
-@pytest.mark.parametrize("robot", ["h1", "g1", "h1_2"])
+@pytest.mark.parametrize("robot", ROBOTS)
 def test_paper_skips_reaching_and_stepping_goals_a_fall_cut_and_scores_squatting_ones(robot):
     # the reference's evaluate.py: RESET_FLAG for reaching and stepping, none for squatting
     falls_in_error = {s: _cfg(f"{robot}_{s}", "paper").evaluation.paper.falls_in_error
@@ -77,7 +78,7 @@ def test_skipped_rollouts_are_dropped_per_world_or_by_step():
     assert _two_rollouts_one_fall(skip_first_steps=2) == []
 
 
-@pytest.mark.parametrize("robot", ["h1", "g1", "h1_2"])
+@pytest.mark.parametrize("robot", ROBOTS)
 def test_the_references_skips_are_the_paper_protocols_only(robot):
     for task in ("packagelift", "packagecarry"):
         cfg = _cfg(f"{robot}_{task}", "paper")

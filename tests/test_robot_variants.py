@@ -6,6 +6,7 @@ import torch
 from humanoid_gym.envs.base.base_config import update_from_dict
 from humanoid_gym.envs.robots.robot import REFERENCE_DYNAMICS
 from humanoid_gym.utils.errors import UserError
+from tests.helpers import ROBOTS
 
 pytestmark = pytest.mark.slow  # end-to-end: in .ci/run's full suite, not the quick default
 
@@ -23,7 +24,7 @@ def _env(task, variant_values, num_envs=8):
     return env
 
 
-@pytest.mark.parametrize("robot", ["h1", "g1", "h1_2"])
+@pytest.mark.parametrize("robot", ROBOTS)
 def test_reference_variant_is_stable_under_random_actions_at_its_physics_step(robot):
     env = _env(f"{robot}_walking", REFERENCE_DYNAMICS)
     m = env.sim.mj_model

@@ -12,8 +12,8 @@ from humanoid_gym.envs.skills.squatting import SquattingEnv
 from humanoid_gym.envs.skills.stepping import SteppingEnv
 from humanoid_gym.utils import task_registry
 from humanoid_gym.utils.math import yaw_quat
+from tests.helpers import ROBOTS
 
-ROBOTS = ("h1", "g1", "h1_2")
 SKILLS = {"reaching": ReachingEnv, "squatting": SquattingEnv, "stepping": SteppingEnv}
 GOAL_DIMS = {"reaching": 6, "squatting": 1, "stepping": 4}
 SKILL_TASKS = [f"{robot}_{skill}" for skill in SKILLS for robot in ROBOTS]

@@ -10,6 +10,7 @@ import torch
 import humanoid_gym.envs  # noqa: F401
 from humanoid_gym.utils import task_registry
 from humanoid_gym.utils.math import world_to_heading, yaw_quat
+from tests.helpers import ROBOTS
 
 GOAL_DIMS = {"farreach": 6, "buttonpress": 3, "cabinetclose": 8, "footballshoot": 6,
              "boxpush": 9, "packagelift": 9, "boxtransfer": 9, "packagecarry": 9}
@@ -34,7 +35,7 @@ def refresh(env):
     env._update_state()
 
 
-@pytest.mark.parametrize("robot", ["h1", "g1", "h1_2"])
+@pytest.mark.parametrize("robot", ROBOTS)
 @pytest.mark.parametrize("task", list(GOAL_DIMS))
 def test_every_task_scene_builds_and_steps(robot, task):
     env, _ = task_registry.make_env(f"{robot}_{task}", SimpleNamespace(num_envs=2, device="cpu", seed=0))

@@ -15,6 +15,7 @@ from humanoid_gym.evaluation.protocol import apply_evaluation_overrides, terrain
 from humanoid_gym.sim import terrain as T
 from humanoid_gym.utils import task_registry
 from humanoid_gym.utils.errors import UserError
+from tests.helpers import ROBOTS
 
 pytestmark = pytest.mark.slow  # end-to-end: in .ci/run's full suite, not the quick default
 
@@ -121,7 +122,7 @@ def test_command_curriculum_widens_forward_range_and_g1_yaw_clip():
 
 
 def test_walking_trains_on_rough_terrain_tasks_stay_flat():
-    for robot in ("h1", "g1", "h1_2"):
+    for robot in ROBOTS:
         walking, _ = task_registry.get_cfgs(f"{robot}_walking")
         assert walking.terrain.mesh_type == "heightfield" and walking.terrain.curriculum
         for other in ("reaching", "squatting", "stepping", "farreach", "boxpush"):
