@@ -1,12 +1,10 @@
 """GPU check: the CUDA-graph env step gives the same physics as the eager one (same seeds, no noise)."""
 
-import sys
 from types import SimpleNamespace
 
 import torch
 
-sys.path.insert(0, ".")
-from humanoid_gym.utils import task_registry  # noqa: E402
+from humanoid_gym.utils import task_registry
 
 
 def rollout(capture: bool, steps: int = 40):

@@ -9,14 +9,9 @@ p99, max), against the configured `nconmax` / `njmax`, and the worlds reset as b
 
 from __future__ import annotations
 
-import os
-import sys
-
 import torch
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-
-from humanoid_gym.utils.cli import get_args, run_main  # noqa: E402
+from humanoid_gym.utils.cli import get_args, run_main
 
 EXTRA = [{"name": "--seconds", "type": float, "default": 5.0, "help": "simulated seconds of random actions"}]
 

@@ -7,6 +7,8 @@
 set -u
 part=${1:-all}
 export HUMANOID_GYM_LOGS=/tmp/hg_logs
+# the project from this folder (the lent machine has the bundle's packages, not the project installed)
+export PYTHONPATH=$PWD${PYTHONPATH:+:$PYTHONPATH}
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee -a "$OUT/card.txt"
 bench() {  # name, seconds, then benchmark.py flags
   local name=$1 seconds=$2; shift 2

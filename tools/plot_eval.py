@@ -1,7 +1,7 @@
 """The in-training evaluations (Eval/error, paper protocol) of several runs against env-steps and against
 wall-clock, one PNG with two panels: the Results' curves of a task's methods side by side.
 
-    python tools/plot_eval.py LABEL=logs/<task>/<run> [LABEL=...] --out docs/<task>_eval.png [--threshold=0.05]
+    python -m tools.plot_eval LABEL=logs/<task>/<run> [LABEL=...] --out docs/<task>_eval.png [--threshold=0.05]
 
 Env-steps are iterations x runner.num_steps_per_env x env.num_envs of each run's config.yaml (the
 counts a resumed chunk carries on); wall-clock is the sum of rsl_rl's collection and learning times

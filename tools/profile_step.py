@@ -9,14 +9,10 @@ iteration for the rollout/update split).
 
 from __future__ import annotations
 
-import os
-import sys
 import time
 from collections import defaultdict
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-
-from humanoid_gym.utils.cli import get_args, run_main  # noqa: E402
+from humanoid_gym.utils.cli import get_args, run_main
 
 EXTRA = [{"name": "--steps", "type": int, "default": 100, "help": "timed env steps"}]
 

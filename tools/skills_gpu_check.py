@@ -9,9 +9,7 @@ import os
 import sys
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-
-from humanoid_gym.utils.cli import get_args  # noqa: E402
+from humanoid_gym.utils.cli import get_args
 
 
 def main(task: str, seconds: float, out: str, device: str) -> None:

@@ -7,9 +7,7 @@ task can be benchmarked or smoke-tested before real skills exist.
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-
-from humanoid_gym.rl.skills import SKILL_GOAL_DIMS, FrozenSkill, proprio_dim, save_skill  # noqa: E402
+from humanoid_gym.rl.skills import SKILL_GOAL_DIMS, FrozenSkill, proprio_dim, save_skill
 
 NUM_ACTIONS = {"h1": 19, "g1": 21, "h1_2": 21}
 

@@ -9,10 +9,7 @@ classes, so the run folder `logs/<task>_<variant>/` holds the resolved config an
 
 from __future__ import annotations
 
-import os
 import sys
-
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 SCRIPTS = ("train", "evaluate", "play")
 
