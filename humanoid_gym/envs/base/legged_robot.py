@@ -508,25 +508,31 @@ class LeggedRobot(VecEnv):
 
     # shared regularisers (legged_gym / SkillBlender definitions)
     def _reward_torques(self):
+        """sum(tau^2) over actuators: torque penalty (negative scale)."""
         return torch.sum(self.torques**2, dim=1)
 
     def _reward_dof_vel(self):
+        """sum(dq^2) over joints: joint velocity penalty (negative scale)."""
         return torch.sum(self.dof_vel**2, dim=1)
 
     def _reward_dof_acc(self):
+        """sum(((dq_last - dq) / dt)^2) over joints: joint acceleration penalty (negative scale)."""
         return torch.sum(((self.last_dof_vel - self.dof_vel) / self.dt) ** 2, dim=1)
 
     def _reward_orientation(self):
+        """0.5 * (exp(-10 * (|roll| + |pitch|)) + exp(-20 * |projected_gravity_xy|)): base kept upright."""
         roll_pitch = torch.abs(self.base_euler[:, :2]).sum(dim=1)
         return 0.5 * (torch.exp(-10.0 * roll_pitch) + torch.exp(-20.0 * torch.norm(self.projected_gravity[:, :2], dim=1)))
 
     def _reward_collision(self):
+        """count of penalized_bodies with contact force |F| > 0.1 (0 if none): penalty (negative scale)."""
         if len(self.penalized_bodies) == 0:
             return torch.zeros(self.num_envs, device=self.device)
         forces = torch.norm(self.contact_forces[:, self.penalized_bodies], dim=-1)
         return (forces > 0.1).float().sum(dim=1)
 
     def _reward_action_smoothness(self):
+        """sum((a - a_1)^2) + sum((a - 2*a_1 + a_2)^2) + 0.05 * sum(|a|): penalty (negative scale)."""
         a, a1, a2 = self.actions, self.last_actions, self.last_last_actions
         return (
             torch.sum((a - a1) ** 2, dim=1)
@@ -535,9 +541,11 @@ class LeggedRobot(VecEnv):
         )
 
     def _reward_base_acc(self):
+        """exp(-3 * |root_vel_last - root_vel|), the 6-D free-joint velocity: small base acceleration."""
         return torch.exp(-3.0 * torch.norm(self.last_root_vel - self.root_vel, dim=1))
 
     def _reward_feet_distance(self):
+        """0.5*(exp(-100|clamp(d-min_feet_dist,-0.5,0)|) + exp(-100|clamp(d-max_feet_dist,0,0.5)|)), d: feet xy."""
         d = torch.norm(self.foot_pos[:, 0, :2] - self.foot_pos[:, 1, :2], dim=1)
         r = self.cfg.rewards
         low = torch.exp(-100 * torch.abs(torch.clamp(d - r.min_feet_dist, -0.5, 0.0)))
@@ -545,11 +553,12 @@ class LeggedRobot(VecEnv):
         return 0.5 * (low + high)
 
     def _reward_feet_contact_forces(self):
+        """sum over feet of clamp(|F| - max_contact_force, 0, 400): excess force penalty (negative scale)."""
         forces = torch.norm(self.contact_forces[:, self.foot_bodies], dim=-1)
         return torch.clamp(forces - self.cfg.rewards.max_contact_force, 0.0, 400.0).sum(dim=1)
 
     def _reward_default_joint_pos(self):
-        """Keep hip yaw and roll near default (joints found by name, not index)."""
+        """exp(-100 * clamp(|dq_hip_L| + |dq_hip_R| - 0.1, 0, 50)) - 0.01 * |dq|; dq_hip: hip yaw/roll q - q0."""
         if not hasattr(self, "_hip_yaw_roll_idx"):
             idx = self.joint_group("hip_yaw_roll")
             self._hip_yaw_roll_idx = torch.as_tensor(idx, device=self.device)
@@ -560,6 +569,7 @@ class LeggedRobot(VecEnv):
         return torch.exp(-100 * torch.clamp(y - 0.1, 0, 50)) - 0.01 * torch.norm(dq, dim=1)
 
     def _reward_upper_body_pos(self):
+        """exp(-4 * mean|q - q_default|) over rewards.upper_body_joint_groups (kernel): upper body at default."""
         if not hasattr(self, "_upper_body_idx"):
             self._upper_body_idx = torch.as_tensor(self._upper_body_joints(), device=self.device)
         return self.kernel(self.dof_pos[:, self._upper_body_idx] - self.default_dof_pos[self._upper_body_idx])

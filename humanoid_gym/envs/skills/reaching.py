@@ -89,6 +89,7 @@ class WristGoals:
         return self.wrist_targets
 
     def _reward_wrist_pos(self):
+        """exp(-4 * mean|wrist - target|) (kernel), heading frame: both wrists to their targets."""
         return self.kernel(self.wrist_error())
 
     def evaluation_error(self) -> torch.Tensor:

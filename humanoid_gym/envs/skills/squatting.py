@@ -81,6 +81,7 @@ class SquattingEnv(GoalSkillEnv):
         return torch.cat((self.root_pos[:, 2:3], self.height_target[:, None], self._goal_phase()), dim=1)
 
     def _reward_squatting(self):
+        """exp(-4 * |z_root - height_target|) (kernel): pelvis to the target height."""
         return self.kernel(self.height_error()[:, None])
 
     def evaluation_error(self) -> torch.Tensor:

@@ -87,6 +87,7 @@ class SteppingEnv(GoalSkillEnv):
         return torch.cat((feet, targets, self._goal_phase()), dim=1)
 
     def _reward_feet_pos(self):
+        """exp(-4 * mean|foot_xy - target_xy|) (kernel), heading frame: both feet to their targets."""
         return self.kernel(self.foot_error())
 
     def idle_error(self) -> float:

@@ -274,10 +274,12 @@ class WalkingEnv(LeggedRobot):
 
     # --------------------------------------------------------------------------------- rewards
     def _reward_joint_pos(self):
+        """exp(-2 * e) - 0.2 * clamp(e, 0, 0.5), e = |q - q_ref| (sinusoidal gait reference): joint tracking."""
         e = torch.norm(self.dof_pos - self._reference_dof_pos(), dim=1)
         return torch.exp(-2 * e) - 0.2 * torch.clamp(e, 0, 0.5)
 
     def _reward_feet_clearance(self):
+        """number of swing feet whose lift since last contact is within 0.01 of rewards.target_feet_height."""
         feet_z = self.foot_pos[:, :, 2]
         self.feet_height += feet_z - self.last_foot_pos[:, :, 2]
         swing = ~self._stance_mask()
@@ -287,10 +289,12 @@ class WalkingEnv(LeggedRobot):
         return reward
 
     def _reward_feet_contact_number(self):
+        """mean over feet of (1 if contact == gait stance mask else -0.3)."""
         match = self.foot_contact == self._stance_mask()
         return torch.where(match, 1.0, -0.3).mean(dim=1)
 
     def _reward_feet_air_time(self):
+        """sum over feet of clamp(air_time, 0, 0.5) at first contact (contact, stance or last contact)."""
         contact_filt = self.foot_contact | self._stance_mask() | self.last_contacts
         self.last_contacts = self.foot_contact.clone()
         first_contact = (self.feet_air_time > 0) & contact_filt
@@ -300,10 +304,12 @@ class WalkingEnv(LeggedRobot):
         return air_time.sum(dim=1)
 
     def _reward_foot_slip(self):
+        """sum over feet in contact of sqrt(|v_foot_xy|), v = d(foot_pos)/dt: slip penalty (negative scale)."""
         foot_vel = (self.foot_pos - self.last_foot_pos)[:, :, :2] / self.dt
         return (torch.sqrt(torch.norm(foot_vel, dim=2)) * self.foot_contact).sum(dim=1)
 
     def _reward_knee_distance(self):
+        """0.5*(exp(-100|clamp(d-min_feet_dist,-0.5,0)|) + exp(-100|clamp(d-max_knee_dist,0,0.5)|)), d: knees xy."""
         knees = self.sim.xpos[:, self.knee_bodies, :2]
         d = torch.norm(knees[:, 0] - knees[:, 1], dim=1)
         r = self.cfg.rewards
@@ -312,19 +318,23 @@ class WalkingEnv(LeggedRobot):
         return 0.5 * (low + high)
 
     def _reward_tracking_lin_vel(self):
+        """exp(-sigma * |v_cmd_xy - v_xy|^2), sigma = rewards.tracking_sigma: linear velocity tracking."""
         err = torch.sum((self.commands[:, :2] - self.base_lin_vel[:, :2]) ** 2, dim=1)
         return torch.exp(-err * self.cfg.rewards.tracking_sigma)
 
     def _reward_tracking_ang_vel(self):
+        """exp(-sigma * (w_cmd_z - w_z)^2), sigma = rewards.tracking_sigma: yaw rate tracking."""
         err = (self.commands[:, 2] - self.base_ang_vel[:, 2]) ** 2
         return torch.exp(-err * self.cfg.rewards.tracking_sigma)
 
     def _reward_vel_mismatch_exp(self):
+        """0.5 * (exp(-10 * v_z^2) + exp(-5 * |w_xy|)): little vertical and roll/pitch base velocity."""
         lin = torch.exp(-10 * self.base_lin_vel[:, 2] ** 2)
         ang = torch.exp(-5 * torch.norm(self.base_ang_vel[:, :2], dim=1))
         return 0.5 * (lin + ang)
 
     def _reward_low_speed(self):
+        """-1 if |v_x| < 0.5|c_x|, 1.2 if within [0.5, 1.2]|c_x|, else 0; -2 if signs differ; 0 if |c_x| <= 0.1."""
         vx, cx = torch.abs(self.base_lin_vel[:, 0]), torch.abs(self.commands[:, 0])
         reward = torch.zeros_like(vx)
         reward = torch.where(vx < 0.5 * cx, -1.0, reward)
@@ -333,11 +343,13 @@ class WalkingEnv(LeggedRobot):
         return reward * (cx > 0.1)
 
     def _reward_track_vel_hard(self):
+        """0.5 * (exp(-10 * e_xy) + exp(-10 * e_yaw)) - 0.2 * (e_xy + e_yaw), e = |command - base velocity|."""
         e_xy = torch.norm(self.commands[:, :2] - self.base_lin_vel[:, :2], dim=1)
         e_yaw = torch.abs(self.commands[:, 2] - self.base_ang_vel[:, 2])
         return 0.5 * (torch.exp(-10 * e_xy) + torch.exp(-10 * e_yaw)) - 0.2 * (e_xy + e_yaw)
 
     def _reward_base_height(self):
+        """exp(-100 * |z_root - (mean stance foot z - 0.05) - rewards.base_height_target|): base height."""
         stance = self._stance_mask().float()
         feet_z = (self.foot_pos[:, :, 2] * stance).sum(dim=1) / stance.sum(dim=1).clamp(min=1)
         height = self.root_pos[:, 2] - (feet_z - 0.05)

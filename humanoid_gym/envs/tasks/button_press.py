@@ -76,9 +76,11 @@ class ButtonPressEnv(TaskEnv):
         return self.to_heading(self.button - self.root_pos)
 
     def _reward_wrist_button_distance(self):
+        """exp(-4 * mean|left wrist - button|) (kernel), world frame: left hand to the button."""
         return self.kernel(self.left_wrist_error())
 
     def _reward_right_arm_default(self):
+        """exp(-4 * mean|q_right_arm - q_default|) (kernel): right arm kept at its default pose."""
         dq = self.dof_pos[:, self.right_arm_idx] - self.default_dof_pos[self.right_arm_idx]
         return self.kernel(dq)
 

@@ -117,9 +117,11 @@ class CabinetCloseEnv(TaskEnv):
         return torch.cat((self.sim.qvel[:, self.door_dadr] * 0.05, wrists), dim=1)
 
     def _reward_wrist_arti_obj_distance(self):
+        """exp(-4 * mean|wrist - wrist_target|) (kernel), world frame: each wrist to its door."""
         return self.kernel(self.wrist_error())
 
     def _reward_arti_obj_dof(self):
+        """exp(-4 * mean|door angle|) (kernel): both doors closed (angle 0)."""
         return self.kernel(self.door_angles)
 
     def evaluation_error(self) -> torch.Tensor:

@@ -120,10 +120,11 @@ class FootballShootEnv(TaskEnv):
         return torch.cat((self.to_heading(self.ball_goal - self.root_pos), self.to_heading(ball_vel), self.ball_mass), dim=1)
 
     def _reward_torso_pos(self):
-        """Bring the torso over where the ball was put down (xy)."""
+        """exp(-4 * mean|ball_spawn_xy - torso_xy|) (kernel): torso over where the ball was put down."""
         return self.kernel((self.ball_spawn - self.torso_pos)[:, :2])
 
     def _reward_ball_pos(self):
+        """exp(-1 * mean|ball_pos - ball_goal|) (kernel, k=1.0): ball to the goal."""
         return self.kernel(self.ball_pos - self.ball_goal, k=1.0)
 
     def evaluation_error(self) -> torch.Tensor:

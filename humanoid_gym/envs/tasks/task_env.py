@@ -227,9 +227,11 @@ class BoxTaskEnv(TaskEnv):
 
     # -------------------------------------------------------------------------- rewards
     def _reward_box_pos(self):
+        """exp(-4 * mean|box_pos - box_goal|) over rewards.box_axes (kernel): box to its goal."""
         return self.kernel((self.box_pos - self.box_goal)[:, self.box_axes])
 
     def _reward_wrist_box_distance(self):
+        """exp(-4 * mean|wrist - box_pos|) (kernel), both wrists, world frame: hands to the box."""
         return self.kernel(self.wrist_box_error())
 
     def evaluation_error(self) -> torch.Tensor:
