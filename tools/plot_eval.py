@@ -1,39 +1,44 @@
 """The in-training evaluations (Eval/error, paper protocol) of several runs against env-steps and against
 wall-clock, one PNG with two panels: the Results' curves of a task's methods side by side.
 
-    python -m tools.plot_eval LABEL=logs/<task>/<run> [LABEL=...] --out docs/<task>_eval.png [--threshold=0.05]
+    python tools/plot_eval.py LABEL=logs/<task>/<run> [LABEL=...] --out docs/<task>_eval.png [--threshold=0.05]
 
 Env-steps are iterations x runner.num_steps_per_env x env.num_envs of each run's config.yaml (the
-counts a resumed chunk carries on); wall-clock is the sum of rsl_rl's collection and learning times
-up to each evaluation, so time spent waiting for the CPU between iterations does not count.
+counts a resumed chunk carries on); wall-clock is each evaluation's time since its chunk's first event,
+plus the chunks before (the gaps between chunks do not count; evaluations do).
 """
 
 from __future__ import annotations
 
 import argparse
+import glob
 import os
 
 import yaml
 
-from tools.plot_training import scalars
-
 
 def eval_curve(run_dir: str) -> tuple[list[float], list[float], list[float]]:
-    """(env-steps, minutes, Eval/error) at each evaluation of the run (and the chunks in its events)."""
+    """(env-steps, minutes, Eval/error) at each evaluation of the run and of the chunks in its events."""
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
     with open(os.path.join(run_dir, "config.yaml")) as f:
         saved = yaml.safe_load(f)
     per_iteration = int(saved["train"]["runner"]["num_steps_per_env"]) * int(saved["env"]["env"]["num_envs"])
-    s = scalars(run_dir)
-    seconds, clock = {}, 0.0
-    learn = dict(s.get("Perf/learning_time", []))
-    for step, collect in s.get("Perf/collection_time", []):
-        clock += collect + learn.get(step, 0.0)
-        seconds[step] = clock
-    steps, minutes, errors = [], [], []
-    for step, error in s.get("Eval/error", []):
-        steps.append((step + 1) * per_iteration)
-        minutes.append(seconds.get(step, float("nan")) / 60.0)
-        errors.append(error)
+    chunks = []  # (first and last wall time of an events file, its evaluations)
+    for path in glob.glob(os.path.join(run_dir, "events.out.tfevents.*")):
+        acc = EventAccumulator(path, size_guidance={"scalars": 0})
+        acc.Reload()
+        times = [e.wall_time for tag in acc.Tags().get("scalars", []) for e in acc.Scalars(tag)]
+        evals = acc.Scalars("Eval/error") if "Eval/error" in acc.Tags().get("scalars", []) else []
+        if times:
+            chunks.append((min(times), max(times), evals))
+    steps, minutes, errors, before = [], [], [], 0.0
+    for start, end, evals in sorted(chunks, key=lambda c: c[0]):
+        for e in evals:
+            steps.append((e.step + 1) * per_iteration)
+            minutes.append((before + e.wall_time - start) / 60.0)
+            errors.append(e.value)
+        before += end - start  # the gaps between chunks (other sessions) do not count
     return steps, minutes, errors
 
 

@@ -1,5 +1,5 @@
-task: h1_packagelift
-started: '2026-12-21T16:04:07.961845'
+task: h1_buttonpress
+started: '2026-12-21T17:39:42.463008'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -42,6 +42,7 @@ env:
     terminate_after_contacts_on:
     - pelvis
     - torso
+    - shoulder
     - hip
     - knee
     torso_site: torso
@@ -49,31 +50,6 @@ env:
     wrist_sites:
     - left_wrist
     - right_wrist
-  box:
-    friction: 5.0
-    mass: 1.0
-    mass_range:
-    - 0.1
-    - 2.0
-    rgba:
-    - 0.6
-    - 0.45
-    - 0.3
-    - 1.0
-    size:
-    - 0.5
-    - 0.1
-    - 1.0
-    spawn_x:
-    - 0.5
-    - 0.7
-    spawn_y:
-    - -0.05
-    - 0.05
-    spawn_yaw:
-    - 0.0
-    - 0.0
-    spawn_z: 0.5
   control:
     action_scale: 0.25
     decimation: 2
@@ -105,7 +81,7 @@ env:
       overrides:
         env:
           episode_length_s: 2.5
-      skip_first_rollouts: 1
+      skip_first_rollouts: 0
       skip_first_steps: 0
     rough_terrain:
       mesh_type: heightfield
@@ -119,11 +95,14 @@ env:
       overrides: {}
       skip_first_rollouts: 0
       skip_first_steps: 0
-    success_threshold: 0.1
+    success_threshold: 0.05
   goal:
-    dz:
-    - 0.3
-    - 0.6
+    y:
+    - -0.5
+    - 0.5
+    z:
+    - 0.5
+    - 1.5
   init_state:
     default_joint_angles:
       hip_pitch: -0.4
@@ -159,16 +138,14 @@ env:
       lin_vel: 2.0
   rewards:
     base_height_target: 0.89
-    box_axes:
-    - 2
     cycle_time: 0.64
     max_contact_force: 700.0
     max_feet_dist: 0.5
     min_feet_dist: 0.2
     only_positive_rewards: true
     scales:
-      box_pos: 5.0
-      wrist_box_distance: 5.0
+      right_arm_default: 0.5
+      wrist_button_distance: 5.0
     target_feet_height: 0.06
     target_joint_pos_scale: 0.17
     tracking_sigma: 5.0
@@ -176,7 +153,7 @@ env:
     - waist
     - arms
   sim:
-    backend: mujoco
+    backend: warp
     capture_env_step: false
     cone: pyramidal
     dt: 0.005
@@ -187,12 +164,6 @@ env:
     njmax: 320
     threads: 1
     use_graphs: true
-  tables:
-    centres: []
-    size:
-    - 0.9
-    - 1.5
-    - 0.05
   terrain:
     border_size: 25.0
     boxes_cell: 0.2
@@ -237,6 +208,15 @@ env:
     num_points: 256
     textures: true
     width: 64
+  wall:
+    centre:
+    - 1.5
+    - 0.0
+    - 1.5
+    size:
+    - 0.05
+    - 2.0
+    - 3.0
 train:
   algorithm:
     class_name: PPO
@@ -254,17 +234,18 @@ train:
     use_clipped_value_loss: true
     value_loss_coef: 1.0
   method:
-    actor_class_name: MLPModel
-    composes_skills: false
-    from_scratch: true
-    name: ppo
+    actor_class_name: humanoid_gym.rl.blend:BlendActorCritic
+    composes_skills: true
+    from_scratch: false
+    name: skillblender
     options: {}
     requires: []
     runner_class_name: humanoid_gym.rl.runner:Runner
-    without: []
+    without:
+    - walking
   policy:
     activation: elu
-    actor_class_name: MLPModel
+    actor_class_name: humanoid_gym.rl.blend:BlendActorCritic
     actor_hidden_dims:
     - 512
     - 256
@@ -293,17 +274,33 @@ train:
     critic_obs_normalization: true
     critic_vision: true
     init_noise_std: 1.0
-    skills: {}
+    skills:
+      reaching:
+        clamp:
+        - -1.0
+        - 1.0
+        arch:
+          skill: reaching
+          robot: h1
+          num_actions: 19
+          goal_dim: 6
+          obs_dim: 69
+          hidden_dims:
+          - 512
+          - 256
+          - 128
+          activation: elu
+          obs_normalization: true
   runner:
     checkpoint: -1
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
-    experiment_name: h1_packagelift
+    experiment_name: h1_buttonpress
     full_log_interval: 50
     load_run: -1
     logger: tensorboard
-    max_iterations: 30001
+    max_iterations: 15001
     min_env_steps: 20000000
     num_steps_per_env: 24
     plateau_min_improvement: 0.05
@@ -317,5 +314,5 @@ train:
   seed: 5
 ended:
   how: interrupted
-  at: '2026-12-21T16:44:47'
-  env_steps: 2150400
+  at: '2026-12-21T19:40:28'
+  env_steps: 4973568
