@@ -36,6 +36,7 @@ for tgz in "$from"/*.tgz; do
   done
   rm -rf "runs/$task/$name" && mkdir -p "runs/$task" && mv "$tmp/$name" "runs/$task/" && rm -rf "$tmp"
   # the networks only (tools/slim_chunk.py): a resume starts the optimiser afresh, and runs/ fits a GPU call
-  python3 tools/slim_chunk.py runs/"$task"/"$name"/model_*.pt > /dev/null
+  python3 tools/slim_chunk.py runs/"$task"/"$name"/model_*.pt > /dev/null \
+    || echo "$task: could not drop the optimiser state (no torch here?): run tools/slim_chunk.py before committing"
   echo "$task: runs/$task/$name/$(ls "runs/$task/$name" | grep -E '^model_' | sort -t_ -k2 -n | tail -1)"
 done

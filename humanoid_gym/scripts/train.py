@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import sys
 
 from humanoid_gym.envs.base.vision_groups import parse_groups
 from humanoid_gym.rl.distributed import local_device_and_seed
@@ -50,7 +51,8 @@ def train(args) -> str | None:
     method, skills = getattr(args, "method", None), parse_skills(getattr(args, "skills", None))
     vision = parse_groups(getattr(args, "vision", None))
 
-    if not getattr(args, "print_config", False):  # that output is YAML alone
+    # the seconds of the imports below are said (not where they are loaded already, or for YAML output)
+    if not getattr(args, "print_config", False) and "humanoid_gym.registry" not in sys.modules:
         print("loading torch, warp and mujoco", flush=True)
     from humanoid_gym.registry import (
         config_dicts,

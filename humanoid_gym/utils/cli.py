@@ -215,7 +215,8 @@ def get_args(description: str = "", extra: list[dict] | None = None, argv=None, 
 
 def import_user_modules(names: str | None) -> None:
     """--import=a,b: import each module (this folder first, then the Python path), so that the tasks it
-    registers are known by name; one error line for a module that is not there or fails."""
+    registers are known by name; one error line for a module that is not there (an error inside the
+    user's module shows its own traceback: it is their code)."""
     if not names:
         return
     import importlib
