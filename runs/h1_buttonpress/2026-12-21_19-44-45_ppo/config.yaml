@@ -1,5 +1,5 @@
 task: h1_buttonpress
-started: '2026-12-21T17:39:42.463008'
+started: '2026-12-21T19:44:50.977512'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -201,6 +201,17 @@ env:
     stair_width: 0.3
     tile_size: 8.0
     vertical_scale: 0.005
+  viewer:
+    follow: true
+    lookat:
+    - 0.0
+    - 0.0
+    - 0.8
+    pos:
+    - 2.5
+    - -2.5
+    - 1.8
+    ref_env: 0
   vision:
     groups: []
     height: 48
@@ -234,18 +245,17 @@ train:
     use_clipped_value_loss: true
     value_loss_coef: 1.0
   method:
-    actor_class_name: humanoid_gym.rl.blend:BlendActorCritic
-    composes_skills: true
-    from_scratch: false
-    name: skillblender
+    actor_class_name: MLPModel
+    composes_skills: false
+    from_scratch: true
+    name: ppo
     options: {}
     requires: []
     runner_class_name: humanoid_gym.rl.runner:Runner
-    without:
-    - walking
+    without: []
   policy:
     activation: elu
-    actor_class_name: humanoid_gym.rl.blend:BlendActorCritic
+    actor_class_name: MLPModel
     actor_hidden_dims:
     - 512
     - 256
@@ -274,31 +284,15 @@ train:
     critic_obs_normalization: true
     critic_vision: true
     init_noise_std: 1.0
-    skills:
-      reaching:
-        clamp:
-        - -1.0
-        - 1.0
-        arch:
-          skill: reaching
-          robot: h1
-          num_actions: 19
-          goal_dim: 6
-          obs_dim: 69
-          hidden_dims:
-          - 512
-          - 256
-          - 128
-          activation: elu
-          obs_normalization: true
+    skills: {}
   runner:
-    checkpoint: -1
+    checkpoint: 1660
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_buttonpress
     full_log_interval: 50
-    load_run: -1
+    load_run: 2026-12-21_17-43-58_ppo
     logger: tensorboard
     max_iterations: 15001
     min_env_steps: 20000000
@@ -306,7 +300,7 @@ train:
     plateau_min_improvement: 0.05
     plateau_patience: 5
     profile: cpu
-    resume: false
+    resume: true
     run_name: ''
     save_interval: 500
     stop_rule: evaluation
@@ -314,5 +308,5 @@ train:
   seed: 5
 ended:
   how: interrupted
-  at: '2026-12-21T19:40:28'
-  env_steps: 4973568
+  at: '2026-12-21T20:11:25'
+  env_steps: 7007232

@@ -1,5 +1,5 @@
 task: h1_buttonpress
-started: '2026-12-21T17:44:03.241934'
+started: '2026-12-21T19:44:50.996183'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -201,6 +201,17 @@ env:
     stair_width: 0.3
     tile_size: 8.0
     vertical_scale: 0.005
+  viewer:
+    follow: true
+    lookat:
+    - 0.0
+    - 0.0
+    - 0.8
+    pos:
+    - 2.5
+    - -2.5
+    - 1.8
+    ref_env: 0
   vision:
     groups: []
     height: 48
@@ -234,17 +245,18 @@ train:
     use_clipped_value_loss: true
     value_loss_coef: 1.0
   method:
-    actor_class_name: MLPModel
-    composes_skills: false
-    from_scratch: true
-    name: ppo
+    actor_class_name: humanoid_gym.rl.blend:BlendActorCritic
+    composes_skills: true
+    from_scratch: false
+    name: skillblender
     options: {}
     requires: []
     runner_class_name: humanoid_gym.rl.runner:Runner
-    without: []
+    without:
+    - walking
   policy:
     activation: elu
-    actor_class_name: MLPModel
+    actor_class_name: humanoid_gym.rl.blend:BlendActorCritic
     actor_hidden_dims:
     - 512
     - 256
@@ -273,15 +285,31 @@ train:
     critic_obs_normalization: true
     critic_vision: true
     init_noise_std: 1.0
-    skills: {}
+    skills:
+      reaching:
+        clamp:
+        - -1.0
+        - 1.0
+        arch:
+          skill: reaching
+          robot: h1
+          num_actions: 19
+          goal_dim: 6
+          obs_dim: 69
+          hidden_dims:
+          - 512
+          - 256
+          - 128
+          activation: elu
+          obs_normalization: true
   runner:
-    checkpoint: -1
+    checkpoint: 1618
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_buttonpress
     full_log_interval: 50
-    load_run: -1
+    load_run: 2026-12-21_17-39-38_skillblender_wo_walking
     logger: tensorboard
     max_iterations: 15001
     min_env_steps: 20000000
@@ -289,7 +317,7 @@ train:
     plateau_min_improvement: 0.05
     plateau_patience: 5
     profile: cpu
-    resume: false
+    resume: true
     run_name: ''
     save_interval: 500
     stop_rule: evaluation
@@ -297,5 +325,5 @@ train:
   seed: 5
 ended:
   how: interrupted
-  at: '2026-12-21T19:40:28'
-  env_steps: 5102592
+  at: '2026-12-21T20:11:25'
+  env_steps: 6681600
