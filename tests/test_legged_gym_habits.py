@@ -78,3 +78,16 @@ def test_an_unknown_import_is_one_line(tmp_path, monkeypatch, capsys):
     code, _, err = run_script("play", "--import=no_such_tasks", "--task=h1_walking", monkeypatch=monkeypatch,
                               capsys=capsys)
     assert code == 2 and err == [f"error: --import: no module 'no_such_tasks' here ({tmp_path}) or on the Python path"]
+
+
+def test_viewer_pos_and_lookat_make_a_camera_there():
+    from humanoid_gym.sim.render import fixed_camera
+    from humanoid_gym.utils.errors import UserError
+
+    cam = fixed_camera([2.0, 0.0, 1.0], [0.0, 0.0, 1.0])  # 2 m in front of the origin, looking back at it
+    assert (cam.distance, cam.azimuth, cam.elevation) == pytest.approx((2.0, 180.0, 0.0))
+    assert list(cam.lookat) == [0.0, 0.0, 1.0]
+    down = fixed_camera([0.0, -1.0, 2.0], [0.0, 0.0, 1.0])
+    assert down.azimuth == pytest.approx(90.0) and down.elevation == pytest.approx(-45.0)
+    with pytest.raises(UserError, match="two different points"):
+        fixed_camera([1.0, 1.0, 1.0], [1.0, 1.0, 1.0])
