@@ -29,3 +29,22 @@ def catalog_robots() -> list[str]:
 
 
 ROBOTS = catalog_robots()
+
+
+def interrupt_after(argv: list[str], prefix: str, timeout: float, **popen) -> tuple[int, str]:
+    """Run `argv`, send SIGINT once a line of its output starts with `prefix` (Ctrl-C at that point),
+    and return (exit status, the output after that line)."""
+    import signal
+    import subprocess
+
+    proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **popen)
+    try:
+        for line in proc.stdout:
+            if line.startswith(prefix):
+                break
+        proc.send_signal(signal.SIGINT)
+        out, _ = proc.communicate(timeout=timeout)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    return proc.returncode, out

@@ -10,7 +10,7 @@ import sys
 import pytest
 import torch
 import yaml
-from helpers import run_script
+from helpers import interrupt_after, run_script
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCRIPTS = os.path.join(ROOT, "humanoid_gym", "scripts")
@@ -473,19 +473,10 @@ def test_sigint_stops_and_saves_a_run_started_with_sigint_ignored(tmp_path):
 
     logs = tmp_path / "logs"
     env = dict(os.environ, HUMANOID_GYM_LOGS=str(logs), PYTHONUNBUFFERED="1")
-    proc = subprocess.Popen([sys.executable, os.path.join(SCRIPTS, "train.py"), "--task=h1_reaching", *CPU],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
-                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
-    try:
-        for line in proc.stdout:  # the first compact line: an iteration is done
-            if line.startswith("it "):
-                break
-        proc.send_signal(signal.SIGINT)
-        out, _ = proc.communicate(timeout=120)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-    assert proc.returncode == 130, out[-2000:]
+    # after the first compact line: an iteration is done
+    code, out = interrupt_after([sys.executable, os.path.join(SCRIPTS, "train.py"), "--task=h1_reaching", *CPU], "it ",
+                                120, env=env, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
+    assert code == 130, out[-2000:]
     assert "interrupted: saved" in out
     run = next((logs / "h1_reaching").iterdir())
     assert any(f.name.startswith("model_") for f in run.iterdir())

@@ -126,26 +126,15 @@ def test_the_viewer_serves_this_machine_only_unless_told():
 @pytest.mark.slow
 def test_ctrl_c_ends_the_viewer_with_status_130(logs_root):
     pytest.importorskip("viser", reason="the viewer needs viser (pip install -e '.[viewer]')")
-    import signal
-    import subprocess
     import sys
 
     from humanoid_gym.scripts.train import train
+    from tests.helpers import interrupt_after
 
     train(get_args(argv=["--task=h1_walking", "--num_envs=2", "--device=cpu", "--max_iterations=1"]))
     script = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "humanoid_gym", "scripts",
                           "view.py")
-    proc = subprocess.Popen([sys.executable, script, "--task=h1_walking", "--device=cpu", f"--port={_free_port()}"],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                            env=dict(os.environ, PYTHONUNBUFFERED="1"))
-    try:
-        for line in proc.stdout:
-            if line.startswith("viewing env 0"):
-                break
-        proc.send_signal(signal.SIGINT)
-        out, _ = proc.communicate(timeout=60)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-    assert proc.returncode == 130, out[-2000:]
+    code, out = interrupt_after([sys.executable, script, "--task=h1_walking", "--device=cpu", f"--port={_free_port()}"],
+                                "viewing env 0", 60, env=dict(os.environ, PYTHONUNBUFFERED="1"))
+    assert code == 130, out[-2000:]
     assert "interrupted after" in out and "Traceback" not in out

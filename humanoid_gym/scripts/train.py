@@ -34,22 +34,21 @@ EXTRA = [
 ]
 
 
-def check_flags(args) -> None:
-    """What the flags alone can tell, before torch, warp and mujoco load (seconds)."""
+def check_flags(args) -> tuple[str | None, list[str] | None, list[str] | None]:
+    """What the flags alone can tell, before torch, warp and mujoco load (seconds): (method, skills,
+    vision groups) as parsed."""
     if not args.resume and (args.load_run is not None or args.checkpoint is not None):
         raise UserError("--load_run and --checkpoint choose what to continue: add --resume "
                         "(a new run always starts from scratch)")
-    parse_skills(getattr(args, "skills", None))
-    if getattr(args, "method", None) is not None:
-        method_cfg(args.method)
-    parse_groups(getattr(args, "vision", None))
+    method, skills = getattr(args, "method", None), parse_skills(getattr(args, "skills", None))
+    if method is not None:
+        method_cfg(method)
+    return method, skills, parse_groups(getattr(args, "vision", None))
 
 
 def train(args) -> str | None:
     """Returns the run folder (None for --print_config, which builds nothing)."""
-    check_flags(args)
-    method, skills = getattr(args, "method", None), parse_skills(getattr(args, "skills", None))
-    vision = parse_groups(getattr(args, "vision", None))
+    method, skills, vision = check_flags(args)  # again: train() is also called with flags of its callers
 
     # the seconds of the imports below are said (not where they are loaded already, or for YAML output)
     if not getattr(args, "print_config", False) and "humanoid_gym.registry" not in sys.modules:

@@ -56,14 +56,23 @@ def checkpoints(run_dir: str) -> list[tuple[int, str]]:
     return sorted(found)
 
 
+def _record(run_dir: str) -> dict | None:
+    """A run's config.yaml as read for choosing runs (not loading one): None where it is missing or
+    not valid YAML, {} where it holds no mapping."""
+    try:
+        with open(os.path.join(run_dir, CONFIG_FILE)) as f:
+            saved = yaml.safe_load(f)
+    except (OSError, yaml.YAMLError):
+        return None
+    return saved if isinstance(saved, dict) else {}
+
+
 def started_at(run_dir: str) -> float:
     """When a run started: the time its config.yaml records, else (older runs) the file's mtime."""
     path = os.path.join(run_dir, CONFIG_FILE)
     try:
-        with open(path) as f:
-            started = (yaml.safe_load(f) or {}).get("started")
-        return datetime.fromisoformat(str(started)).timestamp()
-    except (OSError, ValueError, TypeError, AttributeError, yaml.YAMLError):
+        return datetime.fromisoformat(str((_record(run_dir) or {}).get("started"))).timestamp()
+    except (ValueError, TypeError):
         return os.path.getmtime(path) if os.path.isfile(path) else 0.0
 
 
@@ -91,7 +100,7 @@ def find_run(experiment_name: str, load_run: str | int = -1) -> str:
     # "the newest run" means to a user; it is still one --load_run=<name> away
     chosen = max(ended, key=started_at) if ended else newest
     also = f"; using {os.path.basename(chosen)}, the newest that did" if chosen is not newest else ""
-    why = "has a config.yaml that is not valid YAML" if not _readable_record(newest) else "did not end (killed?)"
+    why = "has a config.yaml that is not valid YAML" if _record(newest) is None else "did not end (killed?)"
     print(f"note: the newest run {os.path.basename(newest)} {why}{also}; "
           f"--load_run={os.path.basename(newest)} takes it", flush=True)
     return chosen
@@ -144,22 +153,9 @@ def mark_ended(run_dir: str, how: str, env_steps: int | None = None) -> None:
     os.replace(tmp, path)
 
 
-def _readable_record(run_dir: str) -> bool:
-    try:
-        with open(os.path.join(run_dir, CONFIG_FILE)) as f:
-            yaml.safe_load(f)
-    except (OSError, yaml.YAMLError):
-        return False
-    return True
-
-
 def ended_how(run_dir: str) -> str | None:
     """How a run ended, or None for one still going or killed (and runs from before the record)."""
-    try:
-        with open(os.path.join(run_dir, CONFIG_FILE)) as f:
-            ended = (yaml.safe_load(f) or {}).get("ended")
-    except (OSError, yaml.YAMLError, AttributeError):
-        return None
+    ended = (_record(run_dir) or {}).get("ended")
     return ended.get("how") if isinstance(ended, dict) else None
 
 
