@@ -3,6 +3,8 @@
 # Runs ON the GPU machine, from the project root, after the bundle is installed (tools/gpu_bundle.sh).
 #
 #   TASKS="h1_walking h1_stepping" bash tools/gpu_runs.sh start SECONDS WAIT [train.py flags]
+#   TASKS="h1_packagelift:2026-12-21_17-00-08_skillblender h1_packagelift:..._ppo" ...   (task:run picks
+#     one of a task's committed chunks, so two runs of one task can train side by side)
 #   TASKS="..." bash tools/gpu_runs.sh poll WAIT    # wait until WAIT s into this call, then pack
 #   TASKS="..." bash tools/gpu_runs.sh stop         # SIGINT: every run saves its last iteration, then pack
 #
@@ -24,22 +26,26 @@ trainer='humanoid_gym/scripts/train.py'
 pids=/tmp/gpu_runs.pids  # the timeout wrappers of this tool's runs (they pass a SIGINT on to train.py)
 running() { local p; for p in $(cat "$pids" 2>/dev/null); do kill -0 "$p" 2>/dev/null && return 0; done; return 1; }
 
-newest_run() { ls -td "$HUMANOID_GYM_LOGS/$1"/*/ 2>/dev/null | head -1; }
+# the newest run folder of task $1 whose name ends in $2 (a method tag: a resume writes a new folder)
+newest_run() { ls -td "$HUMANOID_GYM_LOGS/$1"/*"${2:-}"/ 2>/dev/null | head -1; }
+task_of() { echo "${1%%:*}"; }
+run_of() { case "$1" in *:*) echo "${1#*:}" ;; esac; }
+tag_of() { echo "${1//:/_}"; }  # log and archive names of an entry
 
 pack() {
   local out="$OUT/progress.txt"
   nvidia-smi --query-gpu=name,utilization.gpu,memory.used,memory.total --format=csv,noheader > "$out" 2>&1
-  for t in $TASKS; do
-    local run last
-    run=$(newest_run "$t")
-    echo "== $t ${run:+$(basename "$run")}" >> "$out"
+  for e in $TASKS; do
+    local run last t; t=$(task_of "$e")
+    run=$(newest_run "$t" "$(run_of "$e" | sed -E 's/^[0-9_-]{19}(-[0-9]+)?//')")
+    echo "== $e ${run:+$(basename "$run")}" >> "$out"
     # the compact per-iteration lines carry the iteration, env-steps/s, reward and Error
-    grep -aE '^it [0-9]|^error:|^stopped|interrupt|Traceback|Killed' "/tmp/train_$t.log" 2>/dev/null | tail -n 3 | cut -c1-220 >> "$out"
+    grep -aE '^it [0-9]|^error:|^stopped|interrupt|Traceback|Killed' "/tmp/train_$(tag_of "$e").log" 2>/dev/null | tail -n 3 | cut -c1-220 >> "$out"
     [ -n "$run" ] || continue
     last=$(ls "$run" | grep -E '^model_[0-9]+\.pt$' | sort -t_ -k2 -n | tail -1)
     [ -n "$last" ] || continue
     local name; name=$(basename "$run")
-    (cd "$run/.." && tar czf "$OUT/$t.tgz" "$name/config.yaml" "$name/$last" $(ls -d "$name"/events.out.tfevents.* 2>/dev/null))
+    (cd "$run/.." && tar czf "$OUT/$(tag_of "$e").tgz" "$name/config.yaml" "$name/$last" $(ls -d "$name"/events.out.tfevents.* 2>/dev/null))
   done
   cat "$out"
 }
@@ -47,17 +53,20 @@ pack() {
 case "$mode" in
   start)
     seconds=$1; wait_s=$2; shift 2; : > "$pids"
-    for t in $TASKS; do
-      resume=()
+    for e in $TASKS; do
+      resume=(); t=$(task_of "$e")
       chunk=$(ls -d runs/"$t"/*/ 2>/dev/null | sort | tail -1)
+      if [ -n "$(run_of "$e")" ]; then
+        chunk="runs/$t/$(run_of "$e")/"; [ -d "$chunk" ] || { echo "no chunk $chunk"; continue; }
+      fi
       if [ -n "$chunk" ]; then
         mkdir -p "$HUMANOID_GYM_LOGS/$t" && cp -r "$chunk" "$HUMANOID_GYM_LOGS/$t/"
         resume=(--resume "--load_run=$(basename "$chunk")")
       fi
       setsid nohup timeout --signal=INT "$seconds" python3 "$trainer" --task="$t" --headless "${resume[@]}" "$@" \
-        > "/tmp/train_$t.log" 2>&1 < /dev/null &
+        > "/tmp/train_$(tag_of "$e").log" 2>&1 < /dev/null &
       echo $! >> "$pids"
-      echo "started $t ${resume[*]}"
+      echo "started $e ${resume[*]}"
     done ;;
   poll) wait_s=${1:-0} ;;
   stop)
