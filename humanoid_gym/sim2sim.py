@@ -55,8 +55,12 @@ class OnnxPolicy:
 
     STATE_INPUTS = ("recurrent_state", "stochastic_state", "prev_action")
 
-    def __init__(self, path: str) -> None:
+    def __init__(self, path: str, groups: list[str] | tuple[str, ...] = ("policy",)) -> None:
+        """`groups`: the actor's 1-D observation groups, concatenated in this order as the export's input
+        (a blend whose walking skill takes the gait clock reads ["policy", "gait_clock"])."""
         import onnxruntime  # an extra (setup.py: onnx), needed only here
+
+        self.groups = list(groups)
 
         self.session = onnxruntime.InferenceSession(path, providers=["CPUExecutionProvider"])
         inputs = {i.name: i for i in self.session.get_inputs()}
@@ -65,7 +69,7 @@ class OnnxPolicy:
         self.memory: list[dict] | None = None  # per world: is_first and the states
 
     def __call__(self, obs) -> torch.Tensor:
-        rows = obs["policy"].cpu().numpy()
+        rows = torch.cat([obs[g] for g in self.groups], dim=1).cpu().numpy()
         if not self.states:
             actions = [self.session.run(None, {self.input_name: row[None]})[0] for row in rows]
             return torch.from_numpy(np.concatenate(actions))

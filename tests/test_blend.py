@@ -151,6 +151,42 @@ def test_export_contains_the_whole_blended_pipeline(skill_files, tmp_path):
     np.testing.assert_allclose(out[0], expected[0].numpy(), rtol=1e-4, atol=1e-4)
 
 
+def test_a_walking_skill_with_the_gait_clock_is_fed_the_task_clock(tmp_path):
+    """A walking skill whose goal is [command | sin, cos] gets the high level's 3-D subgoal and the
+    observation's gait_clock group, whichever place that group has among the actor's groups; its
+    export takes the groups concatenated in the same order."""
+    import onnxruntime
+
+    from humanoid_gym.rl.export import export_onnx
+
+    walking, reaching = random_skill("walking", 5, seed=3), random_skill("reaching", 6, seed=4)
+    files = {"walking": save_skill(walking, str(tmp_path / "w.pt")), "reaching": save_skill(reaching, str(tmp_path / "r.pt"))}
+    skills = {name: {"file": path, "clamp": [-0.5, 0.5]} for name, path in files.items()}
+    n = 6
+    angle = torch.rand(n) * 6.28
+    obs = TensorDict({"policy": torch.randn(n, GOAL + proprio_dim(D)), "points": torch.randn(n, 4),
+                      "gait_clock": torch.stack((torch.sin(angle), torch.cos(angle)), 1)}, batch_size=[n])
+    actor = BlendActorCritic(obs, {"actor": ["policy", "points", "gait_clock"]}, "actor", D, skills=skills, robot="h1",
+                             hidden_dims=[32], obs_normalization=False, distribution_cfg=DIST)
+    actor.eval()
+    x = torch.cat((obs["policy"], obs["points"], obs["gait_clock"]), 1)
+    with torch.no_grad():
+        action = actor(obs)
+        out = actor.mlp.high_level(x)
+        assert out.shape[1] == 3 + 6 + 2 * D  # the clock is not a subgoal
+        proprio = obs["policy"][:, GOAL:]
+        a_w = walking(torch.cat((out[:, :3].clamp(-0.5, 0.5), obs["gait_clock"], proprio), 1))
+        a_r = reaching(torch.cat((out[:, 3:9].clamp(-0.5, 0.5), proprio), 1))
+        w = torch.softmax(out[:, 9:].reshape(-1, 2, D), dim=1)
+    torch.testing.assert_close(action, w[:, 0] * a_w + w[:, 1] * a_r, rtol=1e-5, atol=1e-6)
+    session = onnxruntime.InferenceSession(export_onnx(actor.as_onnx(), str(tmp_path / "p.onnx")))
+    np.testing.assert_allclose(session.run(None, {"obs": x[:1].numpy()})[0][0], action[0].numpy(), rtol=1e-4, atol=1e-4)
+    # without the group the actor cannot feed the clock, and says so
+    with pytest.raises(UserError, match="take the gait clock: the actor's observation groups need 'gait_clock'"):
+        BlendActorCritic(obs, {"actor": ["policy"]}, "actor", D, skills=skills, robot="h1", hidden_dims=[32],
+                         distribution_cfg=DIST)
+
+
 def test_loading_checks_name_the_numbers_that_differ(tmp_path):
     g1_walking = save_skill(random_skill("walking", 3, robot="g1", num_actions=21), str(tmp_path / "g1.pt"))
     with pytest.raises(UserError, match=r"robot 'g1' \(expected 'h1'\), num_actions 21 \(expected 19\)"):
@@ -158,6 +194,9 @@ def test_loading_checks_name_the_numbers_that_differ(tmp_path):
     old_reaching = save_skill(random_skill("reaching", 14), str(tmp_path / "r14.pt"))
     with pytest.raises(UserError, match=r"goal_dim 14 \(expected 6\)"):
         resolve_skills({"reaching": {"file": old_reaching, "clamp": [-1, 1]}}, "h1", D)
+    odd_walking = save_skill(random_skill("walking", 4), str(tmp_path / "w4.pt"))  # neither with nor without the clock
+    with pytest.raises(UserError, match=r"goal_dim 4 \(expected 3 or 5\)"):
+        resolve_skills({"walking": {"file": odd_walking, "clamp": [-2, 2]}}, "h1", D)
     with pytest.raises(UserError, match=r"skill file missing: .*nowhere\.pt; train it .*--task=h1_walking"):
         resolve_skills({"walking": {"file": str(tmp_path / "nowhere.pt"), "clamp": [-2, 2]}}, "h1", D)
     with pytest.raises(UserError, match="unknown skill 'flying'"):

@@ -1,8 +1,12 @@
 """One home for the skill contract and the goal machinery: skill envs and the blender read the same
 goal sizes; FarReach uses reaching's goal clock, sampler, reward kernel and heading-frame helper."""
 
+import math
+
+import torch
+
 from humanoid_gym.envs.base.legged_robot import LeggedRobot
-from humanoid_gym.envs.skills.contract import SKILL_GOALS, skill_set
+from humanoid_gym.envs.skills.contract import CLOCK_DIM, CLOCK_GROUP, SKILL_GOALS, goal_obs_dims, skill_set
 from humanoid_gym.envs.skills.goal_skill import TimedGoals
 from humanoid_gym.envs.skills.reaching import ReachingEnv, WristGoals
 from humanoid_gym.envs.tasks.far_reach import FarReachEnv
@@ -13,8 +17,19 @@ def test_skill_envs_and_the_blender_share_the_goal_sizes(skill_env):
     assert SKILL_GOAL_DIMS == {name: goal.dim for name, goal in SKILL_GOALS.items()}
     for skill, goal in SKILL_GOALS.items():
         env = skill_env(f"h1_{skill}")
-        assert env.skill == skill and env.goal_dim == goal.dim
-        assert env.get_observations()["policy"].shape[1] == goal.dim + 3 * env.num_actions + 6
+        clock = CLOCK_DIM if goal.clock else 0  # walking's goal ends with its gait clock (env.gait_clock)
+        assert env.skill == skill and env.goal_dim == goal.dim + clock == goal_obs_dims(skill)[-1]
+        obs = env.get_observations()
+        assert obs["policy"].shape[1] == goal.dim + clock + 3 * env.num_actions + 6
+        if clock:
+            torch.testing.assert_close(obs["policy"][:, goal.dim : goal.dim + clock], obs[CLOCK_GROUP])
+
+
+def test_the_gait_clock_follows_episode_time(skill_env):
+    env = skill_env("h1_walking")
+    env.episode_length_buf[:] = torch.arange(env.num_envs)
+    phase = 2 * math.pi * torch.arange(env.num_envs) * env.dt / env.cfg.rewards.cycle_time
+    torch.testing.assert_close(env.gait_clock(), torch.stack((phase.sin(), phase.cos()), 1))
 
 
 def test_skill_set_takes_the_contract_clamps():

@@ -39,7 +39,8 @@ def farreach_run(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("farreach")
     patch = pytest.MonkeyPatch()
     patch.setenv("HUMANOID_GYM_LOGS", str(tmp / "logs"))
-    walking_file, walking = stand_in_skill("walking", 3, tmp / "walking.pt")
+    # walking with the gait clock in its goal (env.gait_clock), so the blend feeds it the task's clock
+    walking_file, walking = stand_in_skill("walking", 5, tmp / "walking.pt")
     reaching_file, _ = stand_in_skill("reaching", 6, tmp / "reaching.pt")
     with pytest.MonkeyPatch.context() as config:
         config.setattr(task_registry.train_cfgs["h1_farreach"].policy, "skills",
@@ -74,8 +75,10 @@ def test_a_task_run_plays_and_exports_without_its_skill_files(farreach_run):
     env, _, runner, _, _, _ = load_run(get_args(argv=FAST + ["--load_run=-1"]), default_num_envs=2)
     actor = runner.alg.get_policy()
     obs = env.get_observations()
+    assert runner.actor_groups() == ["policy", "gait_clock"]  # the clocked walking skill's clock
     with torch.no_grad():
-        torch.testing.assert_close(jit(obs["policy"]), actor(obs), rtol=1e-5, atol=1e-5)
+        x = torch.cat([obs[g] for g in runner.actor_groups()], dim=1)
+        torch.testing.assert_close(jit(x), actor(obs), rtol=1e-5, atol=1e-5)
 
 
 def test_a_task_run_evaluates_with_farreach_rollouts_per_target(farreach_run):

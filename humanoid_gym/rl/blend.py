@@ -3,7 +3,10 @@
     out          = MLP_H(normalise(task_obs))
     subgoals_i   = clamp(out[goal slice of skill i], range_i)
     W            = softmax over skills of out[weight logits].reshape(K, d)     (per joint)
-    action_mean  = sum_i W_i * pi_i([subgoals_i | proprio])                    proprio = task_obs[-(3d+6):]
+    action_mean  = sum_i W_i * pi_i([subgoals_i | clock_i | proprio])          proprio = task_obs[-(3d+6):]
+
+clock_i is the gait clock (the CLOCK_GROUP observation) for a skill trained with it in its goal
+(walking's env.gait_clock, envs/skills/contract.py), and nothing for the others.
 
 With image groups (env vision rgb / depth / segmentation), one rsl_rl CNN a group (`policy.cnn`)
 encodes them and MLP_H sees [normalise(1-D groups) | image features]; the skills' proprio is the tail of
@@ -29,6 +32,7 @@ from rsl_rl.modules import CNN, MLP, EmpiricalNormalization
 from tensordict import TensorDict
 from torch import nn
 
+from humanoid_gym.envs.skills.contract import CLOCK_DIM, CLOCK_GROUP, SKILL_GOALS, clock_dim
 from humanoid_gym.rl.skills import FrozenSkill, load_skill, proprio_dim, resolve_skills
 from humanoid_gym.utils.errors import UserError
 
@@ -47,11 +51,19 @@ class SkillBlend(nn.Module):
         obs_normalization: bool,
         task_obs_dim: int | None = None,
         encoders: list[nn.Module] | None = None,
+        clock_start: int = -1,
     ) -> None:
         super().__init__()
         self.skill_names = list(skills)
         self.skills = nn.ModuleList(skills.values())
-        self.goal_dims = [int(s.arch["goal_dim"]) for s in skills.values()]
+        # the high level outputs each skill's subgoal; a skill with the clock in its goal gets it from obs
+        self.goal_dims = [SKILL_GOALS[name].dim for name in self.skill_names]
+        self.clock_dims = [clock_dim(name, int(s.arch["goal_dim"])) for name, s in skills.items()]
+        # where CLOCK_GROUP lies in obs (clock_start -1: not among the actor's groups)
+        self.clock_slice = [max(int(clock_start), 0), max(int(clock_start), 0) + CLOCK_DIM]
+        if any(self.clock_dims) and clock_start < 0:
+            raise UserError(f"skills {[n for n, c in zip(self.skill_names, self.clock_dims) if c]} take the gait clock: "
+                            f"the actor's observation groups need '{CLOCK_GROUP}'")
         self.num_skills = len(skills)
         self.num_actions = num_actions
         self.num_subgoals = sum(self.goal_dims)
@@ -94,11 +106,15 @@ class SkillBlend(nn.Module):
         out = self.high_level(high_in)
         subgoals = torch.minimum(torch.maximum(out[:, : self.num_subgoals], self.subgoal_low), self.subgoal_high)
         proprio = obs[:, self.proprio_end - self.proprio_dim : self.proprio_end]
+        clock = obs[:, self.clock_slice[0] : self.clock_slice[1]]
         actions = []
         start = 0
         for i, skill in enumerate(self.skills):
             goal_dim = self.goal_dims[i]
-            actions.append(skill(torch.cat((subgoals[:, start : start + goal_dim], proprio), dim=1)))
+            subgoal = subgoals[:, start : start + goal_dim]
+            if self.clock_dims[i] > 0:
+                subgoal = torch.cat((subgoal, clock), dim=1)
+            actions.append(skill(torch.cat((subgoal, proprio), dim=1)))
             start += goal_dim
         action, blend_weights = self.mix(out[:, self.num_subgoals :], torch.stack(actions, dim=1))
         return action, blend_weights, subgoals
@@ -167,6 +183,7 @@ class BlendActorCritic(MLPModel):
             obs_normalization,
             task_obs_dim=self.task_obs_dim,
             encoders=encoders,
+            clock_start=self.clock_start,
             **self.pipeline_kwargs(entries, dict(pipeline_options or {})),
         )
         self.skill_names = self.mlp.skill_names
@@ -193,7 +210,9 @@ class BlendActorCritic(MLPModel):
         if not flat:
             raise UserError("the blending actor needs the task observation [goal | proprio] among its groups")
         self.task_obs_dim = int(obs[flat[0]].shape[-1])
-        return flat, sum(int(obs[g].shape[-1]) for g in flat)
+        widths = [int(obs[g].shape[-1]) for g in flat]
+        self.clock_start = sum(widths[: flat.index(CLOCK_GROUP)]) if CLOCK_GROUP in flat[1:] else -1
+        return flat, sum(widths)
 
     def _image_encoders(self, cnn_cfg: dict | None) -> list[nn.Module]:
         if not self.image_groups:

@@ -483,6 +483,10 @@ class DreamerV3Runner:
     def get_inference_policy(self, device: str | None = None) -> DreamerPolicy:
         return DreamerPolicy(self.policy_step())
 
+    def actor_groups(self) -> list[str]:
+        """The observation groups the exported policy step takes (the Runner's name for them)."""
+        return ["policy"]
+
     def exportable_policy(self) -> DreamerPolicyStep:
         """A CPU copy of the policy step for TorchScript and ONNX (the training models stay put)."""
         return copy.deepcopy(self.policy_step()).to("cpu").eval()

@@ -16,6 +16,7 @@ from rsl_rl.utils.utils import resolve_callable
 
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.vision_groups import IMAGE_GROUPS
+from humanoid_gym.envs.skills.contract import CLOCK_GROUP, clock_dim
 from humanoid_gym.evaluation.evaluator import judge
 from humanoid_gym.rl.logger import CompactLogger
 from humanoid_gym.rl.skills import resolve_skills
@@ -54,7 +55,10 @@ def rsl_rl_config(train_cfg, env=None) -> dict:
         "obs_normalization": p.critic_obs_normalization,
     }
     vision = list(env.cfg.vision.groups) if env is not None else []
-    obs_groups = {"actor": ["policy", *vision], "critic": ["critic", *(vision if p.critic_vision else [])]}
+    # a skill trained with the gait clock in its goal (walking) takes it from the clock group
+    clocked = any(clock_dim(name, e["arch"]["goal_dim"]) for name, e in actor.get("skills", {}).items())
+    actor_groups = ["policy", *([CLOCK_GROUP] if clocked else []), *vision]
+    obs_groups = {"actor": actor_groups, "critic": ["critic", *(vision if p.critic_vision else [])]}
     for name, model in (("actor", actor), ("critic", critic)):
         _take_images(name, model, [g for g in obs_groups[name] if g in IMAGE_GROUPS], p.cnn)
     return {
@@ -226,6 +230,10 @@ class Runner(OnPolicyRunner):
     def exportable_policy(self):
         """The actor as rsl_rl exports it to ONNX (inputs, outputs and dummy inputs named)."""
         return self.alg.get_policy().as_onnx()
+
+    def actor_groups(self) -> list[str]:
+        """The actor's 1-D observation groups, in the order its export concatenates them."""
+        return [g for g in self.cfg["obs_groups"]["actor"] if g not in IMAGE_GROUPS]
 
     @property
     def log_dir(self) -> str | None:

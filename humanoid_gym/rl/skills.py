@@ -26,7 +26,7 @@ from rsl_rl.modules import MLP, EmpiricalNormalization
 from torch import nn
 
 from humanoid_gym import RESOURCES_DIR, logs_dir
-from humanoid_gym.envs.skills.contract import SKILL_GOALS, proprio_dim
+from humanoid_gym.envs.skills.contract import SKILL_GOALS, goal_obs_dims, proprio_dim
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
 
@@ -161,14 +161,18 @@ def _action_std_from(loaded: dict) -> torch.Tensor | None:
 
 def check_arch(arch: dict, skill: str, robot: str, num_actions: int, where: str) -> None:
     """UserError naming every number of the skill that does not fit this env."""
+    # a skill whose goal may end with the gait clock fits with either size (contract.goal_obs_dims)
+    allowed = goal_obs_dims(skill) if skill in SKILL_GOALS else (arch.get("goal_dim"),)
+    goal_dim = arch.get("goal_dim") if arch.get("goal_dim") in allowed else allowed[0]
     expected = {
         "skill": skill,
         "robot": robot,
         "num_actions": num_actions,
-        "goal_dim": SKILL_GOAL_DIMS.get(skill, arch.get("goal_dim")),
-        "obs_dim": SKILL_GOAL_DIMS.get(skill, arch.get("goal_dim")) + proprio_dim(num_actions),
+        "goal_dim": goal_dim,
+        "obs_dim": goal_dim + proprio_dim(num_actions),
     }
-    diffs = [f"{k} {arch.get(k)!r} (expected {v!r})" for k, v in expected.items() if arch.get(k) != v]
+    diffs = [f"{k} {arch.get(k)!r} (expected {' or '.join(map(repr, allowed)) if k == 'goal_dim' else repr(v)})"
+             for k, v in expected.items() if arch.get(k) != v]
     if diffs:
         raise UserError(f"skill '{skill}' from {where} does not fit this env: " + ", ".join(diffs))
 

@@ -67,7 +67,7 @@ def sim2sim(args) -> dict:
     def film(step):
         if video is not None and step <= args.video_steps:
             video.capture(markers=plain_env.goal_markers()[0].cpu().numpy())
-    plain = run_rollouts(plain_env, s2s.OnnxPolicy(onnx_path), args.rollouts, on_step=film,
+    plain = run_rollouts(plain_env, s2s.OnnxPolicy(onnx_path, runner.actor_groups()), args.rollouts, on_step=film,
                          label="plain MuJoCo (ONNX)")
 
     threshold = env_cfg.evaluation.success_threshold

@@ -20,7 +20,7 @@ from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
 from humanoid_gym.envs.base.terrain import TerrainLevels
 from humanoid_gym.envs.base.vision import VisionObservations, check_vision_cfg
-from humanoid_gym.envs.skills.contract import SKILL_GOALS
+from humanoid_gym.envs.skills.contract import CLOCK_GROUP, goal_obs_dims
 from humanoid_gym.sim import CapturedStep, build_scene, make_simulator
 from humanoid_gym.sim import terrain as terrain_grid
 from humanoid_gym.utils.errors import UserError
@@ -92,9 +92,9 @@ class LeggedRobot(VecEnv):
         if vision_groups:
             self.vision = VisionObservations(self, vision_groups)
             self.vision.update()
-        if self.skill is not None and self.goal_dim != SKILL_GOALS[self.skill].dim:
+        if self.skill is not None and self.goal_dim not in goal_obs_dims(self.skill):
             raise ValueError(f"{type(self).__name__}: goal of {self.goal_dim}, "
-                             f"the {self.skill} contract says {SKILL_GOALS[self.skill].dim}")
+                             f"the {self.skill} contract says {' or '.join(map(str, goal_obs_dims(self.skill)))}")
 
     # =================================================================================== setup
     def _make_terrain_grid(self):
@@ -458,10 +458,20 @@ class LeggedRobot(VecEnv):
 
     def get_observations(self) -> TensorDict:
         return TensorDict(
-            {"policy": self.policy_obs.clone(), "critic": self.critic_obs.clone(), **self._vision_groups()},
+            {"policy": self.policy_obs.clone(), "critic": self.critic_obs.clone(), CLOCK_GROUP: self.gait_clock(),
+             **self._vision_groups()},
             batch_size=[self.num_envs],
             device=self.device,
         )
+
+    def gait_phase(self) -> torch.Tensor:
+        """(n,) episode time in gait cycles (rewards.cycle_time): walking's gait reference runs on it."""
+        return self.episode_length_buf * self.dt / self.cfg.rewards.cycle_time
+
+    def gait_clock(self) -> torch.Tensor:
+        """(n, 2) [sin, cos] of 2 pi gait_phase(): the clock a walking skill with one is fed."""
+        phase = 2 * math.pi * self.gait_phase()
+        return torch.stack((torch.sin(phase), torch.cos(phase)), dim=1)
 
     def _vision_groups(self) -> dict:
         """cfg.vision's groups, rendered in the last step (envs/base/vision.py)."""

@@ -1,7 +1,8 @@
 """Walking: track a commanded base velocity (v_x, v_y, yaw rate), with the humanoid-gym gait shaping.
 
 Goal in the policy observation: the scaled command (v_x * 2, v_y * 2, yaw rate * 1), which is
-what the blender feeds as walking's subgoal.
+what the blender feeds as walking's subgoal, then (env.gait_clock) the gait clock
+[sin 2 pi phase, cos 2 pi phase] that the gait rewards follow (envs/skills/contract.py).
 """
 
 from __future__ import annotations
@@ -19,6 +20,10 @@ from humanoid_gym.utils.math import wrap_to_pi
 class WalkingCfg(LeggedRobotCfg):
     class env(LeggedRobotCfg.env):
         episode_length_s = 24.0
+        # the gait clock in the actor's goal (humanoid-gym's actor has it; the reference's walking
+        # actor has not, and trained 3.7e9 transitions): joint_pos, feet_contact_number, feet_clearance
+        # and base_height pay for following a 0.64 s clock, which an actor without it cannot see
+        gait_clock = True
 
     class terrain(LeggedRobotCfg.terrain):
         # the paper's walking ground: the reference's rough tiles with their curriculum
@@ -237,18 +242,15 @@ class WalkingEnv(LeggedRobot):
         return {"v_x": d[:, 0], "v_y": d[:, 1]}
 
     # ------------------------------------------------------------------------------------ gait
-    def _gait_phase(self) -> torch.Tensor:
-        return self.episode_length_buf * self.dt / self.cfg.rewards.cycle_time
-
     def _stance_mask(self) -> torch.Tensor:
         """(n, 2): left stands while sin(2 pi phase) >= 0, right while < 0, both near the switch."""
-        s = torch.sin(2 * math.pi * self._gait_phase())
+        s = torch.sin(2 * math.pi * self.gait_phase())
         stance = torch.stack((s >= 0, s < 0), dim=1)
         return stance | (torch.abs(s) < 0.1)[:, None]
 
     def _reference_dof_pos(self) -> torch.Tensor:
         """Default pose plus a sinusoidal swing of the leg that is in the air."""
-        s = torch.sin(2 * math.pi * self._gait_phase())
+        s = torch.sin(2 * math.pi * self.gait_phase())
         swing = torch.stack((torch.clamp(-s, min=0), torch.clamp(s, min=0)), dim=1)  # left, right
         swing = swing * (torch.abs(s) >= 0.1)[:, None]
         ref = self.default_dof_pos.expand(self.num_envs, -1).clone()
@@ -258,10 +260,11 @@ class WalkingEnv(LeggedRobot):
 
     # ---------------------------------------------------------------------------- observations
     def _goal_obs(self) -> torch.Tensor:
-        return obs_fn.walking_goal(self.commands, self._command_scale)
+        goal = obs_fn.walking_goal(self.commands, self._command_scale)
+        return torch.cat((goal, self.gait_clock()), dim=1) if self.cfg.env.gait_clock else goal
 
     def _critic_extras(self) -> torch.Tensor:
-        phase = 2 * math.pi * self._gait_phase()
+        phase = 2 * math.pi * self.gait_phase()
         return torch.cat(
             (
                 torch.sin(phase)[:, None],

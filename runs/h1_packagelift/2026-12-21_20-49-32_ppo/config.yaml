@@ -1,5 +1,5 @@
 task: h1_packagelift
-started: '2026-12-21T17:00:08.302915'
+started: '2026-12-21T20:51:17.956147'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -97,7 +97,7 @@ env:
     critic_frame_stack: 3
     episode_length_s: 8.0
     final_observations: false
-    num_envs: 128
+    num_envs: 4096
   evaluation:
     overrides: {}
     paper:
@@ -176,7 +176,7 @@ env:
     - waist
     - arms
   sim:
-    backend: mujoco
+    backend: warp
     capture_env_step: false
     cone: pyramidal
     dt: 0.005
@@ -230,6 +230,17 @@ env:
     stair_width: 0.3
     tile_size: 8.0
     vertical_scale: 0.005
+  viewer:
+    follow: true
+    lookat:
+    - 0.0
+    - 0.0
+    - 0.8
+    pos:
+    - 2.5
+    - -2.5
+    - 1.8
+    ref_env: 0
   vision:
     groups: []
     height: 48
@@ -254,17 +265,17 @@ train:
     use_clipped_value_loss: true
     value_loss_coef: 1.0
   method:
-    actor_class_name: humanoid_gym.rl.blend:BlendActorCritic
-    composes_skills: true
-    from_scratch: false
-    name: skillblender
+    actor_class_name: MLPModel
+    composes_skills: false
+    from_scratch: true
+    name: ppo
     options: {}
     requires: []
     runner_class_name: humanoid_gym.rl.runner:Runner
     without: []
   policy:
     activation: elu
-    actor_class_name: humanoid_gym.rl.blend:BlendActorCritic
+    actor_class_name: MLPModel
     actor_hidden_dims:
     - 512
     - 256
@@ -293,54 +304,22 @@ train:
     critic_obs_normalization: true
     critic_vision: true
     init_noise_std: 1.0
-    skills:
-      reaching:
-        clamp:
-        - -1.0
-        - 1.0
-        arch:
-          skill: reaching
-          robot: h1
-          num_actions: 19
-          goal_dim: 6
-          obs_dim: 69
-          hidden_dims:
-          - 512
-          - 256
-          - 128
-          activation: elu
-          obs_normalization: true
-      squatting:
-        clamp:
-        - -1.0
-        - 1.0
-        arch:
-          skill: squatting
-          robot: h1
-          num_actions: 19
-          goal_dim: 1
-          obs_dim: 64
-          hidden_dims:
-          - 512
-          - 256
-          - 128
-          activation: elu
-          obs_normalization: true
+    skills: {}
   runner:
-    checkpoint: 899
+    checkpoint: 1254
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_packagelift
     full_log_interval: 50
-    load_run: 2026-12-21_15-36-54_skillblender
+    load_run: 2026-12-21_18-56-50_ppo
     logger: tensorboard
     max_iterations: 30001
     min_env_steps: 20000000
     num_steps_per_env: 24
     plateau_min_improvement: 0.05
     plateau_patience: 5
-    profile: cpu
+    profile: reference
     resume: true
     run_name: ''
     save_interval: 500
@@ -348,6 +327,6 @@ train:
     threshold_evaluations: 3
   seed: 5
 ended:
-  how: interrupted
-  at: '2026-12-21T17:15:52'
-  env_steps: 3714048
+  how: 'stopped: evaluation Error plateaued at 0.7558 (no 5% improvement in 5 evaluations)'
+  at: '2026-12-21T20:57:16'
+  env_steps: 57431040
