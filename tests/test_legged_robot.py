@@ -10,7 +10,7 @@ def test_observation_groups_match_the_contract(h1_walking_env):
     assert d == 19
     proprio = 3 * d + 6
     assert obs["policy"].shape == (env.num_envs, env.goal_dim + proprio)
-    assert env.goal_dim == 3  # walking: scaled (v_x, v_y, yaw rate)
+    assert env.goal_dim == 5  # walking: scaled (v_x, v_y, yaw rate), then the gait clock (sin, cos)
     # the policy's proprioception is the defined block, after the goal
     env.cfg.noise.add_noise = False
     try:
@@ -19,8 +19,9 @@ def test_observation_groups_match_the_contract(h1_walking_env):
     finally:
         env.cfg.noise.add_noise = True
     frame = env.critic_obs.shape[1] // env.cfg.env.critic_frame_stack
-    # goal + proprio + lin vel (3) + contacts (2) + friction + mass + push (5) + walking extras (2 + d + 2)
-    assert frame == 3 + proprio + 3 + 2 + 1 + 1 + 5 + (2 + d + 2)
+    # goal (command 3 + clock 2) + proprio + lin vel (3) + contacts (2) + friction + mass + push (5)
+    # + walking extras (clock 2 + d + stance 2)
+    assert frame == 5 + proprio + 3 + 2 + 1 + 1 + 5 + (2 + d + 2)
     assert obs["critic"].shape == (env.num_envs, 3 * frame)
 
 
