@@ -1,5 +1,5 @@
 task: h1_buttonpress
-started: '2026-12-21T19:44:50.977512'
+started: '2026-12-21T20:53:09.636113'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -153,7 +153,7 @@ env:
     - waist
     - arms
   sim:
-    backend: warp
+    backend: mujoco
     capture_env_step: false
     cone: pyramidal
     dt: 0.005
@@ -286,13 +286,13 @@ train:
     init_noise_std: 1.0
     skills: {}
   runner:
-    checkpoint: 1660
+    checkpoint: 2280
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_buttonpress
     full_log_interval: 50
-    load_run: 2026-12-21_17-43-58_ppo
+    load_run: 2026-12-21_19-44-45_ppo
     logger: tensorboard
     max_iterations: 15001
     min_env_steps: 20000000
@@ -308,5 +308,5 @@ train:
   seed: 5
 ended:
   how: interrupted
-  at: '2026-12-21T20:11:25'
-  env_steps: 7007232
+  at: '2026-12-21T20:57:32'
+  env_steps: 7864320
