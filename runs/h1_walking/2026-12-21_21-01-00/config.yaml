@@ -1,5 +1,5 @@
 task: h1_walking
-started: '2026-12-21T18:26:21.284508'
+started: '2026-12-21T21:02:55.621828'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -96,6 +96,7 @@ env:
     critic_frame_stack: 3
     episode_length_s: 24.0
     final_observations: false
+    gait_clock: true
     num_envs: 4096
   evaluation:
     overrides:
@@ -277,7 +278,7 @@ env:
     width: 64
 train:
   algorithm:
-    class_name: PPO
+    class_name: humanoid_gym.rl.runner:PPO
     clip_param: 0.2
     desired_kl: 0.01
     entropy_coef: 0.001
@@ -285,8 +286,8 @@ train:
     lam: 0.9
     learning_rate: 0.001
     max_grad_norm: 1.0
-    num_learning_epochs: 2
-    num_mini_batches: 1
+    num_learning_epochs: 5
+    num_mini_batches: 4
     optimizer: adam
     schedule: adaptive
     use_clipped_value_loss: true
@@ -332,13 +333,13 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 3399
+    checkpoint: -1
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_walking
     full_log_interval: 50
-    load_run: 2026-12-21_17-00-08
+    load_run: -1
     logger: tensorboard
     max_iterations: 37503
     min_env_steps: 20000000
@@ -346,7 +347,7 @@ train:
     plateau_min_improvement: 0.05
     plateau_patience: 5
     profile: reference
-    resume: true
+    resume: false
     run_name: ''
     save_interval: 100
     stop_rule: evaluation
@@ -354,5 +355,5 @@ train:
   seed: 5
 ended:
   how: interrupted
-  at: '2026-12-21T18:41:36'
-  env_steps: 42590208
+  at: '2026-12-21T21:13:43'
+  env_steps: 29491200
