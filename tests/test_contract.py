@@ -45,9 +45,8 @@ def test_farreach_uses_the_goal_skill_machinery():
         assert getattr(FarReachEnv, name) is getattr(ReachingEnv, name) is getattr(WristGoals, name)
     for name in ("rollout_boundary", "_goal_phase", "_post_physics_step_callback"):
         assert getattr(FarReachEnv, name) is getattr(TimedGoals, name)
-    for name in ("to_heading", "heading_to_world", "kernel"):
-        owners = [c for c in FarReachEnv.__mro__ + ReachingEnv.__mro__ if name in vars(c)]
-        assert set(owners) == {LeggedRobot}, (name, owners)
+    for name in ("to_heading", "heading_to_world", "kernel"):  # one definition, the base's
+        assert getattr(FarReachEnv, name) is getattr(ReachingEnv, name) is getattr(LeggedRobot, name), name
 
 
 def test_farreach_targets_lie_around_the_robot(skill_env):

@@ -8,26 +8,31 @@ objects through the hooks at the bottom of this file.
 from __future__ import annotations
 
 import math
-import os
 
 import torch
 from rsl_rl.env import VecEnv
 from tensordict import TensorDict
 
-from humanoid_gym import project_path
 from humanoid_gym.envs import observations as obs_fn
 from humanoid_gym.envs.base.base_config import to_dict
+from humanoid_gym.envs.base.domain_rand import DomainRandomisation
+from humanoid_gym.envs.base.episode_measures import EpisodeMeasures
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
+from humanoid_gym.envs.base.observation_groups import ObservationGroups
+from humanoid_gym.envs.base.rewards import RewardTerms
+from humanoid_gym.envs.base.simulator_setup import build_simulator
 from humanoid_gym.envs.base.terrain import TerrainLevels
 from humanoid_gym.envs.base.vision import VisionObservations, check_vision_cfg
-from humanoid_gym.envs.skills.contract import CLOCK_GROUP, goal_obs_dims
-from humanoid_gym.sim import CapturedStep, build_scene, make_simulator
-from humanoid_gym.sim import terrain as terrain_grid
-from humanoid_gym.utils.errors import UserError
+from humanoid_gym.envs.skills.contract import goal_obs_dims
+from humanoid_gym.sim import CapturedStep
 from humanoid_gym.utils.math import heading_yaw, quat_rotate_inverse, quat_to_euler_xyz, world_to_heading, yaw_quat
 
 
-class LeggedRobot(VecEnv):
+class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomisation, VecEnv):
+    """Orchestrates a step; its parts live beside it: observation_groups.py (what the policy and
+    critic see), rewards.py (the reward sum and shared terms), episode_measures.py (logged means and
+    the evaluation hooks), domain_rand.py, simulator_setup.py (scene and simulator from the config)."""
+
     skill: str | None = None  # a skill env names its entry of the skill contract (skills/contract.py)
     vision: VisionObservations | None = None  # the head camera's groups, when cfg.vision names any
     terrain: TerrainLevels | None = None  # each env's tile, on rough terrain (cfg.terrain.mesh_type)
@@ -40,43 +45,8 @@ class LeggedRobot(VecEnv):
         self.max_episode_length = int(math.ceil(cfg.env.episode_length_s / self.dt))
         self.reward_scales = {k: float(v) * self.dt for k, v in to_dict(cfg.rewards.scales).items() if v != 0}
 
-        robot_file = project_path(cfg.asset.file)
-        if not os.path.isfile(robot_file):
-            raise UserError(f"robot model not found: {cfg.asset.file} (asset.file of the config)")
         vision_groups = check_vision_cfg(cfg)
-        if cfg.asset.variant not in ("project", "reference"):
-            raise UserError(f"asset.variant is 'project' or 'reference', not {cfg.asset.variant!r}")
-        grid = self._make_terrain_grid()
-        mj_model = build_scene(
-            robot_file,
-            timestep=cfg.sim.dt,
-            integrator=cfg.sim.integrator,
-            cone=cfg.sim.cone,
-            iterations=cfg.sim.iterations,
-            ls_iterations=cfg.sim.ls_iterations,
-            ground_friction=cfg.terrain.friction,
-            root_height=cfg.init_state.pos[2],
-            add_objects=self._add_scene_objects,
-            variant=cfg.asset.variant,
-            reference_foot_box=cfg.asset.reference_foot_box,
-            head_camera=cfg.asset.head_camera,
-            terrain=None if grid is None else (grid, cfg.terrain.mesh_type, cfg.terrain.boxes_cell),
-            contact_force_sensor=cfg.sim.backend == "mujoco",
-        )
-        if vision_groups and cfg.sim.backend != "warp":
-            raise UserError("vision observations render with MuJoCo Warp: they need sim.backend 'warp'")
-        self.sim = make_simulator(
-            cfg.sim.backend,
-            mj_model,
-            self.num_envs,
-            str(self.device),
-            decimation=cfg.control.decimation,
-            nconmax=cfg.sim.nconmax,
-            njmax=cfg.sim.njmax,
-            batched_fields=("geom_friction", "body_mass"),
-            use_graphs=cfg.sim.use_graphs,
-            threads=cfg.sim.threads,
-        )
+        self.sim, grid = build_simulator(cfg, str(self.device), self._add_scene_objects, vision=bool(vision_groups))
         # on CUDA the whole policy step is one graph (sim/simulator.py); a reset from outside the
         # step changes state the graph does not know, so it drops the graph
         self.step_graph = CapturedStep(self.sim, self._step_once, enabled=cfg.sim.capture_env_step)
@@ -97,19 +67,6 @@ class LeggedRobot(VecEnv):
                              f"the {self.skill} contract says {' or '.join(map(str, goal_obs_dims(self.skill)))}")
 
     # =================================================================================== setup
-    def _make_terrain_grid(self):
-        t = self.cfg.terrain
-        if t.mesh_type not in terrain_grid.MESH_TYPES:
-            raise UserError(f"terrain.mesh_type is one of {', '.join(terrain_grid.MESH_TYPES)}, not {t.mesh_type!r}")
-        if t.mesh_type == "plane":
-            return None
-        if len(t.proportions) != len(terrain_grid.TILE_TYPES) or min(t.proportions) < 0 or sum(t.proportions) <= 0:
-            raise UserError(f"terrain.proportions needs {len(terrain_grid.TILE_TYPES)} non-negative shares "
-                            f"({', '.join(terrain_grid.TILE_TYPES)}), got {t.proportions}")
-        if int(t.num_rows) < 1 or int(t.num_cols) < 1:
-            raise UserError(f"terrain.num_rows and num_cols must be at least 1 (got {t.num_rows} x {t.num_cols})")
-        return terrain_grid.generate(t)
-
     def _find_indices(self) -> None:
         """Joints, bodies and sites by name, once; index tensors from here on."""
         sim, dev = self.sim, self.device
@@ -140,6 +97,7 @@ class LeggedRobot(VecEnv):
         )
 
         self.default_dof_pos = obs_fn.default_dof_pos(self.dof_names, self.cfg.init_state.default_joint_angles, dev)
+        self._reward_indices()
 
     def _init_buffers(self) -> None:
         n, d, dev = self.num_envs, self.num_dofs, self.device
@@ -165,27 +123,7 @@ class LeggedRobot(VecEnv):
         self._gravity_dir = obs_fn.gravity_direction(n, dev)
         self._update_state()
         self.critic_history = None  # sized on first observation
-
-    def _randomize_model(self) -> None:
-        """Per-world friction and base mass, drawn once at creation (as the reference)."""
-        dr, n, dev = self.cfg.domain_rand, self.num_envs, self.device
-        changed = False
-        if dr.randomize_friction:
-            lo, hi = dr.friction_range
-            self.friction_coeffs = lo + (hi - lo) * torch.rand(n, 1, device=dev)
-        if dr.randomize_friction or dr.combine_with_ground is not None:
-            # the feet have contact priority, so MuJoCo's foot-ground contact takes their friction
-            # alone; PhysX (the reference) averaged the shape's with its ground's: written as that mean
-            ground = dr.combine_with_ground
-            contact = self.friction_coeffs if ground is None else (self.friction_coeffs + ground) / 2
-            self.sim.geom_friction[:, self.robot_geoms, 0] = contact
-        if dr.randomize_base_mass:
-            lo, hi = dr.added_mass_range
-            self.added_mass = lo + (hi - lo) * torch.rand(n, 1, device=dev)
-            self.sim.body_mass[:, self.root_body] += self.added_mass[:, 0]
-            changed = True
-        if changed:
-            self.sim.set_const()
+        self.proprio_noise_std = self._proprio_noise_std()  # the training noise of the policy proprio
 
     @property
     def episode_length_buf(self) -> torch.Tensor:
@@ -362,90 +300,6 @@ class LeggedRobot(VecEnv):
         if self.critic_history is not None:
             self._critic_history_reset = mask.clone()
 
-    def _log_episode_sums(self, mask: torch.Tensor, bad: torch.Tensor | None = None) -> None:
-        # a world reset as bad (non-finite, overflowed) spent its last steps in a blown-up state: its
-        # sums are garbage (one such world once logged a walking Error of 43 m/s among ~1) and stay
-        # out of the logged means; Sim/bad_world_resets counts it
-        good = ~bad if bad is not None else torch.ones_like(mask)
-        for name, total in self.episode_sums.items():
-            self.extras["log"][f"Episode_Reward/{name}"] = self._mean_of_ended(
-                f"reward/{name}", total / self.cfg.env.episode_length_s, mask & good)
-        if type(self).evaluation_error is not LeggedRobot.evaluation_error:
-            # at each rollout's end, and where an episode ends early (a fall ends the rollout too)
-            ended = (self.rollout_boundary() | mask) & good
-            self.extras["log"]["Task/error"] = self._mean_of_ended("error", self.evaluation_error(), ended)
-
-    def _mean_of_ended(self, key: str, values: torch.Tensor, ended: torch.Tensor) -> torch.Tensor:
-        """Mean of `values` over the envs where `ended`, held until more end: rsl_rl averages a log
-        value over every step, and a step where nothing ended would otherwise count as a zero. The
-        buffer is updated in place so a captured step graph keeps it current."""
-        if key not in self._ended_means:
-            self._ended_means[key] = torch.zeros((), device=self.device)
-        held = self._ended_means[key]
-        count = ended.sum()
-        held.copy_(torch.where(count > 0, (values * ended).sum() / count.clamp(min=1), held))
-        return held
-
-    # ============================================================================ observations
-    def proprioception(self) -> torch.Tensor:
-        """[q - q_default, dq * 0.05, last action, base angular velocity, projected gravity]: 3d + 6
-        (envs/observations.py, which the sim-to-sim runner calls too)."""
-        return obs_fn.proprioception(self.dof_pos, self.dof_vel, self.default_dof_pos, self.actions,
-                                     self.base_ang_vel, self.projected_gravity, self.cfg.normalization.obs_scales)
-
-    def _proprio_noise_std(self) -> torch.Tensor:
-        ns, sc, level = self.cfg.noise.noise_scales, self.cfg.normalization.obs_scales, self.cfg.noise.noise_level
-        d = self.num_dofs
-        return torch.cat(
-            (
-                torch.full((d,), ns.dof_pos * sc.dof_pos),
-                torch.full((d,), ns.dof_vel * sc.dof_vel),
-                torch.zeros(d),
-                torch.full((3,), ns.ang_vel * sc.ang_vel),
-                torch.full((3,), ns.gravity * sc.gravity),
-            )
-        ).to(self.device) * level
-
-    def _policy_observation(self, goal: torch.Tensor | None = None, proprio: torch.Tensor | None = None) -> torch.Tensor:
-        """[goal | proprio] of the current state, with the training noise when it is on."""
-        goal = self._goal_obs() if goal is None else goal
-        proprio = self.proprioception() if proprio is None else proprio
-        if self.cfg.noise.add_noise:
-            if not hasattr(self, "_noise_std"):
-                self._noise_std = self._proprio_noise_std()
-            proprio = proprio + torch.randn_like(proprio) * self._noise_std
-        return obs_fn.policy_observation(goal, proprio)
-
-    def _compute_observations(self) -> None:
-        proprio = self.proprioception()
-        goal = self._goal_obs()
-        critic_frame = torch.cat(
-            (
-                goal,
-                proprio,
-                self.base_lin_vel * self.cfg.normalization.obs_scales.lin_vel,
-                self.foot_contact.float(),
-                self.friction_coeffs,
-                self.added_mass,
-                self.push_vel,
-                self._critic_extras(),
-            ),
-            dim=-1,
-        )
-        self.policy_obs = self._policy_observation(goal, proprio)
-
-        k = self.cfg.env.critic_frame_stack
-        if self.critic_history is None:
-            self.critic_history = critic_frame[:, None].repeat(1, k, 1)
-        else:
-            self.critic_history = torch.cat((self.critic_history[:, 1:], critic_frame[:, None]), dim=1)
-            # a new episode starts with its history filled by its first frame
-            fresh = getattr(self, "_critic_history_reset", None)
-            if fresh is not None:
-                self.critic_history = torch.where(fresh[:, None, None], critic_frame[:, None], self.critic_history)
-                self._critic_history_reset = None
-        self.critic_obs = self.critic_history.reshape(self.num_envs, -1)
-
     def reset_envs(self, mask: torch.Tensor) -> None:
         """Reset the masked envs from outside the step (viewers), observations included."""
         self.reset_idx(mask)
@@ -456,31 +310,6 @@ class LeggedRobot(VecEnv):
         self._reset_goals(mask)
         self._compute_observations()
 
-    def get_observations(self) -> TensorDict:
-        return TensorDict(
-            {"policy": self.policy_obs.clone(), "critic": self.critic_obs.clone(), CLOCK_GROUP: self.gait_clock(),
-             **self._vision_groups()},
-            batch_size=[self.num_envs],
-            device=self.device,
-        )
-
-    def gait_phase(self) -> torch.Tensor:
-        """(n,) episode time in gait cycles (rewards.cycle_time): walking's gait reference runs on it."""
-        return self.episode_length_buf * self.dt / self.cfg.rewards.cycle_time
-
-    def gait_clock(self) -> torch.Tensor:
-        """(n, 2) [sin, cos] of 2 pi gait_phase(): the clock a walking skill with one is fed."""
-        phase = 2 * math.pi * self.gait_phase()
-        return torch.stack((torch.sin(phase), torch.cos(phase)), dim=1)
-
-    def _vision_groups(self) -> dict:
-        """cfg.vision's groups, rendered in the last step (envs/base/vision.py)."""
-        return {} if self.vision is None else self.vision.groups()
-
-    @property
-    def goal_dim(self) -> int:
-        return self._goal_obs().shape[1]
-
     # ============================================================================ heading frame
     def to_heading(self, v: torch.Tensor) -> torch.Tensor:
         """World vectors (n, 3) or (n, k, 3) in each robot's current heading frame."""
@@ -490,132 +319,6 @@ class LeggedRobot(VecEnv):
     def heading_to_world(self, v: torch.Tensor) -> torch.Tensor:
         yaw = self.heading if v.dim() == 2 else self.heading[:, None]
         return world_to_heading(-yaw, v)
-
-    # ================================================================================= rewards
-    @staticmethod
-    def kernel(delta: torch.Tensor, k: float = 4.0) -> torch.Tensor:
-        """exp(−k · mean |Δ|) over every dimension but the first: the reference's goal kernel."""
-        return torch.exp(-k * delta.abs().flatten(1).mean(dim=1))
-
-    def _prepare_rewards(self) -> None:
-        self.reward_functions = {}
-        for name in self.reward_scales:
-            fn = getattr(self, f"_reward_{name}", None)
-            if fn is None:
-                raise AttributeError(f"{type(self).__name__} has a scale for '{name}' but no _reward_{name}()")
-            self.reward_functions[name] = fn
-        self.episode_sums = {name: torch.zeros(self.num_envs, device=self.device) for name in self.reward_scales}
-
-    def _compute_reward(self, bad: torch.Tensor) -> None:
-        """Sum of scaled terms; worlds flagged bad (non-finite, overflowed) get zero."""
-        self.rew_buf = torch.zeros(self.num_envs, device=self.device)
-        for name, fn in self.reward_functions.items():
-            term = torch.where(bad, 0.0, fn() * self.reward_scales[name])
-            self.rew_buf += term
-            self.episode_sums[name] += term
-        if self.cfg.rewards.only_positive_rewards:
-            self.rew_buf = torch.clamp(self.rew_buf, min=0.0)
-
-    # shared regularisers (legged_gym / SkillBlender definitions)
-    def _reward_torques(self):
-        """sum(tau^2) over actuators: torque penalty (negative scale)."""
-        return torch.sum(self.torques**2, dim=1)
-
-    def _reward_dof_vel(self):
-        """sum(dq^2) over joints: joint velocity penalty (negative scale)."""
-        return torch.sum(self.dof_vel**2, dim=1)
-
-    def _reward_dof_acc(self):
-        """sum(((dq_last - dq) / dt)^2) over joints: joint acceleration penalty (negative scale)."""
-        return torch.sum(((self.last_dof_vel - self.dof_vel) / self.dt) ** 2, dim=1)
-
-    def _reward_orientation(self):
-        """0.5 * (exp(-10 * (|roll| + |pitch|)) + exp(-20 * |projected_gravity_xy|)): base kept upright."""
-        roll_pitch = torch.abs(self.base_euler[:, :2]).sum(dim=1)
-        return 0.5 * (torch.exp(-10.0 * roll_pitch) + torch.exp(-20.0 * torch.norm(self.projected_gravity[:, :2], dim=1)))
-
-    def _reward_collision(self):
-        """count of penalized_bodies with contact force |F| > 0.1 (0 if none): penalty (negative scale)."""
-        if len(self.penalized_bodies) == 0:
-            return torch.zeros(self.num_envs, device=self.device)
-        forces = torch.norm(self.contact_forces[:, self.penalized_bodies], dim=-1)
-        return (forces > 0.1).float().sum(dim=1)
-
-    def _reward_action_smoothness(self):
-        """sum((a - a_1)^2) + sum((a - 2*a_1 + a_2)^2) + 0.05 * sum(|a|): penalty (negative scale)."""
-        a, a1, a2 = self.actions, self.last_actions, self.last_last_actions
-        return (
-            torch.sum((a - a1) ** 2, dim=1)
-            + torch.sum((a - 2 * a1 + a2) ** 2, dim=1)
-            + 0.05 * torch.sum(torch.abs(a), dim=1)
-        )
-
-    def _reward_base_acc(self):
-        """exp(-3 * |root_vel_last - root_vel|), the 6-D free-joint velocity: small base acceleration."""
-        return torch.exp(-3.0 * torch.norm(self.last_root_vel - self.root_vel, dim=1))
-
-    def _reward_feet_distance(self):
-        """0.5*(exp(-100|clamp(d-min_feet_dist,-0.5,0)|) + exp(-100|clamp(d-max_feet_dist,0,0.5)|)), d: feet xy."""
-        d = torch.norm(self.foot_pos[:, 0, :2] - self.foot_pos[:, 1, :2], dim=1)
-        r = self.cfg.rewards
-        low = torch.exp(-100 * torch.abs(torch.clamp(d - r.min_feet_dist, -0.5, 0.0)))
-        high = torch.exp(-100 * torch.abs(torch.clamp(d - r.max_feet_dist, 0.0, 0.5)))
-        return 0.5 * (low + high)
-
-    def _reward_feet_contact_forces(self):
-        """sum over feet of clamp(|F| - max_contact_force, 0, 400): excess force penalty (negative scale)."""
-        forces = torch.norm(self.contact_forces[:, self.foot_bodies], dim=-1)
-        return torch.clamp(forces - self.cfg.rewards.max_contact_force, 0.0, 400.0).sum(dim=1)
-
-    def _reward_default_joint_pos(self):
-        """exp(-100 * clamp(|dq_hip_L| + |dq_hip_R| - 0.1, 0, 50)) - 0.01 * |dq|; dq_hip: hip yaw/roll q - q0."""
-        if not hasattr(self, "_hip_yaw_roll_idx"):
-            idx = self.joint_group("hip_yaw_roll")
-            self._hip_yaw_roll_idx = torch.as_tensor(idx, device=self.device)
-            self._left_mask = torch.as_tensor(["left" in self.dof_names[i] for i in idx], device=self.device)
-        dq = self.dof_pos - self.default_dof_pos
-        hips = dq[:, self._hip_yaw_roll_idx]
-        y = torch.norm(hips * self._left_mask, dim=1) + torch.norm(hips * ~self._left_mask, dim=1)
-        return torch.exp(-100 * torch.clamp(y - 0.1, 0, 50)) - 0.01 * torch.norm(dq, dim=1)
-
-    def _reward_upper_body_pos(self):
-        """exp(-4 * mean|q - q_default|) over rewards.upper_body_joint_groups (kernel): upper body at default."""
-        if not hasattr(self, "_upper_body_idx"):
-            self._upper_body_idx = torch.as_tensor(self._upper_body_joints(), device=self.device)
-        return self.kernel(self.dof_pos[:, self._upper_body_idx] - self.default_dof_pos[self._upper_body_idx])
-
-    def _upper_body_joints(self) -> list[int]:
-        """The joint groups `rewards.upper_body_joint_groups` names (waist and arms; reaching: waist)."""
-        return sorted({i for g in self.cfg.rewards.upper_body_joint_groups for i in self.joint_group(g)})
-
-    def joint_group(self, group: str) -> list[int]:
-        """Indices (in dof order) of the joints of `asset.joint_groups[group]`."""
-        keys = self.cfg.asset.joint_groups.get(group)
-        if keys is None:
-            raise KeyError(f"no joint group '{group}' in asset.joint_groups ({', '.join(self.cfg.asset.joint_groups)})")
-        return [i for i, n in enumerate(self.dof_names) if any(k in n for k in keys)]
-
-    # ============================================================================== evaluation
-    def evaluation_error(self) -> torch.Tensor:
-        """(num_envs,) the env's Error now, in its own units (metres, m/s, rad); read by evaluate.py
-        at the steps where `rollout_boundary()` is True."""
-        raise NotImplementedError(f"{type(self).__name__} defines no evaluation_error()")
-
-    def idle_error(self) -> float | None:
-        """The mean Error a policy gets by holding its pose, where that is well above what the skill
-        should reach (stepping: feet kept at home); the stop rule's plateau does not count evaluations
-        at or above it. None: no such level."""
-        return None
-
-    def evaluation_step_errors(self) -> dict[str, torch.Tensor]:
-        """Errors (num_envs,) of this step that evaluate.py averages over every step beside the
-        Error (walking: the reference's per-step velocity errors); none by default."""
-        return {}
-
-    def rollout_boundary(self) -> torch.Tensor:
-        """(num_envs,) True on the step after which a rollout ends: by default the last step of an
-        episode (the next step times out)."""
-        return self.episode_length_buf >= self.max_episode_length - 1
 
     # ============================================================================== curricula
     def _update_curricula(self, mask: torch.Tensor) -> None:
@@ -647,28 +350,11 @@ class LeggedRobot(VecEnv):
             push = (self.episode_length_buf % interval) == 0
             self._push_robots(push)
 
-    def _push_robots(self, mask: torch.Tensor) -> None:
-        """Set the base velocity of the masked envs to a random one (the reference's push)."""
-        dr, n = self.cfg.domain_rand, self.num_envs
-        lin = dr.max_push_vel_xy * (2 * torch.rand(n, 2, device=self.device) - 1)
-        ang = dr.max_push_ang_vel * (2 * torch.rand(n, 3, device=self.device) - 1)
-        m = mask[:, None]
-        qvel = self.sim.qvel
-        qvel[:, 0:2] = torch.where(m, lin, qvel[:, 0:2])
-        qvel[:, 3:6] = torch.where(m, ang, qvel[:, 3:6])
-        self.push_vel[:] = torch.where(m, torch.cat((lin, ang), dim=1), self.push_vel)
-
     def _reset_goals(self, mask: torch.Tensor) -> None:
         """Skills and tasks draw new goals for the masked envs here."""
-
-    def _goal_obs(self) -> torch.Tensor:
-        """The goal that comes first in the policy observation (relative, heading frame)."""
-        return torch.zeros(self.num_envs, 0, device=self.device)
 
     def goal_markers(self) -> torch.Tensor:
         """(n, k, 3) world points of each env's current goal, which videos and the viewer draw;
         k = 0 where the goal is no point (walking's velocity command)."""
         return torch.zeros(self.num_envs, 0, 3, device=self.device)
 
-    def _critic_extras(self) -> torch.Tensor:
-        return torch.zeros(self.num_envs, 0, device=self.device)
