@@ -66,12 +66,13 @@ def config_layers() -> ConfigLayers:
 
 class TaskRegistry:
     def __init__(self) -> None:
-        self.task_classes: dict[str, type] = {}
+        self.task_classes: dict[str, type | str] = {}
         self.env_cfgs: dict[str, object] = {}
         self.train_cfgs: dict[str, object] = {}
 
-    def register(self, name: str, task_class: type, env_cfg, train_cfg) -> None:
-        """`env_cfg` and `train_cfg` are config instances; an empty experiment_name becomes `name`."""
+    def register(self, name: str, task_class: type | str, env_cfg, train_cfg) -> None:
+        """`task_class`: the env class or its "module:Class" name (imported when an env is built);
+        `env_cfg` and `train_cfg` are config instances; an empty experiment_name becomes `name`."""
         if not train_cfg.runner.experiment_name:
             train_cfg.runner.experiment_name = name
         self.task_classes[name] = task_class
@@ -83,6 +84,8 @@ class TaskRegistry:
 
     def get_task_class(self, name: str) -> type:
         check_task(name, self.task_names())
+        if isinstance(self.task_classes[name], str):  # a catalog entry: its module loads now
+            self.task_classes[name] = resolve_callable(self.task_classes[name])
         return self.task_classes[name]
 
     def get_cfgs(self, name: str, saved: dict | None = None, method: str | None = None,

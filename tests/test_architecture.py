@@ -43,15 +43,19 @@ def _imports_in_functions(path: str):
 
 def test_imports_of_the_package_inside_functions_only_defer_torch_in_the_scripts():
     """A script imports what loads torch, warp and mujoco after its flags are parsed; utils/__init__.py
-    reaches the registry as legged_gym's address. Anywhere else such an import belongs at the top."""
+    reaches the registry as legged_gym's address; utils/cli.py reads the task names from the catalog
+    (torch-free, one layer up: .importlinter's one declared up-import of a module). Anywhere else such
+    an import belongs at the top."""
     allowed = (os.path.join(PACKAGE, "scripts"), os.path.join(PACKAGE, "utils", "__init__.py"))
+    allowed_imports = {("humanoid_gym/utils/cli.py", "humanoid_gym.envs.catalog")}
     elsewhere = []
     for folder, _, files in os.walk(PACKAGE):
         for name in sorted(files):
             path = os.path.join(folder, name)
             if name.endswith(".py") and not path.startswith(allowed):
-                elsewhere += [f"{os.path.relpath(path, ROOT)}:{line} {module}"
-                              for line, module in _imports_in_functions(path)]
+                where = os.path.relpath(path, ROOT)
+                elsewhere += [f"{where}:{line} {module}" for line, module in _imports_in_functions(path)
+                              if (where, module) not in allowed_imports]
     assert not elsewhere, "imports inside functions (move them to the module's top):\n" + "\n".join(elsewhere)
 
 

@@ -276,22 +276,25 @@ def test_bad_flags_are_refused_before_torch_warp_or_mujoco_load():
     (["--method=foo"], "unknown method 'foo'"),
     (["--task=h1_buttonpress", "--skills=walkng"], "did you mean walking"),
     (["--vision=rgbb"], "unknown group(s) rgbb"),
+    (["--task=h1_farreach"], "2 skills are missing"),  # HUMANOID_GYM_SKILLS points at no files
+    (["--task=h1_buttonpress", "--skills=reaching"], "skill file missing: "),
 ])
-def test_train_flags_are_refused_before_torch_warp_or_mujoco_load(argv, expected):
+def test_train_flags_are_refused_before_torch_warp_or_mujoco_load(argv, expected, tmp_path):
     code = (
         "import sys\n"
         "from humanoid_gym.scripts import train\n"
         "from humanoid_gym.utils.cli import get_args\n"
         "from humanoid_gym.utils.errors import UserError\n"
         "try:\n"
-        f"    get_args(argv={argv!r}, extra=train.EXTRA, flags=train.TRAIN_FLAGS, check=train.check_flags)\n"
+        f"    get_args(argv={argv!r}, extra=train.EXTRA, flags=train.TRAIN_FLAGS, check=train.check_command_line)\n"
         "except UserError as e:\n"
         "    print(e)\n"
         "print(sorted(m for m in ('torch', 'warp', 'mujoco', 'mujoco_warp') if m in sys.modules))\n"
     )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    env = dict(os.environ, HUMANOID_GYM_SKILLS=str(tmp_path / "no_skills"))
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, env=env)
     assert out.returncode == 0, out.stderr
-    message, loaded = out.stdout.strip().splitlines()
+    message, loaded = out.stdout.strip().splitlines()[0], out.stdout.strip().splitlines()[-1]
     assert expected in message
     assert loaded == "[]"
 

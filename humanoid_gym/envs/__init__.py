@@ -8,37 +8,31 @@ that import (PEP 562), so importing a light module of this package loads no torc
 
 from __future__ import annotations
 
-import ast
-import os
+import importlib
+
+_BASE = {"LeggedRobot": "humanoid_gym.envs.base.legged_robot:LeggedRobot",
+         "LeggedRobotCfg": "humanoid_gym.envs.base.legged_robot_config:LeggedRobotCfg",
+         "LeggedRobotCfgPPO": "humanoid_gym.envs.base.legged_robot_config:LeggedRobotCfgPPO"}
 
 
-def _catalog_names() -> list[str]:
-    """The public names catalog.py imports from envs/ or assigns, read from its source."""
-    with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "catalog.py")) as f:
-        tree = ast.parse(f.read())
-    names = []
-    for node in tree.body:
-        if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("humanoid_gym.envs"):
-            names += [alias.asname or alias.name for alias in node.names]
-        elif isinstance(node, ast.Assign):
-            for target in node.targets:
-                names += [n.id for n in (target.elts if isinstance(target, ast.Tuple) else [target])
-                          if isinstance(n, ast.Name)]
-    return [n for n in dict.fromkeys(names) if not n.startswith("_") and n[0].isupper() and n != "CATALOG"]
-
-
-_BASE = {"LeggedRobot": "humanoid_gym.envs.base.legged_robot",
-         "LeggedRobotCfg": "humanoid_gym.envs.base.legged_robot_config",
-         "LeggedRobotCfgPPO": "humanoid_gym.envs.base.legged_robot_config"}
+def _catalog_addresses() -> dict[str, str]:
+    """Public name -> "module:Class" of every config class the catalog holds and env class it names."""
+    catalog = importlib.import_module("humanoid_gym.envs.catalog")  # config modules only: no torch
+    names = dict(_BASE)
+    for e in catalog.CATALOG:
+        names.setdefault(e.env_class.rsplit(":", 1)[1], e.env_class)
+    for name, value in vars(catalog).items():
+        if isinstance(value, type) and name[0].isupper() and not name.startswith("_") and name != "Entry":
+            names.setdefault(name, f"humanoid_gym.envs.catalog:{name}")
+    return names
 
 
 def __getattr__(name: str):
     if name == "__all__":
-        return [*_BASE, *(n for n in _catalog_names() if n not in _BASE)]
-    import importlib
-
-    if name in _BASE:
-        return getattr(importlib.import_module(_BASE[name]), name)
-    if name in _catalog_names():  # only these: `from humanoid_gym.envs import observations` is a submodule
-        return getattr(importlib.import_module("humanoid_gym.envs.catalog"), name)
+        return list(_catalog_addresses())
+    if name[:1].isupper():  # a submodule (`observations`) is found by the import system, not here
+        address = _catalog_addresses().get(name)
+        if address is not None:
+            module, attr = address.split(":")
+            return getattr(importlib.import_module(module), attr)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -25,8 +25,8 @@ import torch
 from rsl_rl.modules import MLP, EmpiricalNormalization
 from torch import nn
 
-from humanoid_gym import RESOURCES_DIR, logs_dir
 from humanoid_gym.envs.skills.contract import SKILL_GOALS, goal_obs_dims, proprio_dim
+from humanoid_gym.rl.skill_files import default_skill_file, skill_source  # noqa: F401 (their old address too)
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
 
@@ -58,40 +58,6 @@ class FrozenSkill(nn.Module):
 
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
         return self.mlp(self.normalizer(obs))
-
-
-# ======================================================================================= sources
-def skills_dir() -> str:
-    """Where shipped skill files live; HUMANOID_GYM_SKILLS moves it (read at call time)."""
-    return os.environ.get("HUMANOID_GYM_SKILLS", os.path.join(RESOURCES_DIR, "checkpoints"))
-
-
-def default_skill_file(robot: str, skill: str) -> str:
-    return os.path.join(skills_dir(), robot, f"{skill}.pt")
-
-
-def how_to_make(robot: str, skill: str) -> str:
-    return (
-        f"train it (python humanoid_gym/scripts/train.py --task={robot}_{skill}), then write the file "
-        f"(python humanoid_gym/scripts/export_skill.py --task={robot}_{skill} --load_run=-1), "
-        f"or point policy.skills['{skill}'] at a run"
-    )
-
-
-def skill_source(spec: dict, robot: str, skill: str) -> str:
-    """The file a spec points at (a skill file or a run's model_<it>.pt); UserError if it is missing."""
-    if spec.get("file") and spec.get("run"):
-        raise UserError(f"skill '{skill}': give either 'file' or 'run', not both")
-    if spec.get("run"):
-        run = str(spec["run"])
-        run_dir = run if os.path.isabs(run) else os.path.join(logs_dir(), run)
-        if not os.path.isdir(run_dir):
-            raise UserError(f"skill '{skill}': run not found: {run_dir}")
-        return runs.find_checkpoint(run_dir, spec.get("checkpoint", -1) if spec.get("checkpoint") is not None else -1)
-    path = spec.get("file") or default_skill_file(robot, skill)
-    if not os.path.isfile(path):
-        raise UserError(f"skill file missing: {path}; {how_to_make(robot, skill)}")
-    return path
 
 
 def read_skill(path: str, skill: str) -> tuple[dict, dict]:
@@ -264,19 +230,3 @@ def _write_skill_record(out: str, arch: dict, state: dict, source: str, action_s
         record["action_std"] = torch.as_tensor(action_std, dtype=torch.float32)
     torch.save(record, out)
     return out
-
-
-def check_skill_sources(skills: dict, robot: str) -> None:
-    """Fail fast (before an env is built) when skills a task names cannot be found: all of them in
-    one error, each with the commands that make it."""
-    problems = []
-    for name, spec in (skills or {}).items():
-        if not spec.get("arch"):
-            try:
-                skill_source(spec, robot, name)
-            except UserError as e:
-                problems.append(str(e))
-    if len(problems) == 1:
-        raise UserError(problems[0])
-    if problems:
-        raise UserError(f"{len(problems)} skills are missing:\n  - " + "\n  - ".join(problems))

@@ -8,6 +8,7 @@ import sys
 from humanoid_gym.envs.base.vision_groups import parse_groups
 from humanoid_gym.rl.distributed import local_device_and_seed
 from humanoid_gym.rl.methods import method_cfg, method_label, parse_skills, saved_method
+from humanoid_gym.rl.skill_files import check_catalog_task_skills, check_skill_sources
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.cli import TRAIN_FLAGS, check_seed, get_args, run_main
 from humanoid_gym.utils.config_check import check_values
@@ -46,6 +47,14 @@ def check_flags(args) -> tuple[str | None, list[str] | None, list[str] | None]:
     return method, skills, parse_groups(getattr(args, "vision", None))
 
 
+def check_command_line(args) -> None:
+    """check_flags, and a new run's skill files as the catalog's config classes name them (a resumed
+    run's skills are inside its checkpoint; train() checks the config it builds again)."""
+    method, skills, _ = check_flags(args)
+    if not args.resume and not getattr(args, "print_config", False) and args.task is not None:
+        check_catalog_task_skills(args.task, method, skills)
+
+
 def train(args) -> str | None:
     """Returns the run folder (None for --print_config, which builds nothing)."""
     method, skills, vision = check_flags(args)  # again: train() is also called with flags of its callers
@@ -63,7 +72,6 @@ def train(args) -> str | None:
         update_cfg_from_args,
     )
     from humanoid_gym.rl.profiles import resolve_ppo_profile
-    from humanoid_gym.rl.skills import check_skill_sources
 
     layers = config_layers() if getattr(args, "print_config", False) else None
     # fails fast on an unknown task, method or skill
@@ -151,7 +159,7 @@ def train(args) -> str | None:
 
 def main() -> None:
     train(get_args("Train a humanoid_gym skill or task with PPO.", EXTRA, flags=TRAIN_FLAGS, example=EXAMPLE,
-                   check=check_flags))
+                   check=check_command_line))
 
 
 if __name__ == "__main__":

@@ -8,7 +8,6 @@ only what it uses, with true defaults, the known tasks and an example.
 from __future__ import annotations
 
 import argparse
-import ast
 import difflib
 import os
 import re
@@ -64,17 +63,12 @@ def default_device() -> str:
     return "cuda:0" if torch.cuda.is_available() else "cpu"
 
 
-_CATALOG = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "envs", "catalog.py")
-
-
 def catalog_task_names() -> list[str]:
-    """The names of the `entry(...)` calls in envs/catalog.py, read from its source: what the
-    registry will hold, known without the seconds torch, warp and mujoco take to import."""
-    with open(_CATALOG) as f:
-        tree = ast.parse(f.read())
-    return sorted(node.args[0].value for node in ast.walk(tree)
-                  if isinstance(node, ast.Call) and getattr(node.func, "id", None) == "entry"
-                  and node.args and isinstance(node.args[0], ast.Constant))
+    """The names envs/catalog.py registers: its config modules load without torch, warp and mujoco,
+    so the task list is known before the seconds those take."""
+    from humanoid_gym.envs.catalog import CATALOG
+
+    return sorted(e.name for e in CATALOG)
 
 
 def known_tasks() -> list[str]:

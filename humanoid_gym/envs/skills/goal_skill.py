@@ -21,7 +21,7 @@ from __future__ import annotations
 import torch
 
 from humanoid_gym.envs.base.legged_robot import LeggedRobot
-from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
+from humanoid_gym.envs.skills.goal_skill_config import GoalSkillCfg  # noqa: F401 (also their address before the split)
 from humanoid_gym.utils.math import world_to_heading
 
 
@@ -29,28 +29,6 @@ def place_in_heading_frame(anchor_pos: torch.Tensor, anchor_yaw: torch.Tensor, p
     """World positions (n, k, 3) of `points` (n, k, 3) given in the heading frame of a robot whose
     root was at `anchor_pos` (n, 3) with heading `anchor_yaw` (n,)."""
     return anchor_pos[:, None] + world_to_heading(-anchor_yaw[:, None], points)
-
-
-class GoalSkillCfg(LeggedRobotCfg):
-    class env(LeggedRobotCfg.env):
-        episode_length_s = 24.0
-
-    class goals:
-        resampling_time = 1.0  # [s] between goal changes, counted per env
-        home_joint_noise = 0.1  # [rad] joint noise of the pose the homes are taken in (the reset's)
-
-    class rewards(LeggedRobotCfg.rewards):
-        class scales:  # the regularisers every goal skill shares; each adds its own terms
-            orientation = 1.0
-            torques = -1e-5
-            dof_vel = -5e-4
-            dof_acc = -1e-7
-
-    class evaluation(LeggedRobotCfg.evaluation):
-        success_threshold = 0.05  # [m]: this project's skill threshold (the paper sets none for skills; FarReach's is 0.05 m)
-
-        class paper(LeggedRobotCfg.evaluation.paper):
-            overrides = {"env": {"episode_length_s": 8.0}}  # the reference's evaluation episode of a skill
 
 
 class TimedGoals:

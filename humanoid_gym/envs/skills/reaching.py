@@ -11,8 +11,8 @@ from __future__ import annotations
 import torch
 
 from humanoid_gym.envs import observations as obs_fn
-from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfgPPO
-from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
+from humanoid_gym.envs.skills.goal_skill import GoalSkillEnv
+from humanoid_gym.envs.skills.reaching_config import ReachingCfg, ReachingCfgPPO  # noqa: F401 (also their address before the split)
 
 
 def sample_sphere_in_box(radius: float, box, count: int, device="cpu") -> torch.Tensor:
@@ -29,35 +29,6 @@ def sample_sphere_in_box(radius: float, box, count: int, device="cpu") -> torch.
         if total == 0 and len(found) > 8:
             raise ValueError(f"the sphere of radius {radius} does not meet the box {box.tolist()}")
     return torch.cat(found)[:count].to(device)
-
-
-class ReachingCfg(GoalSkillCfg):
-    class goals(GoalSkillCfg.goals):
-        # offsets from each wrist's home lie on this sphere, inside the hand's box (heading frame:
-        # x forward, y left, z up) [[x lo, x hi], [y lo, y hi], [z lo, z hi]]
-        wrist_max_radius = 0.25
-        left_wrist_box = [[-0.10, 0.25], [-0.10, 0.25], [-0.25, 0.25]]
-        right_wrist_box = [[-0.10, 0.25], [-0.25, 0.10], [-0.25, 0.25]]
-        pool_size = 65536  # offsets per hand drawn once at construction; goals pick from them
-
-    class rewards(GoalSkillCfg.rewards):
-        upper_body_joint_groups = ["waist"]  # the torso joint only: the arms are what reaches
-
-        class scales(GoalSkillCfg.rewards.scales):
-            wrist_pos = 5.0
-            feet_distance = 0.5
-            default_joint_pos = 0.5
-            upper_body_pos = 0.5
-
-    class evaluation(GoalSkillCfg.evaluation):
-        class paper(GoalSkillCfg.evaluation.paper):
-            falls_in_error = False  # the reference skipped a goal that a reset cut short
-
-
-class ReachingCfgPPO(LeggedRobotCfgPPO):
-    class runner(LeggedRobotCfgPPO.runner):
-        # the shipped run passed 0.05 m after ~8M
-        min_env_steps = 3_000_000
 
 
 class WristGoals:

@@ -9,45 +9,14 @@ from __future__ import annotations
 import torch
 
 from humanoid_gym.envs import observations as obs_fn
-from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfgPPO
-from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
+from humanoid_gym.envs.skills.goal_skill import GoalSkillEnv
+from humanoid_gym.envs.skills.squatting_config import SquattingCfg, SquattingCfgPPO  # noqa: F401 (also their address before the split)
 
 
 def sample_heights(goals, count: int, device="cpu") -> torch.Tensor:
     """(count,) pelvis targets ~ N(goals.height_mean, goals.height_std), clipped to goals.height_range."""
     z = goals.height_mean + goals.height_std * torch.randn(count, device=device)
     return torch.clamp(z, goals.height_range[0], goals.height_range[1])
-
-
-class SquattingCfg(GoalSkillCfg):
-    class asset(GoalSkillCfg.asset):
-        # the legs fold (squatting) or lift (stepping) near the ground: a knee or hip that
-        # touches it is a fall
-        terminate_after_contacts_on = GoalSkillCfg.asset.terminate_after_contacts_on + ["hip", "knee"]
-
-    class goals(GoalSkillCfg.goals):
-        # target ~ N(height_mean, height_std) clipped to height_range. The reference's clips (0.2 and
-        # 1.1 m) lie outside the pelvis heights H1 can hold, so 17 % of its targets could not be
-        # met by any policy; the clips here are the lowest squat with the soles flat, the pelvis
-        # level and the centre of mass over the feet (H1 0.697 m: the knee stops at 2.05 rad) and
-        # the standing pelvis height at the default pose minus 1 cm (H1 0.981 m); a robot's own
-        # are checked against its model by tests/test_robot_models.py
-        height_mean = 0.89
-        height_std = 0.2
-        height_range = [0.70, 0.971]
-
-    class rewards(GoalSkillCfg.rewards):
-        class scales(GoalSkillCfg.rewards.scales):
-            squatting = 5.0
-            feet_distance = 0.5
-            default_joint_pos = 0.5
-            upper_body_pos = 1.0  # torso and arms
-
-
-class SquattingCfgPPO(LeggedRobotCfgPPO):
-    class runner(LeggedRobotCfgPPO.runner):
-        # the shipped run passed 0.05 m after ~12M
-        min_env_steps = 5_000_000
 
 
 class SquattingEnv(GoalSkillEnv):

@@ -13,8 +13,8 @@ import math
 import torch
 
 from humanoid_gym.envs import observations as obs_fn
-from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfgPPO
-from humanoid_gym.envs.skills.goal_skill import GoalSkillCfg, GoalSkillEnv
+from humanoid_gym.envs.skills.goal_skill import GoalSkillEnv
+from humanoid_gym.envs.skills.stepping_config import SteppingCfg, SteppingCfgPPO  # noqa: F401 (also their address before the split)
 
 
 def sample_step_offsets(radius: float, count: int, device="cpu") -> torch.Tensor:
@@ -24,33 +24,6 @@ def sample_step_offsets(radius: float, count: int, device="cpu") -> torch.Tensor
     left_moves = (torch.rand(count, device=device) < 0.5)[:, None]
     zero = torch.zeros_like(moving)
     return torch.stack((torch.where(left_moves, moving, zero), torch.where(left_moves, zero, moving)), dim=1)
-
-
-class SteppingCfg(GoalSkillCfg):
-    class asset(GoalSkillCfg.asset):
-        # the legs fold (squatting) or lift (stepping) near the ground: a knee or hip that
-        # touches it is a fall
-        terminate_after_contacts_on = GoalSkillCfg.asset.terminate_after_contacts_on + ["hip", "knee"]
-
-    class goals(GoalSkillCfg.goals):
-        feet_max_radius = 0.25  # [m], distance of the moving foot's target from its home
-
-    class rewards(GoalSkillCfg.rewards):
-        class scales(GoalSkillCfg.rewards.scales):
-            feet_pos = 5.0
-            upper_body_pos = 0.5  # torso and arms
-
-    class evaluation(GoalSkillCfg.evaluation):
-        class paper(GoalSkillCfg.evaluation.paper):
-            # the reference's evaluate.py skipped a stepping goal that a reset cut short (its
-            # RESET_FLAG, as for reaching); squatting's it scored, so squatting keeps the default
-            falls_in_error = False
-
-
-class SteppingCfgPPO(LeggedRobotCfgPPO):
-    class runner(LeggedRobotCfgPPO.runner):
-        # it stands at the feet-at-home level for millions of env-steps first
-        min_env_steps = 15_000_000
 
 
 class SteppingEnv(GoalSkillEnv):

@@ -1,0 +1,36 @@
+"""Config classes of Reaching (the env is in reaching.py). They import no torch, warp or mujoco,
+so the catalog, --help and the flag checks read them before those load."""
+
+from __future__ import annotations
+
+from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfgPPO
+from humanoid_gym.envs.skills.goal_skill_config import GoalSkillCfg
+
+
+class ReachingCfg(GoalSkillCfg):
+    class goals(GoalSkillCfg.goals):
+        # offsets from each wrist's home lie on this sphere, inside the hand's box (heading frame:
+        # x forward, y left, z up) [[x lo, x hi], [y lo, y hi], [z lo, z hi]]
+        wrist_max_radius = 0.25
+        left_wrist_box = [[-0.10, 0.25], [-0.10, 0.25], [-0.25, 0.25]]
+        right_wrist_box = [[-0.10, 0.25], [-0.25, 0.10], [-0.25, 0.25]]
+        pool_size = 65536  # offsets per hand drawn once at construction; goals pick from them
+
+    class rewards(GoalSkillCfg.rewards):
+        upper_body_joint_groups = ["waist"]  # the torso joint only: the arms are what reaches
+
+        class scales(GoalSkillCfg.rewards.scales):
+            wrist_pos = 5.0
+            feet_distance = 0.5
+            default_joint_pos = 0.5
+            upper_body_pos = 0.5
+
+    class evaluation(GoalSkillCfg.evaluation):
+        class paper(GoalSkillCfg.evaluation.paper):
+            falls_in_error = False  # the reference skipped a goal that a reset cut short
+
+
+class ReachingCfgPPO(LeggedRobotCfgPPO):
+    class runner(LeggedRobotCfgPPO.runner):
+        # the shipped run passed 0.05 m after ~8M
+        min_env_steps = 3_000_000
