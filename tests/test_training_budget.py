@@ -134,11 +134,11 @@ def test_a_resumed_run_counts_its_env_steps_on(logs_root):
 def test_the_stop_returns_from_learn_after_saving_and_closes_the_writer_normally(tmp_path, monkeypatch):
     from types import SimpleNamespace
 
-    from humanoid_gym.rl.logger import CompactLogger
+    from rsl_rl.utils.logger import Logger  # what a W&B or Neptune writer is stopped or aborted by
 
     closed = []
-    monkeypatch.setattr(CompactLogger, "stop_logging_writer", lambda self: closed.append("stopped"))
-    monkeypatch.setattr(CompactLogger, "abort_logging_writer", lambda self: closed.append("aborted"))
+    monkeypatch.setattr(Logger, "stop_logging_writer", lambda self: closed.append("stopped"))
+    monkeypatch.setattr(Logger, "abort_logging_writer", lambda self: closed.append("aborted"))
     task_registry.register("h1_squatting_stop_in_learn", SquattingEnv, ShortSquattingCfg(), EvaluateEveryIterationPPO())
     env, _ = task_registry.make_env("h1_squatting_stop_in_learn", SimpleNamespace(num_envs=4, device="cpu", seed=0))
     runner, _ = task_registry.make_alg_runner(env, "h1_squatting_stop_in_learn", log_dir=str(tmp_path))

@@ -34,6 +34,10 @@ def iteration_line(it: int, total_it: int, fps: float, rewards, lengths, error: 
     return f"{line}  ETA {datetime.timedelta(seconds=int(eta_s))}"
 
 
+class StopTraining(Exception):
+    """Raised by an `after_iteration` step: the way out of rsl_rl's learning loop (it has no other)."""
+
+
 class CompactLogger(Logger):
     """Takes rsl_rl's Logger arguments plus `full_log_interval` and `verbose`. After each `log`,
     `error` is the iteration's mean logged Task/error, or None while it means nothing yet."""
@@ -43,6 +47,9 @@ class CompactLogger(Logger):
         self.full_log_interval = max(int(full_log_interval), 1)
         self.verbose = verbose
         self.error: float | None = None
+        # the runner's per-iteration step (evaluation, stop rule), called after each log: rsl_rl's
+        # loop calls nothing else between its iterations
+        self.after_iteration = None
 
     def _quiet(self):
         return contextlib.nullcontext() if self.verbose else contextlib.redirect_stdout(io.StringIO())
@@ -65,6 +72,13 @@ class CompactLogger(Logger):
         with contextlib.redirect_stdout(block):  # rsl_rl also writes TensorBoard scalars here
             super().log(it, start_it, total_it, collect_time, learn_time, *args, **kwargs)
         self.print_iteration(it, start_it, total_it, collect_time, learn_time, block.getvalue())
+        if self.after_iteration is not None:
+            self.after_iteration(it)
+
+    def abort_logging_writer(self) -> None:
+        # rsl_rl aborts the writer on any exception out of its loop; the stop rule's is a finished run
+        if not isinstance(sys.exc_info()[1], StopTraining):
+            super().abort_logging_writer()
 
     def print_iteration(self, it, start_it, total_it, collect_time, learn_time, block) -> None:
         if self.writer is None:

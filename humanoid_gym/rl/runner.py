@@ -6,19 +6,17 @@ from __future__ import annotations
 import contextlib
 import io
 import os
-import time
 
 import torch
 from rsl_rl.algorithms import PPO as RslPPO
 from rsl_rl.runners import OnPolicyRunner
-from rsl_rl.utils import check_nan
 from rsl_rl.utils.utils import resolve_callable
 
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.vision_groups import IMAGE_GROUPS
 from humanoid_gym.envs.skills.contract import CLOCK_GROUP, clock_dim
 from humanoid_gym.evaluation.evaluator import judge
-from humanoid_gym.rl.logger import CompactLogger
+from humanoid_gym.rl.logger import CompactLogger, StopTraining
 from humanoid_gym.rl.skills import resolve_skills
 from humanoid_gym.sim.memory import check_fits
 from humanoid_gym.utils import runs
@@ -154,63 +152,30 @@ class Runner(OnPolicyRunner):
         self.add_git_repo_to_log(os.path.dirname(os.path.abspath(__file__)))
 
     def learn(self, num_learning_iterations: int, init_at_random_ep_len: bool = False) -> None:
-        """OnPolicyRunner.learn of rsl_rl 5.5, step for step, plus the stop rule.
+        """rsl_rl's own OnPolicyRunner.learn, with `after_iteration` run after each iteration's log.
 
-        rsl_rl's loop can be left early only by an exception, and calling it one iteration at a time
-        would save a checkpoint, reopen the log writer and re-broadcast the parameters every
-        iteration; so its loop is written out here, where the stop is a `break` followed by the
-        usual final checkpoint and closing of the writer.
+        rsl_rl's loop can be left early only by an exception: the stop rule raises StopTraining
+        there, and the last checkpoint is saved and the log writer closed as rsl_rl does at its end.
         """
         self.stopped_at, self.stop_reason, self.evaluations = None, None, []
-        if init_at_random_ep_len:  # spread the episodes' ends for exploration
-            self.env.episode_length_buf = torch.randint_like(
-                self.env.episode_length_buf, high=int(self.env.max_episode_length))
-        obs = self.env.get_observations().to(self.device)
-        self.alg.train_mode()
-        if self.is_distributed:
-            print(f"Synchronizing parameters for rank {self.gpu_global_rank}...")
-            self.alg.broadcast_parameters()
-        self.logger.init_logging_writer()
-        rnd = bool(self.cfg["algorithm"].get("rnd_cfg"))
-        start_it = self.current_learning_iteration
-        total_it = start_it + num_learning_iterations
+        self.logger.after_iteration = self.after_iteration
         try:
-            for it in range(start_it, total_it):
-                start = time.time()
-                with torch.inference_mode():
-                    for _ in range(self.cfg["num_steps_per_env"]):
-                        actions = self.alg.act(obs)
-                        obs, rewards, dones, extras = self.env.step(actions.to(self.env.device))
-                        if self.cfg.get("check_for_nan", True):
-                            check_nan(obs, rewards, dones)
-                        obs, rewards, dones = (obs.to(self.device), rewards.to(self.device), dones.to(self.device))
-                        self.alg.process_env_step(obs, rewards, dones, extras)
-                        intrinsic_rewards = self.alg.intrinsic_rewards if rnd else None
-                        self.logger.process_env_step(rewards, dones, extras, intrinsic_rewards)
-                    stop = time.time()
-                    collect_time, start = stop - start, stop
-                    self.alg.compute_returns(obs)
-                loss_dict = self.alg.update()
-                learn_time = time.time() - start
-                self.current_learning_iteration = it
-                self.logger.log(it=it, start_it=start_it, total_it=total_it, collect_time=collect_time,
-                                learn_time=learn_time, loss_dict=loss_dict, learning_rate=self.alg.learning_rate,
-                                action_std=self.alg.get_policy().output_std,
-                                rnd_weight=self.alg.rnd.weight if rnd else None)
-                if self.evaluator is not None and (it + 1) % self.eval_interval == 0 and self._evaluate_and_judge(it):
-                    self.stopped_at = it
-                    break
-                if self.logger.writer is not None and it % self.cfg["save_interval"] == 0:
-                    self.save(os.path.join(self.logger.log_dir, f"model_{it}.pt"))
+            super().learn(num_learning_iterations, init_at_random_ep_len)
+        except StopTraining:
             if self.logger.writer is not None:
                 self.save(os.path.join(self.logger.log_dir, f"model_{self.current_learning_iteration}.pt"))
-        except BaseException:  # e.g. Ctrl-C: the writer closes the run as aborted
-            self.logger.abort_logging_writer()
-            raise
-        self.logger.stop_logging_writer()
-        if self.stopped_at is not None:
+            self.logger.stop_logging_writer()
             print(f"stopped at iteration {self.stopped_at} ({self.env_steps:,} env-steps): "
                   f"{self.stop_reason}", flush=True)
+        finally:
+            self.logger.after_iteration = None
+
+    def after_iteration(self, it: int) -> None:
+        """Every `eval_interval` iterations the paper-protocol evaluation and the stop rule; StopTraining
+        when the rule ends the run after iteration `it`."""
+        if self.evaluator is not None and (it + 1) % self.eval_interval == 0 and self._evaluate_and_judge(it):
+            self.stopped_at = it
+            raise StopTraining
 
     def _evaluate_and_judge(self, it: int) -> bool:
         """The paper-protocol evaluation of the current policy, logged at iteration `it`; True when
