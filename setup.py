@@ -31,8 +31,9 @@ setup(
     extras_require={
         "dev": ["pytest>=8,<10", "onnxruntime>=1.18,<1.33", "onnx>=1.16,<1.24", "imageio>=2.30,<3",
                 "imageio-ffmpeg>=0.5,<0.9", "matplotlib>=3.8,<3.12", "packaging>=23",
-                # lint-imports: the layers in .importlinter; ruff: ruff.toml (tests/test_architecture.py)
-                "import-linter>=2.17,<2.18", "ruff==0.17.8"],
+                # lint-imports: the layers in .importlinter; ruff: ruff.toml; mypy: mypy.ini, the
+                # public API's types (tests/test_architecture.py)
+                "import-linter>=2.17,<2.18", "ruff==0.17.8", "mypy==2.5.0"],
         "video": ["imageio>=2.30,<3", "imageio-ffmpeg>=0.5,<0.9"],
         "plots": ["matplotlib>=3.8,<3.12"],
         "onnx": ["onnxruntime>=1.18,<1.33", "onnx>=1.16,<1.24"],

@@ -17,6 +17,7 @@ import copy
 import os
 import random
 import weakref
+from typing import Any
 
 import numpy as np
 import torch
@@ -67,8 +68,8 @@ def config_layers() -> ConfigLayers:
 class TaskRegistry:
     def __init__(self) -> None:
         self.task_classes: dict[str, type | str] = {}
-        self.env_cfgs: dict[str, object] = {}
-        self.train_cfgs: dict[str, object] = {}
+        self.env_cfgs: dict[str, Any] = {}  # config instances (BaseConfig trees)
+        self.train_cfgs: dict[str, Any] = {}
 
     def register(self, name: str, task_class: type | str, env_cfg, train_cfg) -> None:
         """`task_class`: the env class or its "module:Class" name (imported when an env is built);
@@ -84,9 +85,10 @@ class TaskRegistry:
 
     def get_task_class(self, name: str) -> type:
         check_task(name, self.task_names())
-        if isinstance(self.task_classes[name], str):  # a catalog entry: its module loads now
-            self.task_classes[name] = resolve_callable(self.task_classes[name])
-        return self.task_classes[name]
+        task_class = self.task_classes[name]
+        if isinstance(task_class, str):  # a catalog entry: its module loads now
+            task_class = self.task_classes[name] = resolve_callable(task_class)
+        return task_class
 
     def get_cfgs(self, name: str, saved: dict | None = None, method: str | None = None,
                  skills: list[str] | None = None, where: str = "the saved config",
@@ -162,7 +164,7 @@ class TaskRegistry:
             runs.save_config(log_dir, name, *config_dicts(env.cfg, train_cfg))
         runner = build_runner(env, train_cfg, log_dir, *make_evaluator(env, train_cfg))
         if made_here:  # train.py marks its runs itself; a script of legged_gym's kind cannot
-            weakref.finalize(runner, _close_run, log_dir)
+            weakref.finalize(runner, _close_run, str(log_dir))
         if resume_path is not None:
             runner.load(resume_path)
             print(f"resuming from {resume_path} at iteration {runner.current_learning_iteration}", flush=True)

@@ -78,3 +78,13 @@ def test_ruff_finds_nothing():
     out = subprocess.run([sys.executable, "-m", "ruff", "check", "--output-format=concise", "humanoid_gym", "tests", "tools"],
                          capture_output=True, text=True, cwd=ROOT)
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-1000:]
+
+
+@pytest.mark.slow  # about 20 s cold: in the full suite
+def test_the_public_api_type_checks():
+    """mypy.ini's files (the registry, flags, run folders, catalog, configs, skill contract and files,
+    evaluation protocol) have consistent types."""
+    if importlib.util.find_spec("mypy") is None:
+        pytest.skip("mypy is in the dev extra: pip install -e '.[dev]'")
+    out = subprocess.run([sys.executable, "-m", "mypy"], capture_output=True, text=True, cwd=ROOT)
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-1000:]

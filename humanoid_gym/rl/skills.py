@@ -128,8 +128,8 @@ def _action_std_from(loaded: dict) -> torch.Tensor | None:
 def check_arch(arch: dict, skill: str, robot: str, num_actions: int, where: str) -> None:
     """UserError naming every number of the skill that does not fit this env."""
     # a skill whose goal may end with the gait clock fits with either size (contract.goal_obs_dims)
-    allowed = goal_obs_dims(skill) if skill in SKILL_GOALS else (arch.get("goal_dim"),)
-    goal_dim = arch.get("goal_dim") if arch.get("goal_dim") in allowed else allowed[0]
+    allowed = goal_obs_dims(skill) if skill in SKILL_GOALS else (int(arch.get("goal_dim") or 0),)
+    goal_dim = int(arch["goal_dim"]) if arch.get("goal_dim") in allowed else allowed[0]
     expected = {
         "skill": skill,
         "robot": robot,

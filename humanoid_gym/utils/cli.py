@@ -22,7 +22,7 @@ from humanoid_gym.utils.errors import UserError
 CPU_NUM_ENVS = 16
 
 # name -> argparse keywords; a script picks the ones it uses
-COMMON_FLAGS = {
+COMMON_FLAGS: dict[str, dict] = {
     "task": dict(type=str, default="h1_walking", help="registered task name (default: %(default)s)"),
     "num_envs": dict(type=int, default=None,
                      help=f"parallel worlds (default: the task's config on cuda, {CPU_NUM_ENVS} on cpu)"),

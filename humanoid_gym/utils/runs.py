@@ -81,15 +81,15 @@ def find_run(experiment_name: str, load_run: str | int = -1) -> str:
     that holds a checkpoint (folder names can be copied or renamed; the record travels with them)."""
     root = experiment_dir(experiment_name)
     if str(load_run) not in ("-1", ""):
-        path = load_run if os.path.isabs(str(load_run)) else os.path.join(root, str(load_run))
+        path = os.path.join(root, str(load_run))  # an absolute load_run stays itself
         if not os.path.isdir(path):
             known = [os.path.join(root, d) for d in os.listdir(root)] if os.path.isdir(root) else []
-            newest = sorted((r for r in known if os.path.isdir(r)), key=started_at, reverse=True)[:5]
+            recent = sorted((r for r in known if os.path.isdir(r)), key=started_at, reverse=True)[:5]
             raise UserError(f"run '{load_run}' not found: looked for {path}"
-                            + (f"; the newest runs there: {', '.join(map(os.path.basename, newest))}" if newest else ""))
+                            + (f"; the newest runs there: {', '.join(map(os.path.basename, recent))}" if recent else ""))
         return path
-    runs = [os.path.join(root, d) for d in os.listdir(root)] if os.path.isdir(root) else []
-    runs = [r for r in runs if os.path.isdir(r) and checkpoints(r)]
+    folders = [os.path.join(root, d) for d in os.listdir(root)] if os.path.isdir(root) else []
+    runs = [r for r in folders if os.path.isdir(r) and checkpoints(r)]
     if not runs:
         raise UserError(f"no run with a checkpoint found: looked in {root}")
     newest = max(runs, key=started_at)

@@ -47,7 +47,7 @@ def to_dict(obj) -> dict:
     """A config instance as plain nested dicts (for yaml and for rsl_rl)."""
     if not _is_group(obj):
         return obj
-    result = {}
+    result: dict = {}
     for key in config_keys(obj):
         value = getattr(obj, key)
         if _is_group(value):
@@ -91,7 +91,7 @@ def derive(base: type, name: str, values: dict, path: str = "", layer: str = "")
     """A subclass of config class `base` named `name` with nested `values` overriding its settings,
     as a hand-written `class name(base)` with nested group subclasses would. `layer` names where the
     values come from, for --print_config (envs/base/config_layers.py)."""
-    attrs = {"_layer": layer} if layer else {}
+    attrs: dict[str, object] = {"_layer": layer} if layer else {}
     for key, value in values.items():
         current = _known(base, key, path)
         if isinstance(value, dict) and inspect.isclass(current):
