@@ -17,7 +17,7 @@ import copy
 import os
 import random
 import weakref
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import torch
@@ -30,10 +30,12 @@ from humanoid_gym.envs.base.legged_robot import LeggedRobot
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
 from humanoid_gym.evaluation.evaluator import STOP_RULES, Evaluator, StopRule
 from humanoid_gym.evaluation.protocol import apply_evaluation_overrides
-from humanoid_gym.rl.methods import apply_method, run_tag, saved_method
+from humanoid_gym.rl.methods import apply_method, method_label, run_tag, saved_method
+from humanoid_gym.rl.profiles import resolve_ppo_profile
 from humanoid_gym.rl.runner import Runner, rsl_rl_config
+from humanoid_gym.rl.skill_files import check_skill_sources
 from humanoid_gym.utils import runs
-from humanoid_gym.utils.cli import CPU_NUM_ENVS, check_task, default_device, is_verbose
+from humanoid_gym.utils.cli import CPU_NUM_ENVS, check_seed, check_task, default_device, is_verbose
 from humanoid_gym.utils.config_check import check_saved_types, check_values
 from humanoid_gym.utils.errors import UserError
 
@@ -103,10 +105,17 @@ class TaskRegistry:
         train_cfg = copy.deepcopy(self.train_cfgs[name])
         if layers is not None:
             layers.record_classes(self.env_cfgs[name], self.train_cfgs[name])
-        without = None
-        if saved is not None and method is None:
-            method, without = saved_method(saved)
+        without, chosen = None, method is not None or skills is not None
+        saved_name, saved_without = saved_method(saved) if saved is not None else (None, [])
+        if saved is not None and not chosen:
+            method, without = saved_name, saved_without
         apply_method(train_cfg, name, method, skills, without)
+        if chosen and saved_name is not None and \
+                (train_cfg.method.name, list(train_cfg.method.without)) != (saved_name, list(saved_without)):
+            trained = saved_name + (" w/o " + ", ".join(saved_without) if saved_without else "")
+            run = os.path.dirname(where) if where.endswith(runs.CONFIG_FILE) else where
+            raise UserError(f"run {run} trained {trained}, not {method_label(train_cfg)}: a resumed run continues "
+                            "with its own method and skills (drop --method and --skills, or start a new run)")
         method_env = getattr(train_cfg.method, "env", None)
         if method_env is not None:  # a method's own env settings (DreamerV3: 16 worlds, final observations)
             update_from_dict(env_cfg, {"env": to_dict(method_env)}, "env.")
@@ -160,11 +169,12 @@ class TaskRegistry:
             if name is None:
                 raise UserError("make_alg_runner needs the task name to record its run (or log_root=None)")
             experiment = r.experiment_name if log_root == "default" else log_root
-            log_dir = runs.new_run_dir(experiment, run_folder_name(env.cfg, train_cfg))
-            runs.save_config(log_dir, name, *config_dicts(env.cfg, train_cfg))
+            folder = runs.RunFolder(experiment, run_folder_name(env.cfg, train_cfg))
+            folder.save_config(name, *config_dicts(env.cfg, train_cfg))
+            log_dir = folder.path
         runner = build_runner(env, train_cfg, log_dir, *make_evaluator(env, train_cfg))
-        if made_here:  # train.py marks its runs itself; a script of legged_gym's kind cannot
-            weakref.finalize(runner, _close_run, str(log_dir))
+        if made_here:  # train.py ends its runs itself; a script of legged_gym's kind cannot
+            weakref.finalize(runner, folder.close, "process exited")
         if resume_path is not None:
             runner.load(resume_path)
             print(f"resuming from {resume_path} at iteration {runner.current_learning_iteration}", flush=True)
@@ -261,14 +271,6 @@ def make_evaluator(env, train_cfg) -> tuple[Evaluator | None, StopRule | None]:
                                evaluator.env.idle_error(), r.min_env_steps)
 
 
-def _close_run(run_dir: str) -> None:
-    """When a run's runner goes (or its process exits): a folder without a checkpoint is removed,
-    one with a checkpoint is recorded as ended, so -1 takes it. A killed process never gets here."""
-    runs.remove_if_unfinished(run_dir)
-    if os.path.isdir(run_dir) and runs.ended_how(run_dir) is None:
-        runs.mark_ended(run_dir, "process exited")
-
-
 def config_dicts(env_cfg, train_cfg) -> tuple[dict, dict]:
     return to_dict(env_cfg), to_dict(train_cfg)
 
@@ -284,6 +286,68 @@ def locate_run(experiment_name: str, load_run=None, checkpoint=None) -> tuple[st
     newest run that ended, its last checkpoint)."""
     run_dir = runs.find_run(experiment_name, -1 if load_run is None else load_run)
     return run_dir, runs.find_checkpoint(run_dir, -1 if checkpoint is None else checkpoint)
+
+
+# ------------------------------------------------------------------------------ a training run
+class TrainingSetup(NamedTuple):
+    env_cfg: Any
+    train_cfg: Any
+    where: str  # where the values came from: the task's config, or a resumed run's config.yaml
+    resume_path: str | None  # the checkpoint a resumed run continues from
+    profile: str | None  # the PPO profile applied here (None: a resumed run's saved values stand)
+
+
+def resolve_training(args, method: str | None = None, skills: list[str] | None = None,
+                     vision: list[str] | None = None, layers: ConfigLayers | None = None) -> TrainingSetup:
+    """What train.py trains, each layer applied once in this order: the task's config classes, the
+    method and its skills, (--resume) the run's saved config.yaml, the command line, the vision
+    groups, the CPU default of worlds, the PPO profile; `layers` records them for --print_config.
+    Checks everything that needs no env: the run to continue and its checkpoint, the values, the seed,
+    the skills' sources."""
+    check_task(args.task, task_registry.task_names())
+    registered = task_registry.train_cfgs[args.task].runner
+    saved, where, run, resume_path = None, f"the config of {args.task}", None, None
+    if args.resume or registered.resume:
+        run, resume_path = locate_run(args.experiment_name or registered.experiment_name,
+                                      registered.load_run if args.load_run is None else args.load_run,
+                                      registered.checkpoint if args.checkpoint is None else args.checkpoint)
+        runs.load_checkpoint(resume_path)  # a broken checkpoint fails before the env is built
+        saved = runs.load_config(run)
+        if saved.get("task") != args.task:
+            raise UserError(f"run {run} was trained on task '{saved.get('task')}', not '{args.task}'")
+        # the run's config.yaml wins over the task's config classes, hand edits included, as when
+        # play.py and evaluate.py rebuild it; the flags given still override it
+        where = os.path.join(run, runs.CONFIG_FILE)
+    env_cfg, train_cfg = task_registry.get_cfgs(args.task, saved=saved, method=method, skills=skills, where=where,
+                                                layers=layers)
+    update_cfg_from_args(None, train_cfg, args)  # make_env applies the env's part
+    if run is not None:
+        if args.num_envs is None:  # the CPU's small default is for new runs: a resumed run keeps its worlds
+            args.num_envs = int(env_cfg.env.num_envs)
+            print(f"resuming with the run's own {args.num_envs} envs (--num_envs changes it)", flush=True)
+        # make_alg_runner loads the checkpoint checked here, not one that -1 finds later
+        train_cfg.runner.load_run = os.path.basename(run)
+        train_cfg.runner.checkpoint = next(it for it, path in runs.checkpoints(run) if path == resume_path)
+    if vision is not None:
+        env_cfg.vision.groups = list(vision)
+    if layers is not None:
+        if cpu_default_num_envs(env_cfg, args) is not None:  # its own layer: no flag set it
+            update_cfg_from_args(env_cfg, None, args)
+            layers.record("CPU default (no --num_envs)", env_cfg, None)
+        update_cfg_from_args(env_cfg, None, args)
+        layers.record("command line", env_cfg, train_cfg)
+    profile = resolve_ppo_profile(train_cfg, args.device, getattr(args, "profile", None))
+    if layers is not None:
+        if profile is not None:
+            layers.record(f"PPO profile: {profile}", None, train_cfg)
+        return TrainingSetup(env_cfg, train_cfg, where, resume_path, profile)
+    if train_cfg.runner.max_iterations < 1:
+        raise UserError(f"max_iterations must be at least 1 ({where} says {train_cfg.runner.max_iterations})")
+    check_values(*config_dicts(env_cfg, train_cfg), where)
+    train_cfg.seed = check_seed(train_cfg.seed, "seed")  # a config's -1 draws one, as --seed=-1 does
+    if getattr(train_cfg.policy, "skills", None):  # a blended task: its skills must exist first
+        check_skill_sources(train_cfg.policy.skills, env_cfg.asset.name)
+    return TrainingSetup(env_cfg, train_cfg, where, resume_path, profile)
 
 
 # ------------------------------------------------------------------------- rebuilding a trained run

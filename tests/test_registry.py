@@ -390,3 +390,22 @@ def test_no_robot_entry_restates_a_default():
             if lookup(base, path) == value:
                 restated.setdefault(entry.robot.name, []).append(f"{key}: {'.'.join(path)} = {value}")
     assert not restated, restated
+
+
+def test_a_resumed_run_keeps_its_method_and_says_so_when_another_is_asked_for():
+    """get_cfgs with a saved config and --method applies the method once and refuses one the run was
+    not trained with (train.py's resume); without --method the saved one is taken."""
+    from humanoid_gym.envs.base.base_config import to_dict
+    from humanoid_gym.utils import task_registry
+    from humanoid_gym.utils.errors import UserError
+
+    env_cfg, train_cfg = task_registry.get_cfgs("h1_packagelift")  # SkillBlender, both skills
+    saved = {"task": "h1_packagelift", "env": to_dict(env_cfg), "train": to_dict(train_cfg)}
+    where = "/somewhere/logs/h1_packagelift/run_x/config.yaml"
+    assert task_registry.get_cfgs("h1_packagelift", saved=saved, where=where)[1].method.name == "skillblender"
+    assert task_registry.get_cfgs("h1_packagelift", saved=saved, method="skillblender", where=where)[1].method.name \
+        == "skillblender"
+    with pytest.raises(UserError, match=r"run /somewhere/logs/h1_packagelift/run_x trained skillblender, not ppo"):
+        task_registry.get_cfgs("h1_packagelift", saved=saved, method="ppo", where=where)
+    with pytest.raises(UserError, match="trained skillblender, not skillblender w/o squatting"):
+        task_registry.get_cfgs("h1_packagelift", saved=saved, skills=["reaching"], where=where)

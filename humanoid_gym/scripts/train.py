@@ -2,16 +2,16 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import sys
 
 from humanoid_gym.envs.base.vision_groups import parse_groups
 from humanoid_gym.rl.distributed import local_device_and_seed
-from humanoid_gym.rl.methods import method_cfg, method_label, parse_skills, saved_method
-from humanoid_gym.rl.skill_files import check_catalog_task_skills, check_skill_sources
+from humanoid_gym.rl.methods import method_cfg, parse_skills
+from humanoid_gym.rl.skill_files import check_catalog_task_skills
 from humanoid_gym.utils import runs
-from humanoid_gym.utils.cli import TRAIN_FLAGS, check_seed, get_args, run_main
-from humanoid_gym.utils.config_check import check_values
+from humanoid_gym.utils.cli import TRAIN_FLAGS, get_args, run_main
 from humanoid_gym.utils.errors import UserError
 
 EXAMPLE = ("python humanoid_gym/scripts/train.py --task=h1_walking --num_envs=4096\n"
@@ -58,103 +58,44 @@ def check_command_line(args) -> None:
 def train(args) -> str | None:
     """Returns the run folder (None for --print_config, which builds nothing)."""
     method, skills, vision = check_flags(args)  # again: train() is also called with flags of its callers
-
+    print_config = getattr(args, "print_config", False)
     # the seconds of the imports below are said (not where they are loaded already, or for YAML output)
-    if not getattr(args, "print_config", False) and "humanoid_gym.registry" not in sys.modules:
+    if not print_config and "humanoid_gym.registry" not in sys.modules:
         print("loading torch, warp and mujoco", flush=True)
-    from humanoid_gym.registry import (
-        config_dicts,
-        config_layers,
-        cpu_default_num_envs,
-        locate_run,
-        run_folder_name,
-        task_registry,
-        update_cfg_from_args,
-    )
-    from humanoid_gym.rl.profiles import resolve_ppo_profile
+    from humanoid_gym.registry import config_dicts, config_layers, resolve_training, run_folder_name, task_registry
 
-    layers = config_layers() if getattr(args, "print_config", False) else None
-    # fails fast on an unknown task, method or skill
-    env_cfg, train_cfg = task_registry.get_cfgs(args.task, method=method, skills=skills, layers=layers)
-    update_cfg_from_args(None, train_cfg, args)  # make_env applies the env's part
-    where = f"the config of {args.task}"
-    resume_path = None
-    if train_cfg.runner.resume:
-        r = train_cfg.runner
-        run, resume_path = locate_run(r.experiment_name, r.load_run, r.checkpoint)
-        runs.load_checkpoint(resume_path)  # a broken checkpoint fails before the env is built
-        saved = runs.load_config(run)
-        if saved.get("task") != args.task:
-            raise UserError(f"run {run} was trained on task '{saved.get('task')}', not '{args.task}'")
-        saved_name, saved_without = saved_method(saved)
-        if (method is not None or skills is not None) and saved_name is not None and \
-                (train_cfg.method.name, list(train_cfg.method.without)) != (saved_name, saved_without):
-            trained = saved_name + (" w/o " + ", ".join(saved_without) if saved_without else "")
-            raise UserError(f"run {run} trained {trained}, not {method_label(train_cfg)}: a resumed run continues "
-                            "with its own method and skills (drop --method and --skills, or start a new run)")
-        # the run's config.yaml wins over the task's config classes, hand edits included, as when
-        # play.py and evaluate.py rebuild it; the flags given still override it
-        where = os.path.join(run, runs.CONFIG_FILE)
-        layers = config_layers() if layers is not None else None
-        env_cfg, train_cfg = task_registry.get_cfgs(args.task, saved=saved, where=where, layers=layers)
-        update_cfg_from_args(None, train_cfg, args)
-        if args.num_envs is None:  # the CPU's small default is for new runs: a resumed run keeps its worlds
-            args.num_envs = int(env_cfg.env.num_envs)
-            print(f"resuming with the run's own {args.num_envs} envs (--num_envs changes it)", flush=True)
-        # make_alg_runner loads the checkpoint checked here, not one that -1 finds later
-        train_cfg.runner.load_run = os.path.basename(run)
-        train_cfg.runner.checkpoint = next(it for it, path in runs.checkpoints(run) if path == resume_path)
-    if vision is not None:
-        env_cfg.vision.groups = list(vision)
+    layers = config_layers() if print_config else None
+    setup = resolve_training(args, method, skills, vision, layers)
+    env_cfg, train_cfg = setup.env_cfg, setup.train_cfg
     if layers is not None:
-        if cpu_default_num_envs(env_cfg, args) is not None:  # its own layer: no flag set it
-            update_cfg_from_args(env_cfg, None, args)
-            layers.record("CPU default (no --num_envs)", env_cfg, None)
-        update_cfg_from_args(env_cfg, None, args)
-        layers.record("command line", env_cfg, train_cfg)
-    profile = resolve_ppo_profile(train_cfg, args.device, getattr(args, "profile", None))
-    if layers is not None:
-        if profile is not None:
-            layers.record(f"PPO profile: {profile}", None, train_cfg)
-        print(layers.yaml(f"train.py --task={args.task}: " + (f"resuming {where}" if resume_path else "a new run")),
-              end="")
+        what = f"resuming {setup.where}" if setup.resume_path else "a new run"
+        print(layers.yaml(f"train.py --task={args.task}: {what}"), end="")
         return None
-    if train_cfg.runner.max_iterations < 1:
-        raise UserError(f"max_iterations must be at least 1 ({where} says {train_cfg.runner.max_iterations})")
-    check_values(*config_dicts(env_cfg, train_cfg), where)
-    train_cfg.seed = check_seed(train_cfg.seed, "seed")  # a config's -1 draws one, as --seed=-1 does
     args.device, args.seed, is_main_rank = local_device_and_seed(args.device, train_cfg.seed)
-    if getattr(train_cfg.policy, "skills", None):  # a blended task: its skills must exist first
-        check_skill_sources(train_cfg.policy.skills, env_cfg.asset.name)
-
-    run_dir = runs.new_run_dir(train_cfg.runner.experiment_name, run_folder_name(env_cfg, train_cfg)) \
-        if is_main_rank else None
-    try:
+    folder = runs.RunFolder(train_cfg.runner.experiment_name, run_folder_name(env_cfg, train_cfg)) if is_main_rank else None
+    with folder or contextlib.nullcontext():
         env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
         runner, train_cfg = task_registry.make_alg_runner(env, args.task, train_cfg=train_cfg, log_root=None,
-                                                          log_dir=run_dir)
-        if run_dir is not None:
-            runs.save_config(run_dir, args.task, *config_dicts(env_cfg, train_cfg))
-            profiled = f" (PPO profile: {profile})" if profile is not None and train_cfg.method.name != "dreamerv3" else ""
-            print(f"run folder: {run_dir}{profiled}", flush=True)
+                                                          log_dir=folder.path if folder else None)
+        if folder is not None:
+            folder.save_config(args.task, *config_dicts(env_cfg, train_cfg))
+            ppo = setup.profile is not None and train_cfg.method.name != "dreamerv3"
+            print(f"run folder: {folder.path}" + (f" (PPO profile: {setup.profile})" if ppo else ""), flush=True)
         try:
             runner.learn(train_cfg.runner.max_iterations, init_at_random_ep_len=True)
         except KeyboardInterrupt:  # Ctrl-C (or timeout --signal=INT) keeps what was learned so far
-            if run_dir is not None and runner.env_steps > runner.env_steps_before:  # something was learned here
-                path = os.path.join(run_dir, f"model_{runner.current_learning_iteration}.pt")
+            if folder is not None and runner.env_steps > runner.env_steps_before:  # something was learned here
+                path = os.path.join(folder.path, f"model_{runner.current_learning_iteration}.pt")
                 runner.save(path)
-                runs.mark_ended(run_dir, "interrupted", env_steps=runner.env_steps)
+                folder.end("interrupted", env_steps=runner.env_steps)
                 print(f"interrupted: saved {path}", flush=True)
             raise  # run_main exits with 130, so a shell or a job queue sees the run was stopped
-        if run_dir is not None:
-            how = f"stopped: {runner.stop_reason}" if runner.stopped_at is not None else "completed"
-            runs.mark_ended(run_dir, how, env_steps=runner.env_steps)
-    finally:
-        if run_dir is not None:
-            runs.remove_if_unfinished(run_dir)
-    if run_dir is not None:
-        print(f"done: {run_dir}")
-    return run_dir
+        if folder is not None:
+            folder.end(f"stopped: {runner.stop_reason}" if runner.stopped_at is not None else "completed",
+                       env_steps=runner.env_steps)
+    if folder is not None:
+        print(f"done: {folder.path}")
+    return folder.path if folder is not None else None
 
 
 def main() -> None:

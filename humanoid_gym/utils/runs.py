@@ -205,6 +205,34 @@ def remove_if_unfinished(run_dir: str) -> None:
             os.rmdir(parent)
 
 
+class RunFolder:
+    """A training run's folder for its whole life: made now (new_run_dir), its config.yaml written by
+    save_config(), how it ended recorded by end(), and on close() (leaving a `with`) removed if it
+    never got a checkpoint, so a run that fails early leaves nothing behind."""
+
+    def __init__(self, experiment_name: str, run_name: str = "") -> None:
+        self.path = new_run_dir(experiment_name, run_name)
+
+    def save_config(self, task: str, env_cfg: dict, train_cfg: dict) -> None:
+        save_config(self.path, task, env_cfg, train_cfg)
+
+    def end(self, how: str, env_steps: int | None = None) -> None:
+        mark_ended(self.path, how, env_steps)
+
+    def close(self, unended: str | None = None) -> None:
+        """Remove the folder if it holds no checkpoint; else, with `unended`, record that as how a
+        run that has not recorded its end ended (a legged_gym script's runner going away)."""
+        remove_if_unfinished(self.path)
+        if unended is not None and os.path.isdir(self.path) and ended_how(self.path) is None:
+            self.end(unended)
+
+    def __enter__(self) -> "RunFolder":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
 def store_code_state(run_dir: str) -> None:
     """git/<checkout>.diff in a run folder: this project's commit, status and diff, as rsl_rl's
     runner writes it for PPO runs (runners of our own call this); nothing outside a git checkout."""
