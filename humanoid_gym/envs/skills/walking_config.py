@@ -103,3 +103,7 @@ class WalkingCfgPPO(LeggedRobotCfgPPO):
     class runner(LeggedRobotCfgPPO.runner):
         # walking on rough tiles: the reference trains 3.7e9 transitions; 20M is ~5 h on one CPU core
         min_env_steps = 20_000_000
+        # its 20 rollouts (one 24 s episode each, one command: no easier first goal to over-weight)
+        # side by side: on an H200 the default 4 worlds x 5 rounds took ~130 s an evaluation, 2/3 of
+        # the wall-clock of 4,096-world training
+        eval_worlds = 20
