@@ -97,12 +97,12 @@ def test_group_shapes_follow_the_config(boxpush):
     assert obs["segmentation"].shape == (2, 1, 24, 32) and obs["points"].shape == (2, 3 * 64)
     assert 0 <= obs["rgb"].min() and obs["rgb"].max() <= 1 and 0 < obs["depth"].min() and obs["depth"].max() <= 1
     stepped, *_ = boxpush.step(torch.zeros(2, boxpush.num_actions))
-    assert set(stepped.keys()) == {"policy", "critic", "rgb", "depth", "segmentation", "points"}
+    assert set(stepped.keys()) == {"policy", "critic", "gait_clock", "rgb", "depth", "segmentation", "points"}
 
 
 def test_no_vision_renders_nothing(h1_walking_env):
     assert h1_walking_env.vision is None
-    assert set(h1_walking_env.get_observations().keys()) == {"policy", "critic"}
+    assert set(h1_walking_env.get_observations().keys()) == {"policy", "critic", "gait_clock"}
 
 
 @pytest.mark.parametrize("change, message", [
