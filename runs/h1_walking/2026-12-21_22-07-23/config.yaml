@@ -1,5 +1,5 @@
 task: h1_walking
-started: '2026-12-21T21:02:55.621828'
+started: '2026-12-21T22:09:03.756403'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -333,13 +333,13 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: -1
+    checkpoint: 299
     eval_interval: 100
     eval_rollouts: 20
-    eval_worlds: 4
+    eval_worlds: 20
     experiment_name: h1_walking
     full_log_interval: 50
-    load_run: -1
+    load_run: 2026-12-21_21-01-00
     logger: tensorboard
     max_iterations: 37503
     min_env_steps: 20000000
@@ -347,7 +347,7 @@ train:
     plateau_min_improvement: 0.05
     plateau_patience: 5
     profile: reference
-    resume: false
+    resume: true
     run_name: ''
     save_interval: 100
     stop_rule: evaluation
@@ -355,5 +355,5 @@ train:
   seed: 5
 ended:
   how: interrupted
-  at: '2026-12-21T21:13:43'
-  env_steps: 29491200
+  at: '2026-12-21T22:09:41'
+  env_steps: 35979264
