@@ -1,5 +1,5 @@
 task: h1_buttonpress
-started: '2026-12-21T19:44:50.996183'
+started: '2026-12-21T20:53:09.827005'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -153,7 +153,7 @@ env:
     - waist
     - arms
   sim:
-    backend: warp
+    backend: mujoco
     capture_env_step: false
     cone: pyramidal
     dt: 0.005
@@ -303,13 +303,13 @@ train:
           activation: elu
           obs_normalization: true
   runner:
-    checkpoint: 1618
+    checkpoint: 2174
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_buttonpress
     full_log_interval: 50
-    load_run: 2026-12-21_17-39-38_skillblender_wo_walking
+    load_run: 2026-12-21_19-44-45_skillblender_wo_walking
     logger: tensorboard
     max_iterations: 15001
     min_env_steps: 20000000
@@ -325,5 +325,5 @@ train:
   seed: 5
 ended:
   how: interrupted
-  at: '2026-12-21T20:11:25'
-  env_steps: 6681600
+  at: '2026-12-21T22:29:08'
+  env_steps: 20219904
