@@ -17,25 +17,35 @@ import os
 import yaml
 
 
-def eval_curve(run_dir: str) -> tuple[list[float], list[float], list[float]]:
-    """(env-steps, minutes, Eval/error) at each evaluation of the run and of the chunks in its events."""
+def eval_curve(run_dir: str, chunk_envs: list[int] | None = None) -> tuple[list[float], list[float], list[float]]:
+    """(env-steps, minutes, Eval/error) at each evaluation of the run and of the chunks in its events.
+    Env-steps are Eval/env_steps where the events have them, else counted from the iterations with
+    `chunk_envs` (worlds of each chunk, oldest first; default: the run's own config's for all)."""
     from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
     with open(os.path.join(run_dir, "config.yaml")) as f:
         saved = yaml.safe_load(f)
-    per_iteration = int(saved["train"]["runner"]["num_steps_per_env"]) * int(saved["env"]["env"]["num_envs"])
-    chunks = []  # (first and last wall time of an events file, its evaluations)
+    steps_per_env = int(saved["train"]["runner"]["num_steps_per_env"])
+    chunks = []  # (first and last wall time of an events file, its evaluations, their env-steps if logged)
     for path in glob.glob(os.path.join(run_dir, "events.out.tfevents.*")):
         acc = EventAccumulator(path, size_guidance={"scalars": 0})
         acc.Reload()
-        times = [e.wall_time for tag in acc.Tags().get("scalars", []) for e in acc.Scalars(tag)]
-        evals = acc.Scalars("Eval/error") if "Eval/error" in acc.Tags().get("scalars", []) else []
+        tags = acc.Tags().get("scalars", [])
+        times = [e.wall_time for tag in tags for e in acc.Scalars(tag)]
+        evals = acc.Scalars("Eval/error") if "Eval/error" in tags else []
+        logged = {e.step: e.value for e in acc.Scalars("Eval/env_steps")} if "Eval/env_steps" in tags else {}
         if times:
-            chunks.append((min(times), max(times), evals))
-    steps, minutes, errors, before = [], [], [], 0.0
-    for start, end, evals in sorted(chunks, key=lambda c: c[0]):
+            chunks.append((min(times), max(times), evals, logged))
+    chunks.sort(key=lambda c: c[0])
+    envs = chunk_envs or [int(saved["env"]["env"]["num_envs"])] * len(chunks)
+    if len(envs) != len(chunks):
+        raise SystemExit(f"{run_dir}: {len(chunks)} chunks of events, {len(envs)} world counts given")
+    steps, minutes, errors, before, counted, last_it = [], [], [], 0.0, 0.0, -1
+    for (start, end, evals, logged), worlds in zip(chunks, envs):
         for e in evals:
-            steps.append((e.step + 1) * per_iteration)
+            counted += (e.step - last_it) * steps_per_env * worlds
+            last_it = e.step
+            steps.append(logged.get(e.step, counted))
             minutes.append((before + e.wall_time - start) / 60.0)
             errors.append(e.value)
         before += end - start  # the gaps between chunks (other sessions) do not count
@@ -44,7 +54,7 @@ def eval_curve(run_dir: str) -> tuple[list[float], list[float], list[float]]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("runs", nargs="+", help="LABEL=run folder")
+    parser.add_argument("runs", nargs="+", help="LABEL=run folder[@worlds of each chunk, oldest first]")
     parser.add_argument("--out", required=True)
     parser.add_argument("--threshold", type=float, default=None, help="the task's success threshold, drawn as a line")
     parser.add_argument("--title", default="")
@@ -55,9 +65,16 @@ def main() -> None:
     import matplotlib.pyplot as plt
 
     fig, (by_steps, by_time) = plt.subplots(1, 2, figsize=(11, 3.8), sharey=True)
+    top = 0.0
     for spec in args.runs:
         label, _, run = spec.partition("=")
-        steps, minutes, errors = eval_curve(run)
+        run, _, envs = run.partition("@")  # LABEL=run@128,128,4096: each chunk's worlds
+        steps, minutes, errors = eval_curve(run, [int(n) for n in envs.split(",")] if envs else None)
+        # an evaluation whose Error is off any scale (a world that blew up) is named, not drawn to scale
+        for s_, e in zip(steps, errors):
+            if not e < 10.0:
+                print(f"{label}: evaluation at {s_ / 1e6:.1f}M env-steps has Error {e:.3g}: above the plot")
+        top = max([top] + [e for e in errors if e < 10.0])
         by_steps.plot([s / 1e6 for s in steps], errors, marker=".", label=label)
         by_time.plot(minutes, errors, marker=".", label=label)
     for ax, xlabel in ((by_steps, "env-steps [M]"), (by_time, "wall-clock of training [min]")):
@@ -66,6 +83,7 @@ def main() -> None:
         ax.set_xlabel(xlabel)
         ax.grid(alpha=0.3)
     by_steps.set_ylabel("Eval/error (paper protocol)")
+    by_steps.set_ylim(0.0, 1.1 * top if top > 0 else None)
     by_time.legend(fontsize=8)
     fig.suptitle(args.title, fontsize=10)
     fig.tight_layout()

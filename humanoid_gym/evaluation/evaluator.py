@@ -98,6 +98,8 @@ def judge(evaluator: Evaluator, stop_rule: StopRule | None, policy, writer, it: 
     if writer is not None:
         for key in ("error_mean", "success_rate", "falls"):
             writer.add_scalar(f"Eval/{key.removesuffix('_mean')}", result[key], it)
+        if env_steps is not None:  # a run's chunks may differ in worlds: tools/plot_eval.py's x-axis
+            writer.add_scalar("Eval/env_steps", float(env_steps), it)
     print(f"evaluation at iteration {it}: Error {result['error_mean']:.4g}, success "
           f"{result['success_rate']:.0%}, falls {result['falls']}/{result['rollouts']}", flush=True)
     falls = result["falls"] / max(result["rollouts"], 1)
