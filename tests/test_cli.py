@@ -206,7 +206,7 @@ def test_training_output_is_quiet_and_plain_when_piped(tmp_path):
     lines = out.stdout.splitlines()
     # a line per stage before the first iteration: the seconds of imports and env builds are not silent
     assert lines[:3] == ["loading torch, warp and mujoco", "building h1_walking: 2 worlds on cpu, MuJoCo Warp",
-                         "building the in-training evaluation: 4 worlds on cpu, MuJoCo Warp"]
+                         "building the in-training evaluation: 20 worlds on cpu, MuJoCo Warp"]
     assert lines[3].startswith("run folder: " + str(tmp_path / "logs" / "h1_walking"))
     compact = [line for line in lines if line.startswith("it 1/3 ")]
     assert compact and "steps/s" in compact[0] and "ETA" in compact[0]
