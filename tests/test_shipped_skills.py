@@ -72,7 +72,7 @@ def test_a_goal_skill_closes_on_its_goal(skill, error):
     assert last.mean() < 0.05
 
 
-@pytest.mark.parametrize("skill", ["reaching", "squatting"])
+@pytest.mark.parametrize("skill", ["reaching", "squatting", pytest.param("walking", marks=pytest.mark.slow)])
 def test_the_readme_command_evaluates_a_shipped_skill_file(skill, monkeypatch, capsys):
     """`evaluate.py --skill=<file>`, as the README's Results give it, on a few rollouts."""
     from helpers import run_script
@@ -85,4 +85,4 @@ def test_the_readme_command_evaluates_a_shipped_skill_file(skill, monkeypatch, c
     assert code == 0, err
     row = next(line for line in out.splitlines() if line.startswith(f"| {ROBOT}_{skill} "))
     error = float(row.split("|")[3].split("±")[0])
-    assert error < 0.05, row
+    assert error < {"walking": 0.2}.get(skill, 0.05), row  # walking's threshold is in m/s

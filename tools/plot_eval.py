@@ -34,20 +34,23 @@ def eval_curve(run_dir: str, chunk_envs: list[int] | None = None) -> tuple[list[
         times = [e.wall_time for tag in tags for e in acc.Scalars(tag)]
         evals = acc.Scalars("Eval/error") if "Eval/error" in tags else []
         logged = {e.step: e.value for e in acc.Scalars("Eval/env_steps")} if "Eval/env_steps" in tags else {}
+        its = [e.step for e in acc.Scalars("Train/mean_reward")] if "Train/mean_reward" in tags else []
         if times:
-            chunks.append((min(times), max(times), evals, logged))
+            chunks.append((min(times), max(times), evals, logged, (min(its), max(its)) if its else None))
     chunks.sort(key=lambda c: c[0])
     envs = chunk_envs or [int(saved["env"]["env"]["num_envs"])] * len(chunks)
     if len(envs) != len(chunks):
         raise SystemExit(f"{run_dir}: {len(chunks)} chunks of events, {len(envs)} world counts given")
-    steps, minutes, errors, before, counted, last_it = [], [], [], 0.0, 0.0, -1
-    for (start, end, evals, logged), worlds in zip(chunks, envs):
+    steps, minutes, errors, before, done_steps, done_it = [], [], [], 0.0, 0.0, -1
+    for (start, end, evals, logged, its), worlds in zip(chunks, envs):
+        first = its[0] if its else done_it + 1  # the chunk's own iterations, at its own worlds
         for e in evals:
-            counted += (e.step - last_it) * steps_per_env * worlds
-            last_it = e.step
-            steps.append(logged.get(e.step, counted))
+            steps.append(logged.get(e.step, done_steps + (e.step - first + 1) * steps_per_env * worlds))
             minutes.append((before + e.wall_time - start) / 60.0)
             errors.append(e.value)
+        if its:
+            done_steps += (its[1] - first + 1) * steps_per_env * worlds
+            done_it = its[1]
         before += end - start  # the gaps between chunks (other sessions) do not count
     return steps, minutes, errors
 

@@ -1,5 +1,5 @@
 task: h1_walking
-started: '2026-12-21T22:09:03.756403'
+started: '2026-12-21T22:11:52.975859'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -97,7 +97,7 @@ env:
     episode_length_s: 24.0
     final_observations: false
     gait_clock: true
-    num_envs: 4096
+    num_envs: 512
   evaluation:
     overrides:
       terrain:
@@ -210,7 +210,7 @@ env:
     - waist
     - arms
   sim:
-    backend: warp
+    backend: mujoco
     capture_env_step: false
     cone: pyramidal
     dt: 0.005
@@ -333,13 +333,13 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 299
+    checkpoint: 365
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 20
     experiment_name: h1_walking
     full_log_interval: 50
-    load_run: 2026-12-21_21-01-00
+    load_run: 2026-12-21_22-07-23
     logger: tensorboard
     max_iterations: 37503
     min_env_steps: 20000000
@@ -355,5 +355,5 @@ train:
   seed: 5
 ended:
   how: interrupted
-  at: '2026-12-21T22:09:41'
-  env_steps: 35979264
+  at: '2026-12-21T22:49:53'
+  env_steps: 40181760
