@@ -102,10 +102,11 @@ def _truncate(path):
     ("export_skill", []),
     ("train", ["--resume", "--max_iterations=1"]),
 ])
-def test_a_truncated_checkpoint_is_one_line(script, argv, run_copy, monkeypatch, capsys):
+def test_a_truncated_checkpoint_is_one_line(script, argv, run_copy, monkeypatch, capsys, tmp_path):
     _truncate(os.path.join(run_copy, "model_0.pt"))
     before = sorted(os.listdir(os.path.dirname(run_copy)))
-    flags = [] if script == "export_skill" else CPU
+    # export_skill writes elsewhere: the shipped walking.pt it would refuse to replace is not the point here
+    flags = [f"--out={tmp_path / 'walking.pt'}"] if script == "export_skill" else CPU
     one_error(run_script(script, "--task=h1_walking", *flags, *argv, monkeypatch=monkeypatch, capsys=capsys),
               "model_0.pt cannot be read", "truncated")
     assert sorted(os.listdir(os.path.dirname(run_copy))) == before  # no new run folder left behind
