@@ -167,11 +167,9 @@ class WalkingEnv(LeggedRobot):
         return torch.cat((goal, self.gait_clock()), dim=1) if self.cfg.env.gait_clock else goal
 
     def _critic_extras(self) -> torch.Tensor:
-        phase = 2 * math.pi * self.gait_phase()
         return torch.cat(
             (
-                torch.sin(phase)[:, None],
-                torch.cos(phase)[:, None],
+                self.gait_clock(),
                 self.dof_pos - self._reference_dof_pos(),
                 self._stance_mask().float(),
             ),
