@@ -105,3 +105,34 @@ def test_per_step_errors_are_pooled_over_every_live_step_and_shown_in_every_tabl
     assert float(parsed["step_error_v_x_mean"]) == pytest.approx(v_x_mean)
     # a table without per-step errors keeps its columns
     assert "per step" not in markdown_table([("h1_reaching run", summarize(_collect(), 0.05))])
+
+
+def test_a_world_reset_as_diverged_is_a_fall_whose_error_and_steps_count_in_no_mean():
+    # env 1's fall at step 3 is the simulator resetting a blown-up world (its last Error, 0.05, stands
+    # in for the 4.3e11 m one such world once scored)
+    collector = RolloutCollector(2)
+    for t in range(6):
+        collector.record(step_quantities(*_state(t)), torch.tensor(ERRORS[t]), torch.tensor(BOUNDARY[t]),
+                         torch.tensor(DONE[t]), torch.tensor(TIME_OUT[t]),
+                         diverged=torch.tensor([False, t == 3]))
+    assert [(r.env, r.fell, r.diverged) for r in collector.rollouts] == [
+        (0, False, False), (1, True, True), (0, False, False), (1, False, False)]
+    s = summarize(collector.rollouts, success_threshold=0.05, falls_in_error=True)
+    assert (s["falls"], s["diverged"]) == (1, 1)
+    # falls count in the paper protocol's Error, a diverged world does not: 0.03, 0.10, 0.04
+    assert s["error_mean"] == pytest.approx(0.17 / 3)
+    assert summarize(_collect(), 0.05, falls_in_error=True)["error_mean"] == pytest.approx(0.22 / 4)
+    assert s["steps"] == 7 and s["tilt"] == pytest.approx((6 * 0.2 + 1 * 0.3) / 7)  # its 3 steps are out
+    assert "| 1/4 (1 diverged) |" in markdown_table([("h1_packagelift run", s)])
+    assert list(csv.DictReader(io.StringIO(csv_table([("run", s)]))))[0]["diverged"] == "1"
+
+
+def test_a_finite_state_beyond_physics_is_unphysical():
+    from humanoid_gym.sim.state_bounds import MAX_COORDINATE, MAX_SPEED, unphysical
+
+    qpos, qvel = torch.zeros(5, 3), torch.zeros(5, 2)
+    qpos[1, 0] = 4.3e11  # finite, and a package no scene can throw that far
+    qvel[2, 1] = 2 * MAX_SPEED
+    qpos[3, 2] = float("nan")
+    qpos[4, 0], qvel[4, 0] = 0.5 * MAX_COORDINATE, 0.5 * MAX_SPEED  # fast and far, but within bounds
+    assert unphysical(qpos, qvel).tolist() == [False, True, True, True, False]

@@ -2,7 +2,7 @@
 
 Every `runner.eval_interval` iterations the current policy (deterministic actions) runs the paper
 protocol on evaluation worlds of its own (`Evaluator`), and the result goes to TensorBoard as
-Eval/error, Eval/success_rate, Eval/falls. `StopRule` reads those evaluations:
+Eval/error, Eval/success_rate, Eval/falls, Eval/diverged. `StopRule` reads those evaluations:
 
 - plateau (skills and tasks): the best Error so far improves when an evaluation is below
   best · (1 − plateau_min_improvement); after `plateau_patience` evaluations in a row without an
@@ -26,6 +26,7 @@ import math
 import torch
 
 from humanoid_gym.evaluation.rollouts import run_protocol
+from humanoid_gym.evaluation.tables import falls_cell
 
 STOP_RULES = ("evaluation", "none")
 
@@ -96,12 +97,12 @@ def judge(evaluator: Evaluator, stop_rule: StopRule | None, policy, writer, it: 
     `writer`, if any, and a console line) and read by `stop_rule`: (stop now, why, the summary)."""
     result = evaluator(policy)
     if writer is not None:
-        for key in ("error_mean", "success_rate", "falls"):
+        for key in ("error_mean", "success_rate", "falls", "diverged"):
             writer.add_scalar(f"Eval/{key.removesuffix('_mean')}", result[key], it)
         if env_steps is not None:  # a run's chunks may differ in worlds: tools/plot_eval.py's x-axis
             writer.add_scalar("Eval/env_steps", float(env_steps), it)
     print(f"evaluation at iteration {it}: Error {result['error_mean']:.4g}, success "
-          f"{result['success_rate']:.0%}, falls {result['falls']}/{result['rollouts']}", flush=True)
+          f"{result['success_rate']:.0%}, falls {falls_cell(result)}", flush=True)
     falls = result["falls"] / max(result["rollouts"], 1)
     reason = stop_rule.update(result["error_mean"], falls, env_steps) if stop_rule is not None else None
     return reason is not None, reason, result

@@ -8,6 +8,9 @@ step; the tests feed it synthetic ones.
   ends the rollout as a failure. Its Error (the last one before the reset) counts in the Error
   statistics when `falls_in_error` (the paper's protocol: the reference's Error is the last value
   before any reset) and is left out otherwise (the strict protocol); the fall count stands beside it.
+  A world the simulator reset as bad (its state left physics: sim/state_bounds.py) ends its rollout
+  as a fall that is also counted as `diverged`; its Error and its steps are garbage and count in no
+  mean (one such world once scored a package at 4.3e11 m).
 - Per-step errors (`env.evaluation_step_errors()`, e.g. walking's |v_x − command| and |v_y − command|):
   mean ± std pooled over every step of the collected rollouts, as the reference's logger printed them.
 - Over every step of the collected rollouts: Tilt = mean (|roll| + |pitch|) / 2 [rad], h = mean root
@@ -50,6 +53,7 @@ class Rollout:
     fell: bool
     steps: int  # steps whose state counts in the feasibility sums
     sums: dict[str, float] = field(default_factory=dict)
+    diverged: bool = False  # the simulator reset the world as bad: Error and sums are left out
 
 
 class RolloutCollector:
@@ -70,12 +74,15 @@ class RolloutCollector:
         self.step = 0
 
     def record(self, quantities: dict[str, torch.Tensor], error: torch.Tensor, boundary: torch.Tensor,
-               done: torch.Tensor, time_out: torch.Tensor, step_errors: dict[str, torch.Tensor] | None = None) -> None:
+               done: torch.Tensor, time_out: torch.Tensor, step_errors: dict[str, torch.Tensor] | None = None,
+               diverged: torch.Tensor | None = None) -> None:
         """One env step, with everything read after `env.step()` returned.
 
         A reset env already shows its next episode, so its step is not counted: a fall ends the
-        rollout as failed, a time-out closes a rollout still open (Error of the step before)."""
+        rollout as failed, a time-out closes a rollout still open (Error of the step before).
+        `diverged` (n,): worlds the simulator reset as bad in this step (a fall, marked so)."""
         done, time_out, boundary = done.bool(), time_out.bool(), boundary.bool()
+        diverged = torch.zeros_like(done) if diverged is None else diverged.bool() & done
         error = error.to(torch.float64)
         live = ~done
         values = dict(quantities)
@@ -88,20 +95,21 @@ class RolloutCollector:
             self.sums[k] += torch.where(live, value.to(torch.float64), 0.0)
         self.steps += live.long()
         fell = done & ~time_out
-        self._close(fell, self.prev_error, fell=True)
+        self._close(fell & diverged, self.prev_error, fell=True, diverged=True)
+        self._close(fell & ~diverged, self.prev_error, fell=True)
         self._close(live & boundary, error, fell=False)
         self._close(done & time_out & (self.steps > 0), self.prev_error, fell=False)
         self.prev_error = error.clone()
         self.step += 1
 
-    def _close(self, mask: torch.Tensor, error: torch.Tensor, fell: bool) -> None:
+    def _close(self, mask: torch.Tensor, error: torch.Tensor, fell: bool, diverged: bool = False) -> None:
         for i in torch.nonzero(mask).flatten().tolist():
             sums = {k: float(total[i]) for k, total in self.sums.items()}
             self.ended[i] += 1
             if self.ended[i] <= self.skip_first_rollouts or self.step < self.skip_first_steps:
                 self.skipped += 1
             else:
-                self.rollouts.append(Rollout(i, self.step, float(error[i]), fell, int(self.steps[i]), sums))
+                self.rollouts.append(Rollout(i, self.step, float(error[i]), fell, int(self.steps[i]), sums, diverged))
             for total in self.sums.values():
                 total[i] = 0.0
             self.steps[i] = 0
@@ -129,7 +137,7 @@ def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_
                 reset(dones)
             quantities = step_quantities(env.base_euler, env.root_pos[:, 2], env.torques, env.dof_vel)
             collector.record(quantities, env.evaluation_error(), env.rollout_boundary(), dones, extras["time_outs"],
-                             env.evaluation_step_errors())
+                             env.evaluation_step_errors(), getattr(env, "bad_world_buf", None))
             if on_step is not None:
                 on_step(collector.step)
             if progress is not None:
@@ -143,11 +151,14 @@ def summarize(rollouts: list[Rollout], success_threshold: float | None = None, f
               protocol: str = "") -> dict:
     """Error mean ± std (over every rollout if `falls_in_error`, else over those without a fall),
     success rate and falls (all rollouts; a fall always fails), and the feasibility means over every
-    step of all rollouts. `mean_success`: mean Error < threshold, the paper's success of a run."""
-    completed = np.array([r.error for r in rollouts if falls_in_error or not r.fell], dtype=np.float64)
+    step of all rollouts. A diverged rollout is a fall whose Error and steps count in no mean.
+    `mean_success`: mean Error < threshold, the paper's success of a run."""
+    completed = np.array([r.error for r in rollouts if (falls_in_error or not r.fell) and not r.diverged],
+                         dtype=np.float64)
     falls = sum(r.fell for r in rollouts)
-    steps = sum(r.steps for r in rollouts)
-    mean = {k: (sum(r.sums[k] for r in rollouts) / steps if steps else math.nan) for k in STEP_QUANTITIES}
+    measured = [r for r in rollouts if not r.diverged]
+    steps = sum(r.steps for r in measured)
+    mean = {k: (sum(r.sums[k] for r in measured) / steps if steps else math.nan) for k in STEP_QUANTITIES}
     if success_threshold is None or not rollouts:
         success = math.nan
     else:
@@ -155,8 +166,8 @@ def summarize(rollouts: list[Rollout], success_threshold: float | None = None, f
     error_mean = float(completed.mean()) if completed.size else math.nan
     step_errors = {}
     for key in sorted({k for r in rollouts for k in r.sums if k.startswith(STEP_ERROR) and not k.endswith("^2")}):
-        total = sum(r.sums.get(key, 0.0) for r in rollouts)
-        squares = sum(r.sums.get(key + "^2", 0.0) for r in rollouts)
+        total = sum(r.sums.get(key, 0.0) for r in measured)
+        squares = sum(r.sums.get(key + "^2", 0.0) for r in measured)
         m = total / steps if steps else math.nan
         step_errors[key.removeprefix(STEP_ERROR)] = (m, math.sqrt(max(squares / steps - m * m, 0.0)) if steps else math.nan)
     return {
@@ -164,6 +175,7 @@ def summarize(rollouts: list[Rollout], success_threshold: float | None = None, f
         "falls_in_error": falls_in_error,
         "rollouts": len(rollouts),
         "falls": falls,
+        "diverged": sum(r.diverged for r in rollouts),  # of the falls
         "error_mean": error_mean,
         "error_std": float(completed.std()) if completed.size else math.nan,
         "success_rate": success,

@@ -13,8 +13,8 @@ from humanoid_gym.evaluation.rollouts import STEP_QUANTITIES, Rollout
 HEADERS = ("run", "protocol", "Error", "success", "falls", "Tilt [rad]", "h [m]", "τ [N·m]", "P [W]", "P_ref [W]")
 LATEX_HEADERS = ("run", "protocol", "Error", "success", "falls", r"Tilt [rad]", r"$h$ [m]", r"$\tau$ [N$\cdot$m]",
                  r"$P$ [W]", r"$P_\mathrm{ref}$ [W]")
-CSV_FIELDS = ("run", "protocol", "rollouts", "falls", "falls_in_error", "error_mean", "error_std", "success_rate",
-              "success_threshold", "mean_success", "tilt", "height", "torque", "power", "power_ref", "steps",
+CSV_FIELDS = ("run", "protocol", "rollouts", "falls", "diverged", "falls_in_error", "error_mean", "error_std",
+              "success_rate", "success_threshold", "mean_success", "tilt", "height", "torque", "power", "power_ref", "steps",
               "env_steps")
 
 
@@ -46,6 +46,12 @@ def latex_tabular(header: list[str], body: list[str]) -> list[str]:
             r"\midrule", *body, r"\bottomrule", r"\end{tabular}"]
 
 
+def falls_cell(s: dict) -> str:
+    """e.g. "3/20", or "3/20 (1 diverged)" where the simulator reset worlds as bad."""
+    diverged = s.get("diverged", 0)  # (summaries written before it was counted have none)
+    return f"{s['falls']}/{s['rollouts']}" + (f" ({diverged} diverged)" if diverged else "")
+
+
 def _cells(label: str, s: dict, pm: str) -> list[str]:
     success = "–" if math.isnan(s["success_rate"]) else f"{100 * s['success_rate']:.0f}%"
     return [
@@ -53,7 +59,7 @@ def _cells(label: str, s: dict, pm: str) -> list[str]:
         s.get("protocol") or "–",
         error_cell(s, pm),
         success,
-        f"{s['falls']}/{s['rollouts']}",
+        falls_cell(s),
         _num(s["tilt"], 3),
         _num(s["height"], 3),
         _num(s["torque"], 2),

@@ -22,6 +22,7 @@ import numpy as np
 import torch
 
 from humanoid_gym.sim.lookup import ModelLookup
+from humanoid_gym.sim.state_bounds import unphysical
 from humanoid_gym.utils.errors import UserError
 
 # the Data fields the envs read or write (simulator.DATA_VIEWS less Warp's overflow bookkeeping)
@@ -126,9 +127,9 @@ class PlainSimulator(ModelLookup):
         self._read()
 
     def bad_worlds(self) -> torch.Tensor:
-        """Worlds whose state is non-finite, or that MuJoCo reset or cut short in the last step."""
-        finite = torch.isfinite(self.qpos).all(dim=1) & torch.isfinite(self.qvel).all(dim=1)
-        return ~finite | self._bad
+        """Worlds whose state has left physics (state_bounds.unphysical), or that MuJoCo reset or cut
+        short in the last step."""
+        return unphysical(self.qpos, self.qvel) | self._bad
 
     def deepest_contact(self) -> torch.Tensor:
         """(num_worlds,) the most negative contact distance [m] of each world (+inf without contacts);

@@ -20,6 +20,7 @@ import warp as wp
 
 from humanoid_gym.sim.lookup import ModelLookup
 from humanoid_gym.sim.memory import check_fits, size_text, world_bytes
+from humanoid_gym.sim.state_bounds import unphysical
 from humanoid_gym.utils.cli import is_verbose
 
 
@@ -230,9 +231,9 @@ class Simulator(ModelLookup):
         self._run("reset", self._reset_masked)
 
     def bad_worlds(self) -> torch.Tensor:
-        """Worlds whose state is non-finite or whose contact/constraint buffers overflowed."""
-        finite = torch.isfinite(self.qpos).all(dim=1) & torch.isfinite(self.qvel).all(dim=1)
-        return ~finite | ((self.overflow & BUFFER_OVERFLOWS) != 0)
+        """Worlds whose state has left physics (state_bounds.unphysical) or whose contact/constraint
+        buffers overflowed."""
+        return unphysical(self.qpos, self.qvel) | ((self.overflow & BUFFER_OVERFLOWS) != 0)
 
     def deepest_contact(self) -> torch.Tensor:
         """(num_worlds,) the most negative contact distance [m] of each world's contacts of the last

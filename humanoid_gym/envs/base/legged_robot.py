@@ -115,6 +115,7 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         self.friction_coeffs = torch.ones(n, 1, device=dev)
         self.added_mass = torch.zeros(n, 1, device=dev)
         self.bad_world_count = torch.zeros((), device=dev)
+        self.bad_world_buf = torch.zeros(n, dtype=torch.bool, device=dev)  # reset as bad in the last step
         self._curricula_on = False
         self.spawn_pos = torch.zeros(n, 3, device=dev)
         self._ended_means: dict[str, torch.Tensor] = {}
@@ -196,7 +197,7 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         self._check_termination()
         self._compute_reward(bad)
         self.extras["log"] = {}
-        self.bad_world_count = bad.sum()
+        self.bad_world_buf, self.bad_world_count = bad, bad.sum()
         self.extras["log"]["Sim/bad_world_resets"] = self.bad_world_count.float()
         # a bad world ends as a failure: its state is garbage and must not be bootstrapped
         self.reset_buf |= bad
