@@ -91,18 +91,48 @@ class Evaluator:
         return run_protocol(env, policy, self.rollouts, "paper", report=False)[1]
 
 
-def judge(evaluator: Evaluator, stop_rule: StopRule | None, policy, writer, it: int,
-          env_steps: int | None = None) -> tuple[bool, str | None, dict]:
-    """One evaluation of `policy` after iteration `it` (`env_steps` trained), logged (Eval/* in
-    `writer`, if any, and a console line) and read by `stop_rule`: (stop now, why, the summary)."""
-    result = evaluator(policy)
-    if writer is not None:
-        for key in ("error_mean", "success_rate", "falls", "diverged"):
-            writer.add_scalar(f"Eval/{key.removesuffix('_mean')}", result[key], it)
-        if env_steps is not None:  # a run's chunks may differ in worlds: tools/plot_eval.py's x-axis
-            writer.add_scalar("Eval/env_steps", float(env_steps), it)
-    print(f"evaluation at iteration {it}: Error {result['error_mean']:.4g}, success "
-          f"{result['success_rate']:.0%}, falls {falls_cell(result)}", flush=True)
-    falls = result["falls"] / max(result["rollouts"], 1)
-    reason = stop_rule.update(result["error_mean"], falls, env_steps) if stop_rule is not None else None
-    return reason is not None, reason, result
+class PeriodicEvaluation:
+    """The step both learners (rl/runner.Runner, rl/dreamer.DreamerV3Runner) take after each
+    iteration's log: every `interval` iterations the paper-protocol evaluation of the current policy
+    with `evaluator`, logged (Eval/* in the learner's writer, a console line), and `stop_rule`'s
+    verdict. One learn() is one `start()`; after it `evaluations` holds (iteration, summary) of each
+    evaluation, `stopped_at` the iteration after which the rule ended it (None: it did not) and
+    `stop_reason` why. Without an evaluator it does nothing (runner.stop_rule "none", or an env that
+    has no Error)."""
+
+    def __init__(self, evaluator: Evaluator | None, stop_rule: StopRule | None, interval: int) -> None:
+        self.evaluator, self.stop_rule, self.interval = evaluator, stop_rule, max(int(interval), 1)
+        self.start()
+
+    def start(self) -> None:
+        self.evaluations: list[tuple[int, dict]] = []
+        self.stopped_at: int | None = None
+        self.stop_reason: str | None = None
+
+    def due(self, it: int) -> bool:
+        return self.evaluator is not None and (it + 1) % self.interval == 0
+
+    def after_iteration(self, it: int, policy, writer, env_steps: int | None = None, agree=None) -> bool:
+        """After iteration `it` (`env_steps` trained): evaluate `policy()` (a callable that makes the
+        inference policy) when due; True when the stop rule ends the run here. `agree(stop)`, if
+        given, turns this process's verdict into every process's (a distributed run's rank 0 decides)."""
+        if not self.due(it):
+            return False
+        result = self.evaluator(policy())
+        if writer is not None:
+            for key in ("error_mean", "success_rate", "falls", "diverged"):
+                writer.add_scalar(f"Eval/{key.removesuffix('_mean')}", result[key], it)
+            if env_steps is not None:  # a run's chunks may differ in worlds: tools/plot_eval.py's x-axis
+                writer.add_scalar("Eval/env_steps", float(env_steps), it)
+        print(f"evaluation at iteration {it}: Error {result['error_mean']:.4g}, success "
+              f"{result['success_rate']:.0%}, falls {falls_cell(result)}", flush=True)
+        self.evaluations.append((it, result))
+        falls = result["falls"] / max(result["rollouts"], 1)
+        reason = self.stop_rule.update(result["error_mean"], falls, env_steps) if self.stop_rule is not None else None
+        stop = agree(reason is not None) if agree is not None else reason is not None
+        if stop:
+            self.stopped_at, self.stop_reason = it, reason
+        return stop
+
+    def stopped_line(self, env_steps: int) -> str:
+        return f"stopped at iteration {self.stopped_at} ({env_steps:,} env-steps): {self.stop_reason}"

@@ -35,7 +35,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from humanoid_gym.envs.base.vision_groups import IMAGE_GROUPS
-from humanoid_gym.evaluation.evaluator import judge
+from humanoid_gym.evaluation.evaluator import PeriodicEvaluation
 from humanoid_gym.rl.logger import iteration_line
 from humanoid_gym.rl.runner import shape_mismatches
 from humanoid_gym.utils import runs
@@ -215,7 +215,7 @@ class DreamerV3Runner:
         self.options = o = train_cfg.method.options
         self.steps_per_iteration = int(train_cfg.runner.num_steps_per_env)
         self.save_interval = int(train_cfg.runner.save_interval)
-        self.evaluator, self.stop_rule, self.eval_interval = evaluator, stop_rule, max(int(eval_interval), 1)
+        self.periodic = PeriodicEvaluation(evaluator, stop_rule, eval_interval)  # after each iteration
         self.mlp_keys, self.cnn_keys = observation_keys(env)
         self.cfg = sheeprl_config(o, env.num_envs, self.mlp_keys, self.cnn_keys, self.device)
         self.fabric = Fabric(accelerator="cuda" if self.device.type == "cuda" else "cpu", devices=1,
@@ -236,9 +236,6 @@ class DreamerV3Runner:
         self.gradient_steps = 0
         self.random_until = int(o.learning_starts)  # uniform random actions before this many steps (a new run)
         self.train_from = int(o.learning_starts)  # gradient steps from this many steps on
-        self.evaluations: list[tuple[int, dict]] = []
-        self.stopped_at: int | None = None
-        self.stop_reason: str | None = None
         self.writer = None
 
     def _build(self, states: dict | None = None) -> None:
@@ -286,7 +283,7 @@ class DreamerV3Runner:
 
         env, n = self.env, self.env.num_envs
         bound = float(self.options.action_bound)
-        self.stopped_at, self.stop_reason, self.evaluations = None, None, []
+        self.periodic.start()
         if init_at_random_ep_len:
             env.episode_length_buf = torch.randint_like(env.episode_length_buf, high=int(env.max_episode_length))
         if self.log_dir is not None and self.writer is None:
@@ -354,13 +351,8 @@ class DreamerV3Runner:
             self.current_learning_iteration = it
             self._log(it, start_it, total_it, collect_time, time.time() - t0 - collect_time,
                       self.gradient_steps - grads_before, began, ended_returns, ended_lengths, errors)
-            if self.evaluator is not None and (it + 1) % self.eval_interval == 0:
-                stop, self.stop_reason, result = judge(self.evaluator, self.stop_rule, self.get_inference_policy(),
-                                                       self.writer, it, self.env_steps)
-                self.evaluations.append((it, result))
-                if stop:
-                    self.stopped_at = it
-                    break
+            if self.periodic.after_iteration(it, self.get_inference_policy, self.writer, self.env_steps):
+                break
             if self.writer is not None and it % self.save_interval == 0:
                 self.save(os.path.join(self.log_dir, f"model_{it}.pt"))
         if self.writer is not None:
@@ -370,9 +362,20 @@ class DreamerV3Runner:
             print(f"note: no gradient step yet: DreamerV3 trains from {self.train_from:,} env-steps on "
                   f"(algo.learning_starts; this run has {self.policy_steps:,}), so its policy is the untrained "
                   "one", flush=True)
-        if self.stopped_at is not None:
-            print(f"stopped at iteration {self.stopped_at} ({self.env_steps:,} env-steps): "
-                  f"{self.stop_reason}", flush=True)
+        if self.periodic.stopped_at is not None:
+            print(self.periodic.stopped_line(self.env_steps), flush=True)
+
+    @property
+    def stopped_at(self) -> int | None:
+        return self.periodic.stopped_at
+
+    @property
+    def stop_reason(self) -> str | None:
+        return self.periodic.stop_reason
+
+    @property
+    def evaluations(self) -> list[tuple[int, dict]]:
+        return self.periodic.evaluations
 
     def train_steps(self, steps: int) -> None:
         """`steps` gradient steps of sheeprl's DreamerV3 (`train`: world model, then actor and critic

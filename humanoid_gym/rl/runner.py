@@ -15,7 +15,7 @@ from rsl_rl.utils.utils import resolve_callable
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.vision_groups import IMAGE_GROUPS
 from humanoid_gym.envs.skills.contract import CLOCK_GROUP, clock_dim
-from humanoid_gym.evaluation.evaluator import judge
+from humanoid_gym.evaluation.evaluator import PeriodicEvaluation
 from humanoid_gym.rl.logger import CompactLogger, StopTraining
 from humanoid_gym.rl.skills import resolve_skills
 from humanoid_gym.sim.memory import check_fits
@@ -143,11 +143,8 @@ class Runner(OnPolicyRunner):
             gpu_global_rank=self.gpu_global_rank, device=self.device,
             full_log_interval=full_log_interval, verbose=verbose)
         self.env_steps_before = 0  # of the runs this one resumed (their checkpoints' infos)
-        self.evaluator, self.stop_rule = evaluator, stop_rule
-        self.eval_interval = max(int(eval_interval), 1)
-        self.evaluations: list[tuple[int, dict]] = []  # (iteration, metrics.summarize dict) of this learn()
-        self.stopped_at: int | None = None  # the iteration after which the stop rule ended learn()
-        self.stop_reason: str | None = None
+        # the evaluation and stop rule after each iteration: `stopped_at`, `stop_reason`, `evaluations`
+        self.periodic = PeriodicEvaluation(evaluator, stop_rule, eval_interval)
         # the run records this project's commit and diff (rsl_rl's git/ folder), as legged_gym's do
         self.add_git_repo_to_log(os.path.dirname(os.path.abspath(__file__)))
 
@@ -157,7 +154,7 @@ class Runner(OnPolicyRunner):
         rsl_rl's loop can be left early only by an exception: the stop rule raises StopTraining
         there, and the last checkpoint is saved and the log writer closed as rsl_rl does at its end.
         """
-        self.stopped_at, self.stop_reason, self.evaluations = None, None, []
+        self.periodic.start()
         self.logger.after_iteration = self.after_iteration
         try:
             super().learn(num_learning_iterations, init_at_random_ep_len)
@@ -165,32 +162,41 @@ class Runner(OnPolicyRunner):
             if self.logger.writer is not None:
                 self.save(os.path.join(self.logger.log_dir, f"model_{self.current_learning_iteration}.pt"))
             self.logger.stop_logging_writer()
-            print(f"stopped at iteration {self.stopped_at} ({self.env_steps:,} env-steps): "
-                  f"{self.stop_reason}", flush=True)
+            print(self.periodic.stopped_line(self.env_steps), flush=True)
         finally:
             self.logger.after_iteration = None
 
     def after_iteration(self, it: int) -> None:
-        """Every `eval_interval` iterations the paper-protocol evaluation and the stop rule; StopTraining
-        when the rule ends the run after iteration `it`."""
-        if self.evaluator is not None and (it + 1) % self.eval_interval == 0 and self._evaluate_and_judge(it):
-            self.stopped_at = it
+        """The periodic evaluation and stop rule (PeriodicEvaluation); StopTraining when the rule
+        ends the run after iteration `it`."""
+        due = self.periodic.due(it)
+        stop = self.periodic.after_iteration(it, lambda: self.get_inference_policy(device=str(self.env.device)),
+                                             self.logger.writer, self.env_steps,
+                                             self._rank_zero_decides if self.is_distributed else None)
+        if due:
+            self.alg.train_mode()  # get_inference_policy switched the models to evaluation mode
+        if stop:
             raise StopTraining
 
-    def _evaluate_and_judge(self, it: int) -> bool:
-        """The paper-protocol evaluation of the current policy, logged at iteration `it`; True when
-        the stop rule ends training here."""
-        stop, self.stop_reason, result = judge(self.evaluator, self.stop_rule,
-                                               self.get_inference_policy(device=str(self.env.device)),
-                                               self.logger.writer, it, self.env_steps)
-        self.alg.train_mode()  # get_inference_policy switched the models to evaluation mode
-        self.evaluations.append((it, result))
-        if self.is_distributed:
-            # rank 0's decision is every rank's, so all leave the loop at the same iteration
-            flag = torch.tensor([1.0 if stop else 0.0], device=self.device)
-            torch.distributed.broadcast(flag, src=0)
-            stop = flag.item() == 1.0
-        return stop
+    def _rank_zero_decides(self, stop: bool) -> bool:
+        """Rank 0's verdict is every rank's, so all leave the loop at the same iteration."""
+        flag = torch.tensor([1.0 if stop else 0.0], device=self.device)
+        torch.distributed.broadcast(flag, src=0)
+        return flag.item() == 1.0
+
+    @property
+    def stopped_at(self) -> int | None:
+        """The iteration after which the stop rule ended the last learn() (None: it did not)."""
+        return self.periodic.stopped_at
+
+    @property
+    def stop_reason(self) -> str | None:
+        return self.periodic.stop_reason
+
+    @property
+    def evaluations(self) -> list[tuple[int, dict]]:
+        """(iteration, evaluation/rollouts.summarize dict) of each evaluation of the last learn()."""
+        return self.periodic.evaluations
 
     def exportable_policy(self):
         """The actor as rsl_rl exports it to ONNX (inputs, outputs and dummy inputs named)."""
