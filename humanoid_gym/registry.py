@@ -30,6 +30,7 @@ from humanoid_gym.envs.base.legged_robot import LeggedRobot
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
 from humanoid_gym.evaluation.evaluator import STOP_RULES, Evaluator, StopRule
 from humanoid_gym.evaluation.protocol import apply_evaluation_overrides
+from humanoid_gym.rl.distributed import local_device_and_seed
 from humanoid_gym.rl.methods import apply_method, method_label, run_tag, saved_method
 from humanoid_gym.rl.profiles import resolve_ppo_profile
 from humanoid_gym.rl.runner import Runner, rsl_rl_config
@@ -295,6 +296,17 @@ class TrainingSetup(NamedTuple):
     where: str  # where the values came from: the task's config, or a resumed run's config.yaml
     resume_path: str | None  # the checkpoint a resumed run continues from
     profile: str | None  # the PPO profile applied here (None: a resumed run's saved values stand)
+    is_main_rank: bool = True  # False on a distributed run's other ranks, which write no run folder
+
+    def run_folder(self) -> runs.RunFolder | runs.NoRunFolder:
+        """The run's folder, made now (a `with` removes it again if the run gets no checkpoint)."""
+        if not self.is_main_rank:
+            return runs.NoRunFolder()
+        return runs.RunFolder(self.train_cfg.runner.experiment_name, run_folder_name(self.env_cfg, self.train_cfg))
+
+    def folder_line(self, folder) -> str:
+        ppo = self.profile is not None and self.train_cfg.method.name != "dreamerv3"
+        return f"run folder: {folder.path}" + (f" (PPO profile: {self.profile})" if ppo else "")
 
 
 def resolve_training(args, method: str | None = None, skills: list[str] | None = None,
@@ -303,7 +315,7 @@ def resolve_training(args, method: str | None = None, skills: list[str] | None =
     method and its skills, (--resume) the run's saved config.yaml, the command line, the vision
     groups, the CPU default of worlds, the PPO profile; `layers` records them for --print_config.
     Checks everything that needs no env: the run to continue and its checkpoint, the values, the seed,
-    the skills' sources."""
+    the skills' sources. Under torchrun each rank gets its own GPU and seed (`args.device`, `args.seed`)."""
     check_task(args.task, task_registry.task_names())
     registered = task_registry.train_cfgs[args.task].runner
     saved, where, run, resume_path = None, f"the config of {args.task}", None, None
@@ -347,7 +359,8 @@ def resolve_training(args, method: str | None = None, skills: list[str] | None =
     train_cfg.seed = check_seed(train_cfg.seed, "seed")  # a config's -1 draws one, as --seed=-1 does
     if getattr(train_cfg.policy, "skills", None):  # a blended task: its skills must exist first
         check_skill_sources(train_cfg.policy.skills, env_cfg.asset.name)
-    return TrainingSetup(env_cfg, train_cfg, where, resume_path, profile)
+    args.device, args.seed, is_main_rank = local_device_and_seed(args.device, train_cfg.seed)
+    return TrainingSetup(env_cfg, train_cfg, where, resume_path, profile, is_main_rank)
 
 
 # ------------------------------------------------------------------------- rebuilding a trained run

@@ -95,7 +95,7 @@ class PolicyViewer:
         command = [s.value for s in self.command]
         env.cfg.commands.fixed, env.cfg.commands.heading_command = command, False
         env.commands[:, :3] = torch.tensor(command, device=env.device)
-        env._compute_observations()
+        env.compute_observations()
         self.obs = env.get_observations()
 
     # ---------------------------------------------------------------------------------- loop

@@ -257,7 +257,7 @@ def test_bad_flags_are_refused_before_torch_warp_or_mujoco_load():
     """A one-line error should not wait seconds for imports it does not need."""
     code = (
         "import sys\n"
-        "from humanoid_gym.utils.cli import get_args\n"
+        "from humanoid_gym.utils.cli import TRAIN_FLAGS, get_args\n"
         "from humanoid_gym.utils.errors import UserError\n"
         "for argv in (['--task=h1_walkng'], ['--num_envs=0'], ['--seed=-2'], ['--device=gpu']):\n"
         "    try:\n"
@@ -283,11 +283,11 @@ def test_bad_flags_are_refused_before_torch_warp_or_mujoco_load():
 def test_train_flags_are_refused_before_torch_warp_or_mujoco_load(argv, expected, tmp_path):
     code = (
         "import sys\n"
-        "from humanoid_gym.scripts import train\n"
-        "from humanoid_gym.utils.cli import get_args\n"
+        "from humanoid_gym.rl import train_flags\n"
+        "from humanoid_gym.utils.cli import TRAIN_FLAGS, get_args\n"
         "from humanoid_gym.utils.errors import UserError\n"
         "try:\n"
-        f"    get_args(argv={argv!r}, extra=train.EXTRA, flags=train.TRAIN_FLAGS, check=train.check_command_line)\n"
+        f"    get_args(argv={argv!r}, extra=train_flags.EXTRA, flags=TRAIN_FLAGS, check=train_flags.check_command_line)\n"
         "except UserError as e:\n"
         "    print(e)\n"
         "print(sorted(m for m in ('torch', 'warp', 'mujoco', 'mujoco_warp') if m in sys.modules))\n"

@@ -27,13 +27,13 @@ def test_a_goal_met_by_construction_gives_zero_error_and_success(skill_env, monk
     env = skill_env(f"h1_{skill}")
     torch.manual_seed(0)
     env.reset_idx(torch.ones(env.num_envs, dtype=torch.bool))
-    compute_observations = env._compute_observations
+    compute_observations = env.compute_observations
 
     def meet_then_observe():  # the last thing a step does, after physics, goal changes and resets
         MEET[skill](env)
         compute_observations()
 
-    monkeypatch.setattr(env, "_compute_observations", meet_then_observe)
+    monkeypatch.setattr(env, "compute_observations", meet_then_observe)
     zero = torch.zeros(env.num_envs, env.num_actions)
     rollouts = run_rollouts(env, lambda obs: zero, rollouts=4)
     assert len(rollouts) == 4 and {r.env for r in rollouts} == {0, 1, 2, 3}  # one goal of each env

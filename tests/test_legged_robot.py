@@ -14,7 +14,7 @@ def test_observation_groups_match_the_contract(h1_walking_env):
     # the policy's proprioception is the defined block, after the goal
     env.cfg.noise.add_noise = False
     try:
-        env._compute_observations()
+        env.compute_observations()
         assert torch.allclose(env.get_observations()["policy"][:, env.goal_dim:], env.proprioception())
     finally:
         env.cfg.noise.add_noise = True

@@ -358,7 +358,7 @@ def test_joint_groups_come_from_the_robot_data(skill_env, task, waist):
     assert names == [waist]
     arms = [env.dof_names[i] for i in env.joint_group("arms")]
     assert len(arms) == 8 and all("shoulder" in n or "elbow" in n for n in arms)
-    upper = [env.dof_names[i] for i in env._upper_body_joints()]
+    upper = [env.dof_names[i] for i in env.upper_body_idx.tolist()]
     assert upper == ([waist] if task.endswith("reaching") else sorted([waist] + arms, key=env.dof_names.index))
 
 

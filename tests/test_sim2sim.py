@@ -38,8 +38,8 @@ def _copy_state(src, dst):
     dst.sim.forward()
     src.sim.forward()  # contact forces of the state as written, on both sides
     for env in (src, dst):
-        env._update_state()
-        env._compute_observations()
+        env.read_state()
+        env.compute_observations()
 
 
 @pytest.mark.parametrize("task", ["h1_walking", "h1_reaching", "h1_squatting", "h1_stepping", "h1_boxpush"])

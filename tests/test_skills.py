@@ -121,8 +121,8 @@ def test_home_feet_are_the_published_default_stance(skill_env):
 
 def test_reaching_upper_body_term_keeps_only_the_torso(skill_env):
     reaching, squatting = skill_env("h1_reaching"), skill_env("h1_squatting")
-    assert [reaching.dof_names[i] for i in reaching._upper_body_joints()] == ["torso_joint"]
-    names = [squatting.dof_names[i] for i in squatting._upper_body_joints()]
+    assert [reaching.dof_names[i] for i in reaching.upper_body_idx.tolist()] == ["torso_joint"]
+    names = [squatting.dof_names[i] for i in squatting.upper_body_idx.tolist()]
     assert "torso_joint" in names and "left_elbow_joint" in names and len(names) == 9
 
 
@@ -190,7 +190,7 @@ def _place_world_like_world0(env, world, yaw, xy):
     s.qpos[world, 3:7] = yaw_quat(torch.tensor(yaw))
     s.qpos[0, 3:7] = torch.tensor([1.0, 0.0, 0.0, 0.0])
     s.forward()
-    env._update_state()
+    env.read_state()
 
 
 @pytest.mark.parametrize("task", ["h1_reaching", "h1_stepping"])

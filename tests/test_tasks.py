@@ -32,7 +32,7 @@ def make(task, num_envs=2):
 
 def refresh(env):
     env.sim.forward()
-    env._update_state()
+    env.read_state()
 
 
 @pytest.mark.parametrize("robot", ROBOTS)
@@ -218,7 +218,7 @@ def test_farreach_paper_targets_stay_anchored_at_the_reset_pose_as_the_reference
             env.sim.qpos[:, 0] += 1.5
             env.sim.qpos[:, 3:7] = torch.tensor([0.7071068, 0.0, 0.0, 0.7071068])
         env.sim.forward()
-        env._update_state()
+        env.read_state()
         torch.manual_seed(seed)
         env._resample_goals(torch.ones(2, dtype=torch.bool))
         return env.wrist_targets.clone()

@@ -18,13 +18,13 @@ EXTRA = [{"name": "--steps", "type": int, "default": 100, "help": "timed env ste
 
 ENV_PARTS = {  # method of the env (or its simulator) -> part name
     "sim.step": "physics",
-    "_update_state": "state views",
+    "read_state": "state views",
     "_post_physics_step_callback": "goals / pushes",
     "_check_termination": "termination",
     "_compute_reward": "rewards",
     "_log_episode_sums": "episode logging",
     "reset_idx": "reset",
-    "_compute_observations": "observations",
+    "compute_observations": "observations",
 }
 
 

@@ -219,6 +219,23 @@ class RunFolder:
     def end(self, how: str, env_steps: int | None = None) -> None:
         mark_ended(self.path, how, env_steps)
 
+    def learn(self, runner, iterations: int) -> None:
+        """`runner.learn(iterations)` with how it ended recorded: completed, stopped by the stop rule,
+        or interrupted (Ctrl-C, `timeout --signal=INT`), which first saves the iteration reached if
+        this process learned anything. The interrupt goes on up: run_main exits 130, so a shell or
+        a job queue sees that the run was stopped."""
+        try:
+            runner.learn(iterations, init_at_random_ep_len=True)
+        except KeyboardInterrupt:
+            if runner.env_steps > runner.env_steps_before:
+                path = os.path.join(self.path, f"model_{runner.current_learning_iteration}.pt")
+                runner.save(path)
+                self.end("interrupted", env_steps=runner.env_steps)
+                print(f"interrupted: saved {path}", flush=True)
+            raise
+        self.end(f"stopped: {runner.stop_reason}" if runner.stopped_at is not None else "completed",
+                 env_steps=runner.env_steps)
+
     def close(self, unended: str | None = None) -> None:
         """Remove the folder if it holds no checkpoint; else, with `unended`, record that as how a
         run that has not recorded its end ended (a legged_gym script's runner going away)."""
@@ -231,6 +248,24 @@ class RunFolder:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+
+class NoRunFolder:
+    """What a distributed run's other ranks have instead of a RunFolder: rank 0 alone writes one."""
+
+    path = None
+
+    def save_config(self, *_) -> None:
+        pass
+
+    def learn(self, runner, iterations: int) -> None:
+        runner.learn(iterations, init_at_random_ep_len=True)
+
+    def __enter__(self) -> "NoRunFolder":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        pass
 
 
 def store_code_state(run_dir: str) -> None:

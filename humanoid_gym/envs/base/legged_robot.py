@@ -58,7 +58,7 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         self._prepare_rewards()
         self.reset_idx(torch.ones(self.num_envs, dtype=torch.bool, device=self.device))
         self._curricula_on = True  # from now on a reset ends an episode that the curricula judge
-        self._compute_observations()
+        self.compute_observations()
         if vision_groups:
             self.vision = VisionObservations(self, vision_groups)
             self.vision.update()
@@ -122,7 +122,7 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         self._in_step = False
         self.extras = {"time_outs": self.time_out_buf, "log": {}}
         self._gravity_dir = obs_fn.gravity_direction(n, dev)
-        self._update_state()
+        self.read_state()
         self.critic_history = None  # sized on first observation
         self.proprio_noise_std = self._proprio_noise_std()  # the training noise of the policy proprio
 
@@ -191,7 +191,7 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
 
     def _post_physics_step(self) -> None:
         self.episode_length_buf += 1
-        self._update_state()
+        self.read_state()
         bad = self.sim.bad_worlds()
         self._post_physics_step_callback()
         self._check_termination()
@@ -207,7 +207,7 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         if self.cfg.env.final_observations:
             self.final_policy_obs = self._policy_observation()
         self.reset_idx(self.reset_buf)
-        self._compute_observations()
+        self.compute_observations()
         if self.vision is not None:
             self.vision.update()
         self.last_last_actions[:] = self.last_actions
@@ -216,8 +216,9 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         self.last_root_vel[:] = self.root_vel
         self.last_foot_pos[:] = self.foot_pos
 
-    def _update_state(self) -> None:
-        """Read the simulator's views into named quantities (no host copies)."""
+    def read_state(self) -> None:
+        """Read the simulator's views into named quantities (no host copies). Code that writes the
+        simulator's state itself (a test, a tool) calls sim.forward(), this, then compute_observations()."""
         s = self.sim
         self.root_pos = s.qpos[:, 0:3]
         self.root_quat = s.qpos[:, 3:7]
@@ -286,7 +287,7 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         s.ctrl[:] = torch.where(m, self.default_dof_pos.expand(n, -1), s.ctrl)
         self._reset_objects(mask)
         s.refresh_kinematics()
-        self._update_state()
+        self.read_state()
 
         zero = torch.zeros((), device=dev)
         for buf in (self.actions, self.last_actions, self.last_last_actions, self.last_dof_vel):
@@ -304,12 +305,12 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
     def reset_envs(self, mask: torch.Tensor) -> None:
         """Reset the masked envs from outside the step (viewers), observations included."""
         self.reset_idx(mask)
-        self._compute_observations()
+        self.compute_observations()
 
     def redraw_goals(self, mask: torch.Tensor) -> None:
         """New goals (or commands) for the masked envs now, as at a reset (viewers)."""
         self._reset_goals(mask)
-        self._compute_observations()
+        self.compute_observations()
 
     # ============================================================================ heading frame
     def to_heading(self, v: torch.Tensor) -> torch.Tensor:

@@ -46,7 +46,8 @@ class ObservationGroups:
             proprio = proprio + torch.randn_like(proprio) * self.proprio_noise_std
         return obs_fn.policy_observation(goal, proprio)
 
-    def _compute_observations(self) -> None:
+    def compute_observations(self) -> None:
+        """Every observation group from the named state (legged_gym's name; the last thing a step does)."""
         proprio = self.proprioception()
         goal = self._goal_obs()
         critic_frame = torch.cat(
