@@ -289,6 +289,18 @@ def locate_run(experiment_name: str, load_run=None, checkpoint=None) -> tuple[st
     return run_dir, runs.find_checkpoint(run_dir, -1 if checkpoint is None else checkpoint)
 
 
+def saved_run(task: str, load_run=None, checkpoint=None, experiment_name: str | None = None
+              ) -> tuple[str, str, dict, str]:
+    """(run folder, checkpoint, its config.yaml as saved, that file's path) of a run of `task`, as a
+    resume and play/evaluate read it; a run of another task is refused."""
+    run, path = locate_run(experiment_name or task_registry.train_cfgs[task].runner.experiment_name,
+                           load_run, checkpoint)
+    saved = runs.load_config(run)
+    if saved.get("task") != task:
+        raise UserError(f"run {run} was trained on task '{saved.get('task')}', not '{task}'")
+    return run, path, saved, os.path.join(run, runs.CONFIG_FILE)
+
+
 # ------------------------------------------------------------------------------ a training run
 class TrainingSetup(NamedTuple):
     env_cfg: Any
@@ -320,16 +332,12 @@ def resolve_training(args, method: str | None = None, skills: list[str] | None =
     registered = task_registry.train_cfgs[args.task].runner
     saved, where, run, resume_path = None, f"the config of {args.task}", None, None
     if args.resume or registered.resume:
-        run, resume_path = locate_run(args.experiment_name or registered.experiment_name,
-                                      registered.load_run if args.load_run is None else args.load_run,
-                                      registered.checkpoint if args.checkpoint is None else args.checkpoint)
-        runs.load_checkpoint(resume_path)  # a broken checkpoint fails before the env is built
-        saved = runs.load_config(run)
-        if saved.get("task") != args.task:
-            raise UserError(f"run {run} was trained on task '{saved.get('task')}', not '{args.task}'")
         # the run's config.yaml wins over the task's config classes, hand edits included, as when
         # play.py and evaluate.py rebuild it; the flags given still override it
-        where = os.path.join(run, runs.CONFIG_FILE)
+        run, resume_path, saved, where = saved_run(
+            args.task, registered.load_run if args.load_run is None else args.load_run,
+            registered.checkpoint if args.checkpoint is None else args.checkpoint, args.experiment_name)
+        runs.load_checkpoint(resume_path)  # a broken checkpoint fails before the env is built
     env_cfg, train_cfg = task_registry.get_cfgs(args.task, saved=saved, method=method, skills=skills, where=where,
                                                 layers=layers)
     update_cfg_from_args(None, train_cfg, args)  # make_env applies the env's part
@@ -380,12 +388,7 @@ def resolve_run(args, default_num_envs: int = 1, edit_env_cfg=None, layers: Conf
     `edit_env_cfg(env_cfg)`, if given, changes the rebuilt config; `layers` records the steps, this
     one and the training randomisation turned off under the name `protocol`."""
     check_task(args.task, task_registry.task_names())
-    experiment = args.experiment_name or task_registry.train_cfgs[args.task].runner.experiment_name
-    run_dir, checkpoint = locate_run(experiment, args.load_run, args.checkpoint)
-    saved = runs.load_config(run_dir)
-    if saved.get("task") != args.task:
-        raise UserError(f"run {run_dir} was trained on task '{saved.get('task')}', not '{args.task}'")
-    where = os.path.join(run_dir, runs.CONFIG_FILE)
+    run_dir, checkpoint, saved, where = saved_run(args.task, args.load_run, args.checkpoint, args.experiment_name)
     env_cfg, train_cfg = task_registry.get_cfgs(args.task, saved=saved, where=where, layers=layers)
     env_cfg.env.num_envs = default_num_envs
     if layers is not None:
