@@ -210,7 +210,7 @@ def test_targets_sit_around_the_reset_robot_in_its_heading_frame(skill_env, monk
     same[1] = same[0]  # world 1 is world 0 moved and turned, its homes included
     monkeypatch.setattr(env, "wrist_home" if task == "h1_reaching" else "foot_home", same)
     home = same[0]
-    env._reset_goals(torch.ones(env.num_envs, dtype=torch.bool))  # as a reset of these poses would
+    env.redraw_goals(torch.ones(env.num_envs, dtype=torch.bool))  # as a reset of these poses would
 
     # world 1's targets are world 0's, turned by the yaw about world 1's root and moved with it
     c, s_ = math.cos(yaw), math.sin(yaw)
