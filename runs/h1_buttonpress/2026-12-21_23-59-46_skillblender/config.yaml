@@ -1,5 +1,5 @@
 task: h1_buttonpress
-started: '2026-12-21T22:55:53.513146'
+started: '2026-12-22T00:01:04.219885'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -73,7 +73,7 @@ env:
     critic_frame_stack: 3
     episode_length_s: 8.0
     final_observations: false
-    num_envs: 128
+    num_envs: 4096
   evaluation:
     overrides: {}
     paper:
@@ -153,7 +153,7 @@ env:
     - waist
     - arms
   sim:
-    backend: mujoco
+    backend: warp
     capture_env_step: false
     cone: pyramidal
     dt: 0.005
@@ -318,27 +318,28 @@ train:
           activation: elu
           obs_normalization: true
   runner:
-    checkpoint: -1
+    checkpoint: 606
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_buttonpress
     full_log_interval: 50
-    load_run: -1
+    load_run: 2026-12-21_22-55-53_skillblender
     logger: tensorboard
     max_iterations: 15001
     min_env_steps: 20000000
     num_steps_per_env: 24
     plateau_min_improvement: 0.05
     plateau_patience: 5
-    profile: cpu
-    resume: false
+    profile: reference
+    resume: true
     run_name: ''
     save_interval: 500
     stop_rule: evaluation
     threshold_evaluations: 3
   seed: 5
 ended:
-  how: interrupted
-  at: '2026-12-21T23:16:32'
-  env_steps: 1864704
+  how: 'stopped: evaluation Error under the threshold 0.05 for 3 evaluations in a
+    row'
+  at: '2026-12-22T00:18:21'
+  env_steps: 197784576

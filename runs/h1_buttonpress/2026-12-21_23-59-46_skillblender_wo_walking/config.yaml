@@ -1,5 +1,5 @@
 task: h1_buttonpress
-started: '2026-12-21T20:53:09.827005'
+started: '2026-12-22T00:01:04.304692'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -73,7 +73,7 @@ env:
     critic_frame_stack: 3
     episode_length_s: 8.0
     final_observations: false
-    num_envs: 128
+    num_envs: 4096
   evaluation:
     overrides: {}
     paper:
@@ -153,7 +153,7 @@ env:
     - waist
     - arms
   sim:
-    backend: mujoco
+    backend: warp
     capture_env_step: false
     cone: pyramidal
     dt: 0.005
@@ -303,20 +303,20 @@ train:
           activation: elu
           obs_normalization: true
   runner:
-    checkpoint: 2174
+    checkpoint: 6581
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_buttonpress
     full_log_interval: 50
-    load_run: 2026-12-21_19-44-45_skillblender_wo_walking
+    load_run: 2026-12-21_20-53-09_skillblender_wo_walking
     logger: tensorboard
     max_iterations: 15001
     min_env_steps: 20000000
     num_steps_per_env: 24
     plateau_min_improvement: 0.05
     plateau_patience: 5
-    profile: cpu
+    profile: reference
     resume: true
     run_name: ''
     save_interval: 500
@@ -324,6 +324,7 @@ train:
     threshold_evaluations: 3
   seed: 5
 ended:
-  how: interrupted
-  at: '2026-12-21T22:29:08'
-  env_steps: 20219904
+  how: 'stopped: evaluation Error under the threshold 0.05 for 3 evaluations in a
+    row'
+  at: '2026-12-22T00:13:50'
+  env_steps: 130123776

@@ -1,5 +1,5 @@
 task: h1_stepping
-started: '2026-12-21T18:26:21.021324'
+started: '2026-12-22T00:01:04.196879'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -278,13 +278,13 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 4265
+    checkpoint: 5499
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_stepping
     full_log_interval: 50
-    load_run: 2026-12-21_17-00-08
+    load_run: 2026-12-21_18-24-18
     logger: tensorboard
     max_iterations: 37503
     min_env_steps: 15000000
@@ -299,6 +299,6 @@ train:
     threshold_evaluations: null
   seed: 5
 ended:
-  how: 'stopped: evaluation Error plateaued at 0.07785 (no 5% improvement in 5 evaluations)'
-  at: '2026-12-21T18:37:46'
-  env_steps: 134412288
+  how: 'stopped: evaluation Error plateaued at 0.05401 (no 5% improvement in 5 evaluations)'
+  at: '2026-12-22T00:11:43'
+  env_steps: 232716288
