@@ -18,6 +18,7 @@ from humanoid_gym.envs.skills.contract import CLOCK_GROUP, clock_dim
 from humanoid_gym.evaluation.evaluator import PeriodicEvaluation
 from humanoid_gym.rl.logger import CompactLogger, StopTraining
 from humanoid_gym.rl.skills import resolve_skills
+from humanoid_gym.rl.symmetry import symmetry_cfg
 from humanoid_gym.sim.memory import check_fits
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
@@ -65,7 +66,7 @@ def rsl_rl_config(train_cfg, env=None) -> dict:
         "run_name": r.run_name,
         "logger": r.logger,
         "obs_groups": obs_groups,
-        "algorithm": to_dict(train_cfg.algorithm),
+        "algorithm": {**to_dict(train_cfg.algorithm), "symmetry_cfg": symmetry_cfg(train_cfg.symmetry)},
         "actor": actor,
         "critic": critic,
     }

@@ -28,6 +28,10 @@ class ModelLookup:
             raise KeyError(f"no site named '{name}' in the model")
         return i
 
+    def joint_axes(self, names: list[str]) -> np.ndarray:
+        """(len(names), 3) each joint's axis in its body frame."""
+        return np.stack([self.mj_model.joint(n).axis.copy() for n in names])
+
     def actuated_joints(self) -> tuple[list[str], np.ndarray, np.ndarray]:
         """Names, qpos addresses and dof addresses of the joints driven by actuators, in ctrl order."""
         m = self.mj_model

@@ -18,6 +18,7 @@ from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.domain_rand import DomainRandomisation
 from humanoid_gym.envs.base.episode_measures import EpisodeMeasures
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg
+from humanoid_gym.envs.base.mirror import MirrorSymmetry
 from humanoid_gym.envs.base.observation_groups import ObservationGroups
 from humanoid_gym.envs.base.rewards import RewardTerms
 from humanoid_gym.envs.base.simulator_setup import build_simulator
@@ -28,10 +29,11 @@ from humanoid_gym.sim import CapturedStep
 from humanoid_gym.utils.math import heading_yaw, quat_rotate_inverse, quat_to_euler_xyz, world_to_heading, yaw_quat
 
 
-class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomisation, VecEnv):
+class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomisation, MirrorSymmetry, VecEnv):
     """Orchestrates a step; its parts live beside it: observation_groups.py (what the policy and
     critic see), rewards.py (the reward sum and shared terms), episode_measures.py (logged means and
-    the evaluation hooks), domain_rand.py, simulator_setup.py (scene and simulator from the config)."""
+    the evaluation hooks), domain_rand.py, simulator_setup.py (scene and simulator from the config),
+    mirror.py (left-right mirror images for symmetry augmentation)."""
 
     skill: str | None = None  # a skill env names its entry of the skill contract (skills/contract.py)
     vision: VisionObservations | None = None  # the head camera's groups, when cfg.vision names any

@@ -262,6 +262,14 @@ class LeggedRobotCfgPPO(BaseConfig):
         use_clipped_value_loss = True
         optimizer = "adam"
 
+    class symmetry:
+        # rsl_rl's symmetry augmentation with the env's left-right mirror (envs/base/mirror.py,
+        # rl/symmetry.py): each mini-batch also holds every sample's mirror image, and/or a loss on
+        # the policy's disagreement with its mirror. Off: the reference trains without it
+        use_data_augmentation = False
+        use_mirror_loss = False
+        mirror_loss_coeff = 0.0
+
     class policy:
         actor_class_name = "MLPModel"
         actor_hidden_dims = [512, 256, 128]

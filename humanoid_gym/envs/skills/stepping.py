@@ -13,6 +13,7 @@ import math
 import torch
 
 from humanoid_gym.envs import observations as obs_fn
+from humanoid_gym.envs.base.mirror import VECTOR
 from humanoid_gym.envs.skills.goal_skill import GoalSkillEnv
 from humanoid_gym.envs.skills.stepping_config import SteppingCfg, SteppingCfgPPO  # noqa: F401 (also their address before the split)
 
@@ -24,6 +25,12 @@ def sample_step_offsets(radius: float, count: int, device="cpu") -> torch.Tensor
     left_moves = (torch.rand(count, device=device) < 0.5)[:, None]
     zero = torch.zeros_like(moving)
     return torch.stack((torch.where(left_moves, moving, zero), torch.where(left_moves, zero, moving)), dim=1)
+
+
+def mirror_foot_pairs(x: torch.Tensor) -> torch.Tensor:
+    """(..., 4) = (left xy, right xy) in a heading frame -> its mirror image: (right xy, left xy), y negated."""
+    pairs = x.reshape(*x.shape[:-1], 2, 2).flip(-2) * VECTOR[:2].to(x.device)
+    return pairs.reshape(x.shape)
 
 
 class SteppingEnv(GoalSkillEnv):
@@ -58,6 +65,14 @@ class SteppingEnv(GoalSkillEnv):
         feet = self.to_heading(self.foot_pos - root)[..., :2].reshape(self.num_envs, 4)
         targets = self.to_heading(self.foot_targets - root)[..., :2].reshape(self.num_envs, 4)
         return torch.cat((feet, targets, self._goal_phase()), dim=1)
+
+    def _mirror_goal(self, goal: torch.Tensor) -> torch.Tensor:
+        """[left foot xy error, right foot xy error] -> the feet swapped, y negated."""
+        return mirror_foot_pairs(goal)
+
+    def _mirror_critic_extras(self, extras: torch.Tensor) -> torch.Tensor:
+        """[feet xy (4) | targets xy (4) | goal phase (1)] (heading frame, relative to the root)."""
+        return torch.cat((mirror_foot_pairs(extras[..., :4]), mirror_foot_pairs(extras[..., 4:8]), extras[..., 8:]), dim=-1)
 
     def _reward_feet_pos(self):
         """exp(-4 * mean|foot_xy - target_xy|) (kernel), heading frame: both feet to their targets."""
