@@ -25,6 +25,22 @@ def test_skill_envs_and_the_blender_share_the_goal_sizes(skill_env):
             torch.testing.assert_close(obs["policy"][:, goal.dim : goal.dim + clock], obs[CLOCK_GROUP])
 
 
+def test_a_skill_env_whose_goal_breaks_the_contract_is_refused_when_built():
+    import pytest
+
+    from humanoid_gym.envs.skills.squatting import SquattingEnv
+    from humanoid_gym.utils import task_registry
+
+    class TwoNumberSquat(SquattingEnv):  # a squat goal of 2 numbers: the contract says 1
+        def _goal_obs(self):
+            return super()._goal_obs().repeat(1, 2)
+
+    env_cfg, _ = task_registry.get_cfgs("h1_squatting")
+    env_cfg.env.num_envs = 1
+    with pytest.raises(ValueError, match="TwoNumberSquat: goal of 2, the squatting contract says 1"):
+        TwoNumberSquat(env_cfg, "cpu")
+
+
 def test_the_gait_clock_follows_episode_time(skill_env):
     env = skill_env("h1_walking")
     env.episode_length_buf[:] = torch.arange(env.num_envs)

@@ -24,7 +24,6 @@ from humanoid_gym.envs.base.rewards import RewardTerms
 from humanoid_gym.envs.base.simulator_setup import build_simulator
 from humanoid_gym.envs.base.terrain import TerrainLevels
 from humanoid_gym.envs.base.vision import VisionObservations, check_vision_cfg
-from humanoid_gym.envs.skills.contract import goal_obs_dims
 from humanoid_gym.sim import CapturedStep
 from humanoid_gym.utils.math import heading_yaw, quat_rotate_inverse, quat_to_euler_xyz, world_to_heading, yaw_quat
 
@@ -35,7 +34,6 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
     the evaluation hooks), domain_rand.py, simulator_setup.py (scene and simulator from the config),
     mirror.py (left-right mirror images for symmetry augmentation)."""
 
-    skill: str | None = None  # a skill env names its entry of the skill contract (skills/contract.py)
     vision: VisionObservations | None = None  # the head camera's groups, when cfg.vision names any
     terrain: TerrainLevels | None = None  # each env's tile, on rough terrain (cfg.terrain.mesh_type)
 
@@ -64,9 +62,6 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         if vision_groups:
             self.vision = VisionObservations(self, vision_groups)
             self.vision.update()
-        if self.skill is not None and self.goal_dim not in goal_obs_dims(self.skill):
-            raise ValueError(f"{type(self).__name__}: goal of {self.goal_dim}, "
-                             f"the {self.skill} contract says {' or '.join(map(str, goal_obs_dims(self.skill)))}")
 
     # =================================================================================== setup
     def _find_indices(self) -> None:

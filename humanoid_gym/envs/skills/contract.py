@@ -6,8 +6,8 @@ with a `clock` by the gait clock [sin 2 pi phase, cos 2 pi phase] (phase = episo
 time) when its env puts it there (walking's `env.gait_clock`): the blender then takes the clock from
 the task's CLOCK_GROUP observation, not from the high level. A skill file says which by its goal size.
 
-Env side: each skill env names its skill (`LeggedRobot.skill`) and is checked against `dim` when
-built. Blender side (rl/skills.py, rl/blend.py): a frozen skill must have this goal size, and
+Env side: each skill env names its skill (`SkillEnv.skill`, skills/skill_env.py) and is checked
+against `dim` when built. Blender side (rl/skills.py, rl/blend.py): a frozen skill must have this goal size, and
 `skill_set` gives a task's `policy.skills` the default clamps (a robot's data may narrow them).
 """
 

@@ -20,8 +20,8 @@ from __future__ import annotations
 
 import torch
 
-from humanoid_gym.envs.base.legged_robot import LeggedRobot
 from humanoid_gym.envs.skills.goal_skill_config import GoalSkillCfg  # noqa: F401 (also their address before the split)
+from humanoid_gym.envs.skills.skill_env import SkillEnv
 from humanoid_gym.utils.math import world_to_heading
 
 
@@ -70,7 +70,7 @@ class TimedGoals:
         return ((self.episode_length_buf + 1) % self.goal_interval == 0) | super().rollout_boundary()
 
 
-class GoalSkillEnv(TimedGoals, LeggedRobot):
+class GoalSkillEnv(TimedGoals, SkillEnv):
     cfg: GoalSkillCfg
 
     def _init_buffers(self) -> None:

@@ -12,12 +12,12 @@ import math
 import torch
 
 from humanoid_gym.envs import observations as obs_fn
-from humanoid_gym.envs.base.legged_robot import LeggedRobot
+from humanoid_gym.envs.skills.skill_env import SkillEnv
 from humanoid_gym.envs.skills.walking_config import WalkingCfg, WalkingCfgPPO  # noqa: F401 (also their address before the split)
 from humanoid_gym.utils.math import wrap_to_pi
 
 
-class WalkingEnv(LeggedRobot):
+class WalkingEnv(SkillEnv):
     cfg: WalkingCfg
     skill = "walking"
 
