@@ -1,5 +1,5 @@
 task: h1_cabinetclose
-started: '2026-12-21T22:55:53.561695'
+started: '2026-12-22T00:02:52.825214'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -319,13 +319,13 @@ train:
           activation: elu
           obs_normalization: true
   runner:
-    checkpoint: -1
+    checkpoint: 585
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_cabinetclose
     full_log_interval: 50
-    load_run: -1
+    load_run: 2026-12-21_22-55-53_skillblender
     logger: tensorboard
     max_iterations: 15001
     min_env_steps: 20000000
@@ -333,7 +333,7 @@ train:
     plateau_min_improvement: 0.05
     plateau_patience: 5
     profile: cpu
-    resume: false
+    resume: true
     run_name: ''
     save_interval: 500
     stop_rule: evaluation
@@ -341,5 +341,5 @@ train:
   seed: 5
 ended:
   how: interrupted
-  at: '2026-12-21T23:16:32'
-  env_steps: 1800192
+  at: '2026-12-22T00:26:53'
+  env_steps: 5655552
