@@ -301,13 +301,14 @@ def saved_run(task: str, load_run=None, checkpoint=None, experiment_name: str | 
     return run, path, saved, os.path.join(run, runs.CONFIG_FILE)
 
 
-# ------------------------------------------------------------------------------ a training run
-class TrainingSetup(NamedTuple):
+# ------------------------------------------------------------------------------ resolving a run
+class ResolvedRun(NamedTuple):
     env_cfg: Any
     train_cfg: Any
-    where: str  # where the values came from: the task's config, or a resumed run's config.yaml
-    resume_path: str | None  # the checkpoint a resumed run continues from
-    profile: str | None  # the PPO profile applied here (None: a resumed run's saved values stand)
+    where: str  # where the values came from: the task's config, or a saved run's config.yaml
+    run_dir: str | None  # the saved run resumed or rebuilt (None: a new training run)
+    checkpoint: str | None  # its checkpoint that training continues from or that is rebuilt
+    profile: str | None = None  # the PPO profile applied (None: a saved run's values stand)
     is_main_rank: bool = True  # False on a distributed run's other ranks, which write no run folder
 
     def run_folder(self) -> runs.RunFolder | runs.NoRunFolder:
@@ -321,14 +322,29 @@ class TrainingSetup(NamedTuple):
         return f"run folder: {folder.path}" + (f" (PPO profile: {self.profile})" if ppo else "")
 
 
-def resolve_training(args, method: str | None = None, skills: list[str] | None = None,
-                     vision: list[str] | None = None, layers: ConfigLayers | None = None) -> TrainingSetup:
-    """What train.py trains, each layer applied once in this order: the task's config classes, the
-    method and its skills, (--resume) the run's saved config.yaml, the command line, the vision
-    groups, the CPU default of worlds, the PPO profile; `layers` records them for --print_config.
-    Checks everything that needs no env: the run to continue and its checkpoint, the values, the seed,
-    the skills' sources. Under torchrun each rank gets its own GPU and seed (`args.device`, `args.seed`)."""
+def resolve(args, protocol: str | None = None, *, method: str | None = None, skills: list[str] | None = None,
+            vision: list[str] | None = None, default_num_envs: int = 1, edit_env_cfg=None,
+            layers: ConfigLayers | None = None) -> ResolvedRun:
+    """The one resolution of a run from the flags (--task, --resume/--load_run/--checkpoint, ...), a
+    saved run's config.yaml, the method and the protocol, each layer applied once; `layers` records
+    them for --print_config. Nothing is built.
+
+    `protocol` None: what train.py trains (method, skills and vision groups as parsed from its
+    flags). A protocol's name ("evaluation protocol", "evaluation protocol: strict"): the trained run
+    --load_run names, rebuilt as play.py and evaluate.py use it, `default_num_envs` worlds unless
+    --num_envs says otherwise, the training randomisation off and `edit_env_cfg(env_cfg)` applied."""
     check_task(args.task, task_registry.task_names())
+    if protocol is None:
+        return _for_training(args, method, skills, vision, layers)
+    return _rebuilt(args, protocol, default_num_envs, edit_env_cfg, layers)
+
+
+def _for_training(args, method, skills, vision, layers) -> ResolvedRun:
+    """Training's layers in this order: the task's config classes, the method and its skills,
+    (--resume) the run's saved config.yaml, the command line, the vision groups, the CPU default of
+    worlds, the PPO profile. Checks everything that needs no env: the run to continue and its
+    checkpoint, the values, the seed, the skills' sources. Under torchrun each rank gets its own GPU
+    and seed (`args.device`, `args.seed`)."""
     registered = task_registry.train_cfgs[args.task].runner
     saved, where, run, resume_path = None, f"the config of {args.task}", None, None
     if args.resume or registered.resume:
@@ -360,7 +376,7 @@ def resolve_training(args, method: str | None = None, skills: list[str] | None =
     if layers is not None:
         if profile is not None:
             layers.record(f"PPO profile: {profile}", None, train_cfg)
-        return TrainingSetup(env_cfg, train_cfg, where, resume_path, profile)
+        return ResolvedRun(env_cfg, train_cfg, where, run, resume_path, profile)
     if train_cfg.runner.max_iterations < 1:
         raise UserError(f"max_iterations must be at least 1 ({where} says {train_cfg.runner.max_iterations})")
     check_values(*config_dicts(env_cfg, train_cfg), where)
@@ -368,7 +384,7 @@ def resolve_training(args, method: str | None = None, skills: list[str] | None =
     if getattr(train_cfg.policy, "skills", None):  # a blended task: its skills must exist first
         check_skill_sources(train_cfg.policy.skills, env_cfg.asset.name)
     args.device, args.seed, is_main_rank = local_device_and_seed(args.device, train_cfg.seed)
-    return TrainingSetup(env_cfg, train_cfg, where, resume_path, profile, is_main_rank)
+    return ResolvedRun(env_cfg, train_cfg, where, run, resume_path, profile, is_main_rank)
 
 
 # ------------------------------------------------------------------------- rebuilding a trained run
@@ -379,15 +395,10 @@ def disable_training_randomisation(env_cfg) -> None:
     env_cfg.domain_rand.randomize_friction = False
 
 
-def resolve_run(args, default_num_envs: int = 1, edit_env_cfg=None, layers: ConfigLayers | None = None,
-                protocol: str = "evaluation protocol"):
-    """(env_cfg, train_cfg, run_dir, checkpoint_path) of --task/--load_run/--checkpoint, the env
-    config as play/evaluate use it (`default_num_envs` worlds unless --num_envs, which make_env
-    applies, says otherwise), without building anything.
-
-    `edit_env_cfg(env_cfg)`, if given, changes the rebuilt config; `layers` records the steps, this
-    one and the training randomisation turned off under the name `protocol`."""
-    check_task(args.task, task_registry.task_names())
+def _rebuilt(args, protocol: str, default_num_envs: int, edit_env_cfg, layers) -> ResolvedRun:
+    """A trained run's layers: the task's config classes, its saved config.yaml, the worlds, then
+    (recorded as `protocol`) the training randomisation off and `edit_env_cfg`; make_env applies
+    --num_envs."""
     run_dir, checkpoint, saved, where = saved_run(args.task, args.load_run, args.checkpoint, args.experiment_name)
     env_cfg, train_cfg = task_registry.get_cfgs(args.task, saved=saved, where=where, layers=layers)
     env_cfg.env.num_envs = default_num_envs
@@ -398,18 +409,18 @@ def resolve_run(args, default_num_envs: int = 1, edit_env_cfg=None, layers: Conf
         edit_env_cfg(env_cfg)
     if layers is not None:
         layers.record(protocol, env_cfg)
-    return env_cfg, train_cfg, run_dir, checkpoint
+    return ResolvedRun(env_cfg, train_cfg, where, run_dir, checkpoint)
 
 
 def load_run(args, default_num_envs: int = 1, edit_env_cfg=None):
     """(env, env_cfg, runner, train_cfg, run_dir, checkpoint_path) for --task/--load_run/--checkpoint.
 
     `edit_env_cfg(env_cfg)`, if given, changes the rebuilt config before the env is made."""
-    env_cfg, train_cfg, run_dir, checkpoint = resolve_run(args, default_num_envs, edit_env_cfg)
-    env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
-    runner = build_runner(env, train_cfg)
-    runner.load(checkpoint)
-    return env, env_cfg, runner, train_cfg, run_dir, checkpoint
+    run = resolve(args, "evaluation protocol", default_num_envs=default_num_envs, edit_env_cfg=edit_env_cfg)
+    env, env_cfg = task_registry.make_env(args.task, args, run.env_cfg)
+    runner = build_runner(env, run.train_cfg)
+    runner.load(run.checkpoint)
+    return env, env_cfg, runner, run.train_cfg, run.run_dir, run.checkpoint
 
 
 def print_run_config(args, default_num_envs: int = 1, edit_env_cfg=None,
@@ -417,10 +428,10 @@ def print_run_config(args, default_num_envs: int = 1, edit_env_cfg=None,
     """--print_config of play.py / evaluate.py: the config load_run would build the env from, each
     value marked with its layer; builds nothing."""
     layers = config_layers()
-    env_cfg, _, run_dir, checkpoint = resolve_run(args, default_num_envs, edit_env_cfg, layers, protocol)
-    update_cfg_from_args(env_cfg, None, args)
-    layers.record("command line", env_cfg)
-    print(layers.yaml(f"{args.task}, run {run_dir}, {os.path.basename(checkpoint)}"), end="")
+    run = resolve(args, protocol, default_num_envs=default_num_envs, edit_env_cfg=edit_env_cfg, layers=layers)
+    update_cfg_from_args(run.env_cfg, None, args)
+    layers.record("command line", run.env_cfg)
+    print(layers.yaml(f"{args.task}, run {run.run_dir}, {os.path.basename(run.checkpoint)}"), end="")
 
 
 task_registry = TaskRegistry()

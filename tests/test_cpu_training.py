@@ -58,12 +58,12 @@ def test_profile_resolution_by_device_and_bad_names():
 
 
 def test_training_on_the_c_engine_records_its_backend_and_rebuilds_with_it(logs_root):
-    from humanoid_gym.registry import resolve_run
+    from humanoid_gym.registry import resolve
 
     run = train("--backend=mujoco")
     assert saved(run)["env"]["sim"]["backend"] == "mujoco"
-    env_cfg, *_ = resolve_run(get_args(argv=["--task=h1_reaching", f"--load_run={os.path.basename(run)}",
-                                             "--device=cpu"]))
+    env_cfg = resolve(get_args(argv=["--task=h1_reaching", f"--load_run={os.path.basename(run)}", "--device=cpu"]),
+                      "evaluation protocol").env_cfg
     assert env_cfg.sim.backend == "mujoco"  # rebuilt as trained; --backend=warp evaluates it under Warp
 
 

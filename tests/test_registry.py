@@ -220,7 +220,7 @@ def test_a_legged_gym_user_s_train_and_play_scripts_run(legged_gym_run):
 
 def test_play_and_evaluate_print_config_marks_the_saved_run_and_the_protocol(legged_gym_run, monkeypatch, capsys):
     from humanoid_gym.envs.base.base_config import to_dict
-    from humanoid_gym.registry import resolve_run
+    from humanoid_gym.registry import resolve
     from humanoid_gym.utils.cli import get_args
 
     logs, run, _ = legged_gym_run
@@ -228,7 +228,8 @@ def test_play_and_evaluate_print_config_marks_the_saved_run_and_the_protocol(leg
     code, out, err = run_script("play", "--task=h1_walking", "--device=cpu", "--print_config",
                                 monkeypatch=monkeypatch, capsys=capsys)
     assert code == 0, err
-    env_cfg, train_cfg, _, _ = resolve_run(get_args(argv=["--task=h1_walking", "--device=cpu"]))
+    rebuilt = resolve(get_args(argv=["--task=h1_walking", "--device=cpu"]), "evaluation protocol")
+    env_cfg, train_cfg = rebuilt.env_cfg, rebuilt.train_cfg
     assert yaml.safe_load(out) == {"env": to_dict(env_cfg), "train": to_dict(train_cfg)}
     lines = out.splitlines()
     assert "    max_iterations: 2  # saved run" in lines  # train.py's --max_iterations=2

@@ -15,12 +15,12 @@ def train(args) -> str | None:
     # the seconds of the imports below are said (not where they are loaded already, or for YAML output)
     if not print_config and "humanoid_gym.registry" not in sys.modules:
         print("loading torch, warp and mujoco", flush=True)
-    from humanoid_gym.registry import config_dicts, config_layers, resolve_training, task_registry
+    from humanoid_gym.registry import config_dicts, config_layers, resolve, task_registry
 
     layers = config_layers() if print_config else None
-    setup = resolve_training(args, method, skills, vision, layers)
+    setup = resolve(args, method=method, skills=skills, vision=vision, layers=layers)
     if layers is not None:
-        what = f"resuming {setup.where}" if setup.resume_path else "a new run"
+        what = f"resuming {setup.where}" if setup.checkpoint else "a new run"
         print(layers.yaml(f"train.py --task={args.task}: {what}"), end="")
         return None
     with setup.run_folder() as folder:
