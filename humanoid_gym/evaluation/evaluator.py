@@ -136,3 +136,23 @@ class PeriodicEvaluation:
 
     def stopped_line(self, env_steps: int) -> str:
         return f"stopped at iteration {self.stopped_at} ({env_steps:,} env-steps): {self.stop_reason}"
+
+
+class EvaluatedLearner:
+    """Mixed into a learner that holds a PeriodicEvaluation as `periodic`: its last learn()'s verdict."""
+
+    periodic: PeriodicEvaluation
+
+    @property
+    def stopped_at(self) -> int | None:
+        """The iteration after which the stop rule ended the last learn() (None: it did not)."""
+        return self.periodic.stopped_at
+
+    @property
+    def stop_reason(self) -> str | None:
+        return self.periodic.stop_reason
+
+    @property
+    def evaluations(self) -> list[tuple[int, dict]]:
+        """(iteration, evaluation/rollouts.summarize dict) of each evaluation of the last learn()."""
+        return self.periodic.evaluations

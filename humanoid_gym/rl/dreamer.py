@@ -35,7 +35,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from humanoid_gym.envs.base.vision_groups import IMAGE_GROUPS
-from humanoid_gym.evaluation.evaluator import PeriodicEvaluation
+from humanoid_gym.evaluation.evaluator import EvaluatedLearner, PeriodicEvaluation
 from humanoid_gym.rl.logger import iteration_line
 from humanoid_gym.rl.runner import shape_mismatches
 from humanoid_gym.utils import runs
@@ -192,7 +192,7 @@ class DreamerPolicy:
             self.is_first = torch.maximum(self.is_first, dones.to(self.is_first.device).float().reshape(-1))
 
 
-class DreamerV3Runner:
+class DreamerV3Runner(EvaluatedLearner):
     """Trains DreamerV3 on `env` with the face of rl/runner.Runner: `learn` (iterations of
     `runner.num_steps_per_env` env steps of every world, each followed by the replay ratio's
     gradient steps), `save` / `load` (model_<it>.pt: the networks, optimisers, return moments and
@@ -364,18 +364,6 @@ class DreamerV3Runner:
                   "one", flush=True)
         if self.periodic.stopped_at is not None:
             print(self.periodic.stopped_line(self.env_steps), flush=True)
-
-    @property
-    def stopped_at(self) -> int | None:
-        return self.periodic.stopped_at
-
-    @property
-    def stop_reason(self) -> str | None:
-        return self.periodic.stop_reason
-
-    @property
-    def evaluations(self) -> list[tuple[int, dict]]:
-        return self.periodic.evaluations
 
     def train_steps(self, steps: int) -> None:
         """`steps` gradient steps of sheeprl's DreamerV3 (`train`: world model, then actor and critic

@@ -15,7 +15,7 @@ from rsl_rl.utils.utils import resolve_callable
 from humanoid_gym.envs.base.base_config import to_dict
 from humanoid_gym.envs.base.vision_groups import IMAGE_GROUPS
 from humanoid_gym.envs.skills.contract import CLOCK_GROUP, clock_dim
-from humanoid_gym.evaluation.evaluator import PeriodicEvaluation
+from humanoid_gym.evaluation.evaluator import EvaluatedLearner, PeriodicEvaluation
 from humanoid_gym.rl.logger import CompactLogger, StopTraining
 from humanoid_gym.rl.skills import resolve_skills
 from humanoid_gym.rl.symmetry import symmetry_cfg
@@ -115,7 +115,7 @@ class PPO(RslPPO):
         return self
 
 
-class Runner(OnPolicyRunner):
+class Runner(EvaluatedLearner, OnPolicyRunner):
     """OnPolicyRunner whose `load` checks shapes first and continues the iteration count, whose
     console is rl/logger.py's CompactLogger, and whose `learn` evaluates the policy every
     `eval_interval` iterations with `evaluator` (logged as Eval/*) and ends early when `stop_rule`
@@ -184,20 +184,6 @@ class Runner(OnPolicyRunner):
         flag = torch.tensor([1.0 if stop else 0.0], device=self.device)
         torch.distributed.broadcast(flag, src=0)
         return flag.item() == 1.0
-
-    @property
-    def stopped_at(self) -> int | None:
-        """The iteration after which the stop rule ended the last learn() (None: it did not)."""
-        return self.periodic.stopped_at
-
-    @property
-    def stop_reason(self) -> str | None:
-        return self.periodic.stop_reason
-
-    @property
-    def evaluations(self) -> list[tuple[int, dict]]:
-        """(iteration, evaluation/rollouts.summarize dict) of each evaluation of the last learn()."""
-        return self.periodic.evaluations
 
     def exportable_policy(self):
         """The actor as rsl_rl exports it to ONNX (inputs, outputs and dummy inputs named)."""
