@@ -431,7 +431,7 @@ def print_run_config(args, default_num_envs: int = 1, edit_env_cfg=None,
     run = resolve(args, protocol, default_num_envs=default_num_envs, edit_env_cfg=edit_env_cfg, layers=layers)
     update_cfg_from_args(run.env_cfg, None, args)
     layers.record("command line", run.env_cfg)
-    print(layers.yaml(f"{args.task}, run {run.run_dir}, {os.path.basename(run.checkpoint)}"), end="")
+    print(layers.yaml(f"{args.task}, run {run.run_dir}, {os.path.basename(run.checkpoint or '')}"), end="")
 
 
 task_registry = TaskRegistry()
