@@ -51,6 +51,8 @@ class MirrorSymmetry:
     """Mixed into LeggedRobot: `mirror_observations(group, x)` and `mirror_actions(a)`."""
 
     def _mirror_tables(self) -> tuple[torch.Tensor, torch.Tensor]:
+        # built on first use, not with the other indices: only a run with symmetry on needs it, and a
+        # model it refuses (an asymmetric default pose) must still build and train without it
         if getattr(self, "_joint_mirror", None) is None:
             index, sign = joint_mirror(self.dof_names, self.sim.joint_axes(self.dof_names), self.default_dof_pos)
             self._joint_mirror = (index.to(self.device), sign.to(self.device))
