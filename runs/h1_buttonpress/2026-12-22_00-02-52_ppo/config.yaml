@@ -1,5 +1,5 @@
 task: h1_buttonpress
-started: '2026-12-21T20:53:09.636113'
+started: '2026-12-22T00:02:52.794048'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -286,13 +286,13 @@ train:
     init_noise_std: 1.0
     skills: {}
   runner:
-    checkpoint: 2280
+    checkpoint: 2559
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_buttonpress
     full_log_interval: 50
-    load_run: 2026-12-21_19-44-45_ppo
+    load_run: 2026-12-21_20-53-09_ppo
     logger: tensorboard
     max_iterations: 15001
     min_env_steps: 20000000
@@ -307,6 +307,6 @@ train:
     threshold_evaluations: 3
   seed: 5
 ended:
-  how: interrupted
-  at: '2026-12-21T20:57:32'
-  env_steps: 7864320
+  how: 'stopped: evaluation Error plateaued at 0.0278 (no 5% improvement in 5 evaluations)'
+  at: '2026-12-22T01:10:01'
+  env_steps: 21504000
