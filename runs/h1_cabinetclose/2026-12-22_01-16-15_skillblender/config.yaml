@@ -1,5 +1,5 @@
 task: h1_cabinetclose
-started: '2026-12-22T00:02:52.825214'
+started: '2026-12-22T01:16:15.729964'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -319,13 +319,13 @@ train:
           activation: elu
           obs_normalization: true
   runner:
-    checkpoint: 585
+    checkpoint: 1840
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_cabinetclose
     full_log_interval: 50
-    load_run: 2026-12-21_22-55-53_skillblender
+    load_run: 2026-12-22_00-02-52_skillblender
     logger: tensorboard
     max_iterations: 15001
     min_env_steps: 20000000
@@ -339,7 +339,11 @@ train:
     stop_rule: evaluation
     threshold_evaluations: 3
   seed: 5
+  symmetry:
+    mirror_loss_coeff: 0.0
+    use_data_augmentation: false
+    use_mirror_loss: false
 ended:
   how: interrupted
-  at: '2026-12-22T00:26:53'
-  env_steps: 5655552
+  at: '2026-12-22T01:47:20'
+  env_steps: 11203584
