@@ -93,8 +93,8 @@ class MirrorSymmetry:
         return torch.cat(parts, dim=-1)
 
     def mirror_observations(self, group: str, x: torch.Tensor) -> torch.Tensor:
-        """(n, width) of observation group `group` mirrored: policy and critic; the gait clock and
-        anything else unchanged is refused (only the groups these know are mirrored)."""
+        """(n, width) of observation group `group` mirrored: policy or critic. Any other group is
+        refused (rl/symmetry.py mirrors the gait clock itself; images have no mirror here)."""
         if group == "policy":
             g = self.goal_dim
             return torch.cat((self._mirror_goal(x[..., :g]), self._mirror_proprio(x[..., g:])), dim=-1)
