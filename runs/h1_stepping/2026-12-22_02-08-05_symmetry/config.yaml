@@ -1,5 +1,5 @@
-task: h1_cabinetclose
-started: '2026-12-22T01:16:15.729964'
+task: h1_stepping
+started: '2026-12-22T02:08:05.908530'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -43,6 +43,7 @@ env:
     - pelvis
     - torso
     - shoulder
+    - elbow
     - hip
     - knee
     torso_site: torso
@@ -50,23 +51,6 @@ env:
     wrist_sites:
     - left_wrist
     - right_wrist
-  cabinet:
-    centre:
-    - 1.5
-    - 0.0
-    - 1.0
-    door_damping: 5.0
-    door_mass: 1.0
-    door_open_angle: 1.0
-    door_range:
-    - 0.0
-    - 1.5707963267948966
-    hand_clearance: 0.05
-    size:
-    - 0.4
-    - 0.7
-    - 0.6
-    wall: 0.02
   control:
     action_scale: 0.25
     decimation: 2
@@ -88,16 +72,16 @@ env:
     randomize_friction: true
   env:
     critic_frame_stack: 3
-    episode_length_s: 8.0
+    episode_length_s: 24.0
     final_observations: false
-    num_envs: 128
+    num_envs: 512
   evaluation:
     overrides: {}
     paper:
-      falls_in_error: true
+      falls_in_error: false
       overrides:
         env:
-          episode_length_s: 2.5
+          episode_length_s: 8.0
       skip_first_rollouts: 0
       skip_first_steps: 0
     rough_terrain:
@@ -112,7 +96,11 @@ env:
       overrides: {}
       skip_first_rollouts: 0
       skip_first_steps: 0
-    success_threshold: 0.01
+    success_threshold: 0.05
+  goals:
+    feet_max_radius: 0.25
+    home_joint_noise: 0.1
+    resampling_time: 1.0
   init_state:
     default_joint_angles:
       hip_pitch: -0.4
@@ -154,8 +142,12 @@ env:
     min_feet_dist: 0.2
     only_positive_rewards: true
     scales:
-      arti_obj_dof: 5.0
-      wrist_arti_obj_distance: 5.0
+      dof_acc: -1.0e-07
+      dof_vel: -0.0005
+      feet_pos: 5.0
+      orientation: 1.0
+      torques: -1.0e-05
+      upper_body_pos: 0.5
     target_feet_height: 0.06
     target_joint_pos_scale: 0.17
     tracking_sigma: 5.0
@@ -170,8 +162,8 @@ env:
     integrator: implicitfast
     iterations: 10
     ls_iterations: 20
-    nconmax: 64
-    njmax: 320
+    nconmax: 32
+    njmax: 192
     threads: 1
     use_graphs: true
   terrain:
@@ -231,7 +223,7 @@ env:
     width: 64
 train:
   algorithm:
-    class_name: humanoid_gym.rl.runner:PPO
+    class_name: PPO
     clip_param: 0.2
     desired_kl: 0.01
     entropy_coef: 0.001
@@ -246,17 +238,17 @@ train:
     use_clipped_value_loss: true
     value_loss_coef: 1.0
   method:
-    actor_class_name: humanoid_gym.rl.blend:BlendActorCritic
-    composes_skills: true
-    from_scratch: false
-    name: skillblender
+    actor_class_name: MLPModel
+    composes_skills: false
+    from_scratch: true
+    name: ppo
     options: {}
     requires: []
     runner_class_name: humanoid_gym.rl.runner:Runner
     without: []
   policy:
     activation: elu
-    actor_class_name: humanoid_gym.rl.blend:BlendActorCritic
+    actor_class_name: MLPModel
     actor_hidden_dims:
     - 512
     - 256
@@ -285,65 +277,32 @@ train:
     critic_obs_normalization: true
     critic_vision: true
     init_noise_std: 1.0
-    skills:
-      walking:
-        clamp:
-        - -2.0
-        - 2.0
-        arch:
-          skill: walking
-          robot: h1
-          num_actions: 19
-          goal_dim: 5
-          obs_dim: 68
-          hidden_dims:
-          - 512
-          - 256
-          - 128
-          activation: elu
-          obs_normalization: true
-      reaching:
-        clamp:
-        - -1.0
-        - 1.0
-        arch:
-          skill: reaching
-          robot: h1
-          num_actions: 19
-          goal_dim: 6
-          obs_dim: 69
-          hidden_dims:
-          - 512
-          - 256
-          - 128
-          activation: elu
-          obs_normalization: true
   runner:
-    checkpoint: 1840
+    checkpoint: 7403
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
-    experiment_name: h1_cabinetclose
+    experiment_name: h1_stepping
     full_log_interval: 50
-    load_run: 2026-12-22_00-02-52_skillblender
+    load_run: 2026-12-22_00-27-13_symmetry
     logger: tensorboard
-    max_iterations: 15001
-    min_env_steps: 20000000
+    max_iterations: 37503
+    min_env_steps: 15000000
     num_steps_per_env: 24
     plateau_min_improvement: 0.05
     plateau_patience: 5
-    profile: cpu
+    profile: reference
     resume: true
-    run_name: ''
-    save_interval: 500
+    run_name: symmetry
+    save_interval: 100
     stop_rule: evaluation
-    threshold_evaluations: 3
+    threshold_evaluations: null
   seed: 5
   symmetry:
     mirror_loss_coeff: 0.0
-    use_data_augmentation: false
+    use_data_augmentation: true
     use_mirror_loss: false
 ended:
   how: interrupted
-  at: '2026-12-22T01:47:20'
-  env_steps: 11203584
+  at: '2026-12-22T02:25:43'
+  env_steps: 246441984

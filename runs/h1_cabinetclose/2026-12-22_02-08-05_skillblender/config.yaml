@@ -1,5 +1,5 @@
-task: h1_stepping
-started: '2026-12-22T00:27:13.457052'
+task: h1_cabinetclose
+started: '2026-12-22T02:08:05.820956'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -43,7 +43,6 @@ env:
     - pelvis
     - torso
     - shoulder
-    - elbow
     - hip
     - knee
     torso_site: torso
@@ -51,6 +50,23 @@ env:
     wrist_sites:
     - left_wrist
     - right_wrist
+  cabinet:
+    centre:
+    - 1.5
+    - 0.0
+    - 1.0
+    door_damping: 5.0
+    door_mass: 1.0
+    door_open_angle: 1.0
+    door_range:
+    - 0.0
+    - 1.5707963267948966
+    hand_clearance: 0.05
+    size:
+    - 0.4
+    - 0.7
+    - 0.6
+    wall: 0.02
   control:
     action_scale: 0.25
     decimation: 2
@@ -72,16 +88,16 @@ env:
     randomize_friction: true
   env:
     critic_frame_stack: 3
-    episode_length_s: 24.0
+    episode_length_s: 8.0
     final_observations: false
-    num_envs: 512
+    num_envs: 128
   evaluation:
     overrides: {}
     paper:
-      falls_in_error: false
+      falls_in_error: true
       overrides:
         env:
-          episode_length_s: 8.0
+          episode_length_s: 2.5
       skip_first_rollouts: 0
       skip_first_steps: 0
     rough_terrain:
@@ -96,11 +112,7 @@ env:
       overrides: {}
       skip_first_rollouts: 0
       skip_first_steps: 0
-    success_threshold: 0.05
-  goals:
-    feet_max_radius: 0.25
-    home_joint_noise: 0.1
-    resampling_time: 1.0
+    success_threshold: 0.01
   init_state:
     default_joint_angles:
       hip_pitch: -0.4
@@ -142,12 +154,8 @@ env:
     min_feet_dist: 0.2
     only_positive_rewards: true
     scales:
-      dof_acc: -1.0e-07
-      dof_vel: -0.0005
-      feet_pos: 5.0
-      orientation: 1.0
-      torques: -1.0e-05
-      upper_body_pos: 0.5
+      arti_obj_dof: 5.0
+      wrist_arti_obj_distance: 5.0
     target_feet_height: 0.06
     target_joint_pos_scale: 0.17
     tracking_sigma: 5.0
@@ -162,8 +170,8 @@ env:
     integrator: implicitfast
     iterations: 10
     ls_iterations: 20
-    nconmax: 32
-    njmax: 192
+    nconmax: 64
+    njmax: 320
     threads: 1
     use_graphs: true
   terrain:
@@ -223,7 +231,7 @@ env:
     width: 64
 train:
   algorithm:
-    class_name: PPO
+    class_name: humanoid_gym.rl.runner:PPO
     clip_param: 0.2
     desired_kl: 0.01
     entropy_coef: 0.001
@@ -238,17 +246,17 @@ train:
     use_clipped_value_loss: true
     value_loss_coef: 1.0
   method:
-    actor_class_name: MLPModel
-    composes_skills: false
-    from_scratch: true
-    name: ppo
+    actor_class_name: humanoid_gym.rl.blend:BlendActorCritic
+    composes_skills: true
+    from_scratch: false
+    name: skillblender
     options: {}
     requires: []
     runner_class_name: humanoid_gym.rl.runner:Runner
     without: []
   policy:
     activation: elu
-    actor_class_name: MLPModel
+    actor_class_name: humanoid_gym.rl.blend:BlendActorCritic
     actor_hidden_dims:
     - 512
     - 256
@@ -277,32 +285,65 @@ train:
     critic_obs_normalization: true
     critic_vision: true
     init_noise_std: 1.0
+    skills:
+      walking:
+        clamp:
+        - -2.0
+        - 2.0
+        arch:
+          skill: walking
+          robot: h1
+          num_actions: 19
+          goal_dim: 5
+          obs_dim: 68
+          hidden_dims:
+          - 512
+          - 256
+          - 128
+          activation: elu
+          obs_normalization: true
+      reaching:
+        clamp:
+        - -1.0
+        - 1.0
+        arch:
+          skill: reaching
+          robot: h1
+          num_actions: 19
+          goal_dim: 6
+          obs_dim: 69
+          hidden_dims:
+          - 512
+          - 256
+          - 128
+          activation: elu
+          obs_normalization: true
   runner:
-    checkpoint: 6499
+    checkpoint: 3646
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
-    experiment_name: h1_stepping
+    experiment_name: h1_cabinetclose
     full_log_interval: 50
-    load_run: 2026-12-21_23-59-46_symmetry_base
+    load_run: 2026-12-22_01-16-15_skillblender
     logger: tensorboard
-    max_iterations: 37503
-    min_env_steps: 15000000
+    max_iterations: 15001
+    min_env_steps: 20000000
     num_steps_per_env: 24
     plateau_min_improvement: 0.05
     plateau_patience: 5
-    profile: reference
+    profile: cpu
     resume: true
-    run_name: symmetry
-    save_interval: 100
+    run_name: ''
+    save_interval: 500
     stop_rule: evaluation
-    threshold_evaluations: null
+    threshold_evaluations: 3
   seed: 5
   symmetry:
     mirror_loss_coeff: 0.0
-    use_data_augmentation: true
+    use_data_augmentation: false
     use_mirror_loss: false
 ended:
   how: interrupted
-  at: '2026-12-22T01:47:20'
-  env_steps: 243824640
+  at: '2026-12-22T02:25:43'
+  env_steps: 14300160
