@@ -1,5 +1,5 @@
 """Left-right mirror images of observations and actions, for rsl_rl's symmetry augmentation
-(rl/symmetry.py; `runner.symmetry` in the PPO config). LeggedRobot's part.
+(rl/symmetry.py; the PPO config's `symmetry` class). LeggedRobot's part.
 
 The mirror is the reflection y -> -y of the robot's sagittal plane. A joint maps to its partner
 ("left_" <-> "right_", a joint without one to itself) with the sign a reflection gives a rotation
