@@ -19,7 +19,7 @@ fi
 method_tag() { sed -E 's/^[0-9]{4}-[0-9]{2}-[0-9]{2}_[0-9]{2}-[0-9]{2}-[0-9]{2}(-[0-9]+)?//' <<< "$1"; }
 for tgz in "$from"/*.tgz; do
   [ -e "$tgz" ] || continue
-  task=$(basename "$tgz" .tgz); task=${task%%_[0-9][0-9][0-9][0-9]-*}  # <task>.tgz or <task>_<run>.tgz
+  task=$(basename "$tgz" .tgz); task=${task%%_[0-9][0-9][0-9][0-9]-*}; task=${task%%__*}  # <task>.tgz, <task>_<run>.tgz or <task>__<method>.tgz
   listing=$(tar tzf "$tgz"); name=${listing%%/*}
   tmp=$(mktemp -d)
   tar xzf "$tgz" -C "$tmp"

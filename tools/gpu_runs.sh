@@ -5,6 +5,7 @@
 #   TASKS="h1_walking h1_stepping" bash tools/gpu_runs.sh start SECONDS WAIT [train.py flags]
 #   TASKS="h1_packagelift:2026-12-21_17-00-08_skillblender h1_packagelift:..._ppo" ...   (task:run picks
 #     one of a task's committed chunks, so two runs of one task can train side by side)
+#   TASKS="h1_buttonpress+ppo" ...   (task+method starts that task from scratch with --method=method)
 #   TASKS="..." bash tools/gpu_runs.sh poll WAIT    # wait until WAIT s into this call, then pack
 #   TASKS="..." bash tools/gpu_runs.sh stop         # SIGINT: every run saves its last iteration, then pack
 #
@@ -28,16 +29,19 @@ running() { local p; for p in $(cat "$pids" 2>/dev/null); do kill -0 "$p" 2>/dev
 
 # the newest run folder of task $1 whose name ends in $2 (a method tag: a resume writes a new folder)
 newest_run() { ls -td "$HUMANOID_GYM_LOGS/$1"/*"${2:-}"/ 2>/dev/null | head -1; }
-task_of() { echo "${1%%:*}"; }
+task_of() { local t="${1%%:*}"; echo "${t%%+*}"; }
 run_of() { case "$1" in *:*) echo "${1#*:}" ;; esac; }
-tag_of() { echo "${1//:/_}"; }  # log and archive names of an entry
+method_of() { case "$1" in *+*) echo "${1#*+}" ;; esac; }
+tag_of() { local t="${1//:/_}"; echo "${t//+/__}"; }  # log and archive names of an entry (collect_chunks.sh reads them)
+# the end of the run folder's name that picks an entry's run: its chunk's method tag, or _<method>
+suffix_of() { [ -n "$(method_of "$1")" ] && { echo "_$(method_of "$1")"; return; }; run_of "$1" | sed -E 's/^[0-9_-]{19}(-[0-9]+)?//'; }
 
 pack() {
   local out="$OUT/progress.txt"
   nvidia-smi --query-gpu=name,utilization.gpu,memory.used,memory.total --format=csv,noheader > "$out" 2>&1
   for e in $TASKS; do
     local run last t; t=$(task_of "$e")
-    run=$(newest_run "$t" "$(run_of "$e" | sed -E 's/^[0-9_-]{19}(-[0-9]+)?//')")
+    run=$(newest_run "$t" "$(suffix_of "$e")")
     echo "== $e ${run:+$(basename "$run")}" >> "$out"
     # the compact per-iteration lines carry the iteration, env-steps/s, reward and Error
     grep -aE '^it [0-9]|^error:|^stopped|interrupt|Traceback|Killed' "/tmp/train_$(tag_of "$e").log" 2>/dev/null | tail -n 3 | cut -c1-220 >> "$out"
@@ -56,7 +60,9 @@ case "$mode" in
     for e in $TASKS; do
       resume=(); t=$(task_of "$e")
       chunk=$(ls -d runs/"$t"/*/ 2>/dev/null | sort | tail -1)
-      if [ -n "$(run_of "$e")" ]; then
+      if [ -n "$(method_of "$e")" ]; then
+        chunk=""; resume=("--method=$(method_of "$e")")
+      elif [ -n "$(run_of "$e")" ]; then
         chunk="runs/$t/$(run_of "$e")/"; [ -d "$chunk" ] || { echo "no chunk $chunk"; continue; }
       fi
       if [ -n "$chunk" ]; then

@@ -15,14 +15,16 @@ from humanoid_gym.envs.skills.goal_skill import GoalSkillEnv
 from humanoid_gym.envs.skills.reaching_config import ReachingCfg, ReachingCfgPPO  # noqa: F401 (also their address before the split)
 
 
-def sample_sphere_in_box(radius: float, box, count: int, device="cpu") -> torch.Tensor:
+def sample_sphere_in_box(radius: float, box, count: int, device="cpu", min_radius: float | None = None) -> torch.Tensor:
     """`count` points uniform on the sphere of `radius` restricted to `box` [[x lo, hi], [y ..], [z ..]]
-    (rejection sampling of uniform directions, as the reference's sampler)."""
+    (rejection sampling of uniform directions, as the reference's sampler). With `min_radius`, the
+    points fill the shell between the two radii instead, their distance uniform in [min_radius, radius]."""
     box = torch.as_tensor(box, dtype=torch.float)
     found, total = [], 0
     while total < count:
         d = torch.randn(4 * count, 3)
-        p = radius * d / d.norm(dim=1, keepdim=True).clamp(min=1e-9)
+        length = radius if min_radius is None else torch.empty(4 * count, 1).uniform_(min_radius, radius)
+        p = length * d / d.norm(dim=1, keepdim=True).clamp(min=1e-9)
         inside = ((p >= box[:, 0]) & (p <= box[:, 1])).all(dim=1)
         found.append(p[inside])
         total += int(inside.sum())
@@ -39,7 +41,8 @@ class WristGoals:
         super()._init_buffers()
         g, n, dev = self.cfg.goals, self.num_envs, self.device
         self.offset_pool = torch.stack(
-            [sample_sphere_in_box(g.wrist_max_radius, box, g.pool_size, dev) for box in (g.left_wrist_box, g.right_wrist_box)]
+            [sample_sphere_in_box(g.wrist_max_radius, box, g.pool_size, dev, g.wrist_min_radius)
+             for box in (g.left_wrist_box, g.right_wrist_box)]
         )  # (2 hands, pool, 3)
         self._hands = torch.arange(2, device=dev)
         self.wrist_targets = torch.zeros(n, 2, 3, device=dev)  # world frame

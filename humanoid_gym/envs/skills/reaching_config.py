@@ -12,6 +12,7 @@ class ReachingCfg(GoalSkillCfg):
         # offsets from each wrist's home lie on this sphere, inside the hand's box (heading frame:
         # x forward, y left, z up) [[x lo, x hi], [y lo, y hi], [z lo, z hi]]
         wrist_max_radius = 0.25
+        wrist_min_radius = None  # None: every offset on the sphere (the reference); a number: the shell between
         left_wrist_box = [[-0.10, 0.25], [-0.10, 0.25], [-0.25, 0.25]]
         right_wrist_box = [[-0.10, 0.25], [-0.25, 0.10], [-0.25, 0.25]]
         pool_size = 65536  # offsets per hand drawn once at construction; goals pick from them
@@ -34,3 +35,17 @@ class ReachingCfgPPO(LeggedRobotCfgPPO):
     class runner(LeggedRobotCfgPPO.runner):
         # the shipped run passed 0.05 m after ~8M
         min_env_steps = 3_000_000
+
+
+class ReachingWideCfg(ReachingCfg):
+    """Reaching trained for grasping between the hands (PackageLift, PackageCarry): a departure.
+    The reference's targets (0.25 m from home, each wrist kept 0.10 m outside its home) never bring
+    the wrists closer than 0.13 m to the body's midline (tools/lift_reach_probe.py), so they cannot
+    squeeze a 0.1 m package; here targets fill the shell from 0.05 to 0.40 m, reach 0.18 m inward
+    (each wrist stays on its own side), 0.30 m forward and 0.40 m down."""
+
+    class goals(ReachingCfg.goals):
+        wrist_max_radius = 0.40
+        wrist_min_radius = 0.05
+        left_wrist_box = [[-0.10, 0.30], [-0.18, 0.25], [-0.40, 0.25]]
+        right_wrist_box = [[-0.10, 0.30], [-0.25, 0.18], [-0.40, 0.25]]

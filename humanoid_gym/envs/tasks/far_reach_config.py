@@ -24,6 +24,7 @@ class FarReachCfg(TaskCfg):
         max_center_distance = 2.0  # d [m]
         center_height = [0.0, 0.5]  # [m]
         wrist_max_radius = 0.25
+        wrist_min_radius = None  # every offset on the sphere
         left_wrist_box = [[-0.10, 0.25], [-0.10, 0.25], [-0.25, 0.25]]
         right_wrist_box = [[-0.10, 0.25], [-0.25, 0.10], [-0.25, 0.25]]
         pool_size = 16384
