@@ -55,6 +55,34 @@ def test_skill_set_takes_the_contract_clamps():
     }
 
 
+def test_a_skill_variant_is_its_own_shipped_file_trained_by_its_own_task(tmp_path, monkeypatch):
+    import pytest
+    import yaml
+
+    from humanoid_gym.rl.skill_files import skill_source
+    from humanoid_gym.rl.skills import skill_file_target
+    from humanoid_gym.utils.errors import UserError
+
+    monkeypatch.setenv("HUMANOID_GYM_SKILLS", str(tmp_path))
+    skills = skill_set("reaching", "squatting", variants={"reaching": "wide"})
+    assert skills["reaching"]["variant"] == "wide" and "variant" not in skills["squatting"]
+    with pytest.raises(UserError) as missing:
+        skill_source(skills["reaching"], "h1", "reaching")
+    assert str(tmp_path / "h1" / "reaching_wide.pt") in str(missing.value)
+    assert "--task=h1_reaching_wide" in str(missing.value)
+    (tmp_path / "h1").mkdir()
+    for name in ("reaching_wide.pt", "squatting.pt"):
+        (tmp_path / "h1" / name).write_bytes(b"")
+    assert skill_source(skills["reaching"], "h1", "reaching") == str(tmp_path / "h1" / "reaching_wide.pt")
+    assert skill_source(skills["squatting"], "h1", "squatting") == str(tmp_path / "h1" / "squatting.pt")
+    # a run of h1_reaching_wide is written to that file, as the skill reaching
+    for task, file in (("h1_reaching_wide", "reaching_wide.pt"), ("h1_reaching", "reaching.pt")):
+        run = tmp_path / task
+        run.mkdir()
+        (run / "config.yaml").write_text(yaml.safe_dump({"task": task, "env": {"asset": {"name": "h1"}}, "train": {}}))
+        assert skill_file_target(str(run)) == (str(tmp_path / "h1" / file), "reaching", "h1")
+
+
 def test_farreach_uses_the_goal_skill_machinery():
     assert issubclass(FarReachEnv, TimedGoals) and issubclass(FarReachEnv, WristGoals)
     for name in ("_reward_wrist_pos", "wrist_error", "sample_offsets", "evaluation_error", "_goal_obs"):

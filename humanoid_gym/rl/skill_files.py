@@ -20,14 +20,21 @@ def skills_dir() -> str:
     return os.environ.get("HUMANOID_GYM_SKILLS", os.path.join(RESOURCES_DIR, "checkpoints"))
 
 
-def default_skill_file(robot: str, skill: str) -> str:
-    return os.path.join(skills_dir(), robot, f"{skill}.pt")
+def skill_key(skill: str, variant: str | None = None) -> str:
+    """A skill's name in its training task and shipped file: reaching, or reaching_wide for the
+    variant "wide" (a config subclass of the skill, e.g. the task h1_reaching_wide)."""
+    return f"{skill}_{variant}" if variant else skill
 
 
-def how_to_make(robot: str, skill: str) -> str:
+def default_skill_file(robot: str, skill: str, variant: str | None = None) -> str:
+    return os.path.join(skills_dir(), robot, f"{skill_key(skill, variant)}.pt")
+
+
+def how_to_make(robot: str, skill: str, variant: str | None = None) -> str:
+    task = f"{robot}_{skill_key(skill, variant)}"
     return (
-        f"train it (python humanoid_gym/scripts/train.py --task={robot}_{skill}), then write the file "
-        f"(python humanoid_gym/scripts/export_skill.py --task={robot}_{skill} --load_run=-1), "
+        f"train it (python humanoid_gym/scripts/train.py --task={task}), then write the file "
+        f"(python humanoid_gym/scripts/export_skill.py --task={task} --load_run=-1), "
         f"or point policy.skills['{skill}'] at a run"
     )
 
@@ -42,9 +49,9 @@ def skill_source(spec: dict, robot: str, skill: str) -> str:
         if not os.path.isdir(run_dir):
             raise UserError(f"skill '{skill}': run not found: {run_dir}")
         return runs.find_checkpoint(run_dir, spec.get("checkpoint", -1) if spec.get("checkpoint") is not None else -1)
-    path = spec.get("file") or default_skill_file(robot, skill)
+    path = spec.get("file") or default_skill_file(robot, skill, spec.get("variant"))
     if not os.path.isfile(path):
-        raise UserError(f"skill file missing: {path}; {how_to_make(robot, skill)}")
+        raise UserError(f"skill file missing: {path}; {how_to_make(robot, skill, spec.get('variant'))}")
     return path
 
 

@@ -11,6 +11,7 @@ A skill spec (one entry of a task's `policy.skills`) is a dict:
     clamp: (lo, hi) or per-dimension lists, the hard range of the subgoal the blender feeds it
     file:  path of a skill file                      } at most one of the two;
     run:   run folder (absolute or <exp>/<run>),     } neither = the shipped file
+    variant: with neither, the shipped file of that variant (<skill>_<variant>.pt)
     checkpoint: iteration of the run (-1 = latest)
     arch:  written at resolution time (robot, sizes, hidden dims...), so a saved task run can rebuild
            its skills without these files: their weights are inside the task checkpoint.
@@ -189,10 +190,14 @@ def skill_file_target(run_dir: str, out: str | None = None, skill: str | None = 
     saved = runs.load_config(run_dir)
     robot = saved["env"]["asset"]["name"]
     task = saved.get("task", "")
-    skill = skill or (task[len(robot) + 1 :] if task.startswith(robot + "_") else task)
+    key = task[len(robot) + 1 :] if task.startswith(robot + "_") else task  # reaching or reaching_wide
+    variant = None
+    if not skill:
+        skill = next((s for s in SKILL_GOAL_DIMS if key == s or key.startswith(s + "_")), key)
+        variant = key[len(skill) + 1 :] or None
     if skill not in SKILL_GOAL_DIMS:
         raise UserError(f"run {run_dir} trained '{task}', which is not a skill ({', '.join(SKILL_GOAL_DIMS)})")
-    return out or default_skill_file(robot, skill), skill, robot
+    return out or default_skill_file(robot, skill, variant), skill, robot
 
 
 def write_skill_file(run_dir: str, checkpoint: int = -1, out: str | None = None, skill: str | None = None,

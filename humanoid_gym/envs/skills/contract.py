@@ -55,7 +55,9 @@ def clock_dim(skill: str, goal_dim: int) -> int:
     return goal_dim - SKILL_GOALS[skill].dim
 
 
-def skill_set(*names: str, **clamps) -> dict:
-    """`policy.skills` for these skills, from the default sources, with optional clamp overrides:
-    skill_set("walking", "reaching", walking=[-1.0, 1.0])."""
-    return {name: {"clamp": list(clamps.get(name, SKILL_GOALS[name].clamp))} for name in names}
+def skill_set(*names: str, variants: dict | None = None, **clamps) -> dict:
+    """`policy.skills` for these skills, from the default sources, with optional clamp overrides and
+    shipped variants: skill_set("walking", "reaching", walking=[-1.0, 1.0], variants={"reaching": "wide"})."""
+    variants = variants or {}
+    return {name: {"clamp": list(clamps.get(name, SKILL_GOALS[name].clamp)),
+                   **({"variant": variants[name]} if name in variants else {})} for name in names}
