@@ -38,7 +38,7 @@ def test_importing_the_registry_first_registers_every_name():
         "print(len(names))"
     )
     assert done.returncode == 0, done.stderr
-    assert done.stdout.strip() == "36"
+    assert done.stdout.strip() == "37"  # 3 robots x (4 skills + 8 tasks), and the variant h1_reaching_wide
 
 
 def test_the_registry_has_one_address():
