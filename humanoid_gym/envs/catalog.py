@@ -15,7 +15,7 @@ from humanoid_gym.envs.robots.g1 import G1
 from humanoid_gym.envs.robots.h1 import H1
 from humanoid_gym.envs.robots.h1_2 import H1_2
 from humanoid_gym.envs.robots.robot import Robot, check_override_keys, robot_configs
-from humanoid_gym.envs.skills.reaching_config import ReachingCfg, ReachingCfgPPO, ReachingWideCfg
+from humanoid_gym.envs.skills.reaching_config import ReachingCfg, ReachingCfgPPO, ReachingWideCfg, ReachingWideCfgPPO
 from humanoid_gym.envs.skills.squatting_config import SquattingCfg, SquattingCfgPPO
 from humanoid_gym.envs.skills.stepping_config import SteppingCfg, SteppingCfgPPO
 from humanoid_gym.envs.skills.walking_config import WalkingCfg, WalkingCfgPPO
@@ -81,7 +81,7 @@ H1_2WalkingCfg, H1_2WalkingCfgPPO = entry("h1_2_walking", WALKING_ENV, H1_2, Wal
 H1ReachingCfg, H1ReachingCfgPPO = entry("h1_reaching", REACHING_ENV, H1, ReachingCfg, ReachingCfgPPO)
 G1ReachingCfg, G1ReachingCfgPPO = entry("g1_reaching", REACHING_ENV, G1, ReachingCfg, ReachingCfgPPO)
 H1_2ReachingCfg, H1_2ReachingCfgPPO = entry("h1_2_reaching", REACHING_ENV, H1_2, ReachingCfg, ReachingCfgPPO)
-H1ReachingWideCfg, H1ReachingWideCfgPPO = entry("h1_reaching_wide", REACHING_ENV, H1, ReachingWideCfg, ReachingCfgPPO)
+H1ReachingWideCfg, H1ReachingWideCfgPPO = entry("h1_reaching_wide", REACHING_ENV, H1, ReachingWideCfg, ReachingWideCfgPPO)
 H1SquattingCfg, H1SquattingCfgPPO = entry("h1_squatting", SQUATTING_ENV, H1, SquattingCfg, SquattingCfgPPO)
 G1SquattingCfg, G1SquattingCfgPPO = entry("g1_squatting", SQUATTING_ENV, G1, SquattingCfg, SquattingCfgPPO)
 H1_2SquattingCfg, H1_2SquattingCfgPPO = entry("h1_2_squatting", SQUATTING_ENV, H1_2, SquattingCfg, SquattingCfgPPO)

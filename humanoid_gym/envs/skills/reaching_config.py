@@ -49,3 +49,10 @@ class ReachingWideCfg(ReachingCfg):
         wrist_min_radius = 0.05
         left_wrist_box = [[-0.10, 0.30], [-0.18, 0.25], [-0.40, 0.25]]
         right_wrist_box = [[-0.10, 0.30], [-0.25, 0.18], [-0.40, 0.25]]
+
+
+class ReachingWideCfgPPO(ReachingCfgPPO):
+    class runner(ReachingCfgPPO.runner):
+        # the wider targets are slower to learn: the first CPU run was still improving when the
+        # plateau rule ended it at 3.4M (Error 0.10-0.15 m)
+        min_env_steps = 20_000_000
