@@ -36,7 +36,7 @@ SKILL_FORMAT = "humanoid_gym.skill/1"
 SKILL_GOAL_DIMS = {name: goal.dim for name, goal in SKILL_GOALS.items()}
 # tasks whose policy observation is a skill's ([the same goal | proprio]), so a run of one can stand
 # in for the skill: the paper's HB baseline puts the PPO FarReach policy where reaching would be
-SAME_CONTRACT_TASKS = {"reaching": ("farreach",)}
+SAME_CONTRACT_TASKS = {"reaching": ("reaching_wide", "farreach")}  # and reaching's variant
 ARCH_KEYS = ("skill", "robot", "num_actions", "goal_dim", "obs_dim", "hidden_dims", "activation", "obs_normalization")
 
 
