@@ -158,13 +158,12 @@ def test_wide_reaching_fills_the_shell_and_closes_the_hands_past_the_reference_b
         p = sample_sphere_in_box(wide.wrist_max_radius, box, 20000, min_radius=wide.wrist_min_radius)
         r = p.norm(dim=1)
         assert (r >= wide.wrist_min_radius - 1e-6).all() and (r <= wide.wrist_max_radius + 1e-6).all()
-        assert r.min() < 0.07 and r.max() > 0.38  # the whole shell, not its surface
+        assert r.min() < 0.07 and r.max() > wide.wrist_max_radius - 0.02  # the whole shell, not its surface
         b = torch.tensor(box)
         assert ((p >= b[:, 0] - 1e-6) & (p <= b[:, 1] + 1e-6)).all()
         # towards the midline farther than the reference ever asks (its box stops 0.10 m inward)
         ref_inward = max(inward * y for y in (ref.left_wrist_box, ref.right_wrist_box)[hand][1])
         assert (p[:, 1] * inward).max() > ref_inward + 0.07
-        assert p[:, 2].min() < -0.35  # and lower, to a package's sides
 
 
 def test_squat_heights_are_a_gaussian_clipped_to_the_reachable_range(skill_env):

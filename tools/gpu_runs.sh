@@ -6,6 +6,8 @@
 #   TASKS="h1_packagelift:2026-12-21_17-00-08_skillblender h1_packagelift:..._ppo" ...   (task:run picks
 #     one of a task's committed chunks, so two runs of one task can train side by side)
 #   TASKS="h1_buttonpress+ppo" ...   (task+method starts that task from scratch with --method=method)
+#   TASKS="h1_packagelift+skillblender" bash tools/gpu_runs.sh add SECONDS WAIT ...   (start more runs
+#     beside those already training: poll and stop then take the union of both TASKS lists)
 #   TASKS="..." bash tools/gpu_runs.sh poll WAIT    # wait until WAIT s into this call, then pack
 #   TASKS="..." bash tools/gpu_runs.sh stop         # SIGINT: every run saves its last iteration, then pack
 #
@@ -55,8 +57,8 @@ pack() {
 }
 
 case "$mode" in
-  start)
-    seconds=$1; wait_s=$2; shift 2; : > "$pids"
+  start|add)
+    seconds=$1; wait_s=$2; shift 2; [ "$mode" = add ] || : > "$pids"
     for e in $TASKS; do
       resume=(); t=$(task_of "$e")
       chunk=$(ls -d runs/"$t"/*/ 2>/dev/null | sort | tail -1)
@@ -78,7 +80,7 @@ case "$mode" in
   stop)
     for p in $(cat "$pids" 2>/dev/null); do kill -INT "$p" 2>/dev/null; done
     wait_s=0; for _ in $(seq 60); do running || break; sleep 2; done ;;
-  *) echo "usage: gpu_runs.sh start SECONDS WAIT [train.py flags] | poll WAIT | stop"; exit 2 ;;
+  *) echo "usage: gpu_runs.sh start|add SECONDS WAIT [train.py flags] | poll WAIT | stop"; exit 2 ;;
 esac
 while [ $(( $(date +%s) - t0 )) -lt "$wait_s" ]; do
   sleep 10

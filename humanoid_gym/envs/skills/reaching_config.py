@@ -39,20 +39,22 @@ class ReachingCfgPPO(LeggedRobotCfgPPO):
 
 class ReachingWideCfg(ReachingCfg):
     """Reaching trained for grasping between the hands (PackageLift, PackageCarry): a departure.
-    The reference's targets (0.25 m from home, each wrist kept 0.10 m outside its home) never bring
-    the wrists closer than 0.13 m to the body's midline (tools/lift_reach_probe.py), so they cannot
-    squeeze a 0.1 m package; here targets fill the shell from 0.05 to 0.40 m, reach 0.18 m inward
-    (each wrist stays on its own side), 0.30 m forward and 0.40 m down."""
+    The reference's targets (0.25 m from home, each wrist kept 0.10 m outside its home) leave the
+    wrists short of a 0.1 m package's faces (tools/lift_reach_probe.py); here targets fill the shell
+    from 0.05 to 0.30 m and reach 0.18 m inward (each wrist stays on its own side of the midline).
+    Down and forward stay the reference's 0.25 m: standing, the arm reaches no lower (the hanging
+    wrist is 0.26 m under its home), and a first run with targets 0.40 m down fell in a third of
+    its evaluations; the package tasks lower the wrists by squatting."""
 
     class goals(ReachingCfg.goals):
-        wrist_max_radius = 0.40
+        wrist_max_radius = 0.30
         wrist_min_radius = 0.05
-        left_wrist_box = [[-0.10, 0.30], [-0.18, 0.25], [-0.40, 0.25]]
-        right_wrist_box = [[-0.10, 0.30], [-0.25, 0.18], [-0.40, 0.25]]
+        left_wrist_box = [[-0.10, 0.25], [-0.18, 0.25], [-0.25, 0.25]]
+        right_wrist_box = [[-0.10, 0.25], [-0.25, 0.18], [-0.25, 0.25]]
 
 
 class ReachingWideCfgPPO(ReachingCfgPPO):
     class runner(ReachingCfgPPO.runner):
-        # the wider targets are slower to learn: the first CPU run was still improving when the
+        # the wider targets are slower to learn: a first CPU run was still improving when the
         # plateau rule ended it at 3.4M (Error 0.10-0.15 m)
         min_env_steps = 20_000_000
