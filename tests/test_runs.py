@@ -104,3 +104,16 @@ def test_collect_chunks_keeps_one_chunk_per_task_and_method(tmp_path):
     # a chunk keeps its networks, iteration and env-steps, not the optimiser state
     chunk = torch.load(project / "runs" / "h1_packagelift" / "2026-01-02_00-00-00-2_skillblender" / "model_9.pt")
     assert chunk["iter"] == 9 and chunk["infos"]["env_steps"] == 10 and "optimizer_state_dict" not in chunk
+    # what tools/gpu_runs.sh packs for an entry `task+method` (a method from scratch): <task>__<method>.tgz
+    import tarfile
+
+    tags = subprocess.run(["bash", "-c", f"source <(sed -n '/^task_of()/,/^suffix_of()/p' {root}/tools/gpu_runs.sh); "
+                           "e=h1_packagelift+ppo; echo $(task_of $e) $(tag_of $e) $(suffix_of $e)"],
+                          check=True, capture_output=True, text=True).stdout.split()
+    assert tags == ["h1_packagelift", "h1_packagelift__ppo", "_ppo"]
+    returned = tmp_path / "files_at"
+    returned.mkdir()
+    folder = run_folder(tmp_path / "device", "2026-01-03_00-00-00_ppo", 11)
+    with tarfile.open(returned / f"{tags[1]}.tgz", "w:gz") as tgz:
+        tgz.add(folder, arcname=folder.name)
+    assert collect(returned) == ["2026-01-02_00-00-00-2_skillblender", "2026-01-03_00-00-00_ppo"]
