@@ -1,5 +1,5 @@
-task: h1_stepping
-started: '2026-12-22T00:01:04.196879'
+task: h1_reaching_wide
+started: '2026-12-22T03:40:31.810915'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -44,8 +44,6 @@ env:
     - torso
     - shoulder
     - elbow
-    - hip
-    - knee
     torso_site: torso
     variant: project
     wrist_sites:
@@ -74,7 +72,7 @@ env:
     critic_frame_stack: 3
     episode_length_s: 24.0
     final_observations: false
-    num_envs: 4096
+    num_envs: 128
   evaluation:
     overrides: {}
     paper:
@@ -98,9 +96,25 @@ env:
       skip_first_steps: 0
     success_threshold: 0.05
   goals:
-    feet_max_radius: 0.25
     home_joint_noise: 0.1
+    left_wrist_box:
+    - - -0.1
+      - 0.25
+    - - -0.18
+      - 0.25
+    - - -0.25
+      - 0.25
+    pool_size: 65536
     resampling_time: 1.0
+    right_wrist_box:
+    - - -0.1
+      - 0.25
+    - - -0.25
+      - 0.18
+    - - -0.25
+      - 0.25
+    wrist_max_radius: 0.3
+    wrist_min_radius: 0.05
   init_state:
     default_joint_angles:
       hip_pitch: -0.4
@@ -142,20 +156,21 @@ env:
     min_feet_dist: 0.2
     only_positive_rewards: true
     scales:
+      default_joint_pos: 0.5
       dof_acc: -1.0e-07
       dof_vel: -0.0005
-      feet_pos: 5.0
+      feet_distance: 0.5
       orientation: 1.0
       torques: -1.0e-05
       upper_body_pos: 0.5
+      wrist_pos: 5.0
     target_feet_height: 0.06
     target_joint_pos_scale: 0.17
     tracking_sigma: 5.0
     upper_body_joint_groups:
     - waist
-    - arms
   sim:
-    backend: warp
+    backend: mujoco
     capture_env_step: false
     cone: pyramidal
     dt: 0.005
@@ -223,7 +238,7 @@ env:
     width: 64
 train:
   algorithm:
-    class_name: PPO
+    class_name: humanoid_gym.rl.runner:PPO
     clip_param: 0.2
     desired_kl: 0.01
     entropy_coef: 0.001
@@ -278,27 +293,31 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 5499
+    checkpoint: -1
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
-    experiment_name: h1_stepping
+    experiment_name: h1_reaching_wide
     full_log_interval: 50
-    load_run: 2026-12-21_18-24-18
+    load_run: -1
     logger: tensorboard
     max_iterations: 37503
-    min_env_steps: 15000000
+    min_env_steps: 20000000
     num_steps_per_env: 24
     plateau_min_improvement: 0.05
     plateau_patience: 5
-    profile: reference
-    resume: true
+    profile: cpu
+    resume: false
     run_name: ''
     save_interval: 100
     stop_rule: evaluation
     threshold_evaluations: null
   seed: 5
+  symmetry:
+    mirror_loss_coeff: 0.0
+    use_data_augmentation: false
+    use_mirror_loss: false
 ended:
-  how: 'stopped: evaluation Error plateaued at 0.05401 (no 5% improvement in 5 evaluations)'
-  at: '2026-12-22T00:11:43'
-  env_steps: 232716288
+  how: interrupted
+  at: '2026-12-22T04:11:26'
+  env_steps: 7489536
