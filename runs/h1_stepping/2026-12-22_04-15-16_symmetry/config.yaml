@@ -1,5 +1,5 @@
 task: h1_stepping
-started: '2026-12-22T02:08:05.908530'
+started: '2026-12-22T04:15:17.154858'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -278,13 +278,13 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 7403
+    checkpoint: 7616
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_stepping
     full_log_interval: 50
-    load_run: 2026-12-22_00-27-13_symmetry
+    load_run: 2026-12-22_02-08-05_symmetry
     logger: tensorboard
     max_iterations: 37503
     min_env_steps: 15000000
@@ -303,6 +303,6 @@ train:
     use_data_augmentation: true
     use_mirror_loss: false
 ended:
-  how: interrupted
-  at: '2026-12-22T02:25:43'
-  env_steps: 246441984
+  how: 'stopped: evaluation Error plateaued at 0.05556 (no 5% improvement in 5 evaluations)'
+  at: '2026-12-22T05:03:37'
+  env_steps: 253605888
