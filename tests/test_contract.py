@@ -81,6 +81,7 @@ def test_a_skill_variant_is_its_own_shipped_file_trained_by_its_own_task(tmp_pat
         run.mkdir()
         (run / "config.yaml").write_text(yaml.safe_dump({"task": task, "env": {"asset": {"name": "h1"}}, "train": {}}))
         assert skill_file_target(str(run)) == (str(tmp_path / "h1" / file), "reaching", "h1")
+        assert skill_file_target(str(run), skill="reaching")[0] == str(tmp_path / "h1" / file)
 
 
 def test_farreach_uses_the_goal_skill_machinery():

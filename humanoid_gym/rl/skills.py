@@ -191,10 +191,8 @@ def skill_file_target(run_dir: str, out: str | None = None, skill: str | None = 
     robot = saved["env"]["asset"]["name"]
     task = saved.get("task", "")
     key = task[len(robot) + 1 :] if task.startswith(robot + "_") else task  # reaching or reaching_wide
-    variant = None
-    if not skill:
-        skill = next((s for s in SKILL_GOAL_DIMS if key == s or key.startswith(s + "_")), key)
-        variant = key[len(skill) + 1 :] or None
+    skill = skill or next((s for s in SKILL_GOAL_DIMS if key == s or key.startswith(s + "_")), key)
+    variant = key[len(skill) + 1 :] if key.startswith(skill + "_") else None  # a variant's own file
     if skill not in SKILL_GOAL_DIMS:
         raise UserError(f"run {run_dir} trained '{task}', which is not a skill ({', '.join(SKILL_GOAL_DIMS)})")
     return out or default_skill_file(robot, skill, variant), skill, robot

@@ -55,6 +55,6 @@ class ReachingWideCfg(ReachingCfg):
 
 class ReachingWideCfgPPO(ReachingCfgPPO):
     class runner(ReachingCfgPPO.runner):
-        # the wider targets are slower to learn: a first CPU run was still improving when the
-        # plateau rule ended it at 3.4M (Error 0.10-0.15 m)
+        # the wider targets are slower to learn: the first wide run (targets 0.40 m down) was still
+        # improving when the plateau rule ended it at 3.4M (Error 0.10-0.15 m)
         min_env_steps = 20_000_000
