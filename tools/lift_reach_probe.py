@@ -80,14 +80,6 @@ def main() -> None:
     reaching, squatting = (load_skill(n, specs[n], "h1", env.num_actions).eval() for n in ("reaching", "squatting"))
     print(f"reaching from {specs['reaching']['weights']}, plan {a.plan}")
     legs = torch.tensor([any(k in n for k in ("hip", "knee", "ankle")) for n in env.dof_names])
-    touched = torch.zeros(env.num_envs, len(env.termination_bodies), dtype=torch.bool)
-    check_termination = env._check_termination
-
-    def check_and_record() -> None:  # which bodies' contacts end an episode, seen before its reset
-        check_termination()
-        touched[:] = torch.norm(env.contact_forces[:, env.termination_bodies], dim=-1) > 1.0
-
-    env._check_termination = check_and_record
     env.get_observations()
     box0, steps = env.box_pos.clone(), int(a.seconds / env.dt)
     best = torch.full((env.num_envs,), float("inf"))
@@ -105,7 +97,7 @@ def main() -> None:
                                  reaching(torch.cat((wrist_goal, proprio), 1)))
         _, _, dones, _ = env.step(action)
         for i in (dones.bool() & ~fell).nonzero().flatten().tolist():
-            why = [env.body_names[b] for b, hit in zip(env.termination_bodies.tolist(), touched[i].tolist()) if hit]
+            why = [env.body_names[b] for b, hit in zip(env.termination_bodies.tolist(), env.termination_contact[i].tolist()) if hit]
             print(f"  world {i} ended at t={t:.2f} s ({', '.join(why) or 'no termination contact'})")
         fell |= dones.bool()
         alive = ~fell

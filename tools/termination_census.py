@@ -28,15 +28,15 @@ def main() -> None:
     env, _, runner, *_ = load_run(args, default_num_envs=mine.worlds)
     policy = runner.get_inference_policy(device="cpu")
     model, names = env.sim.mj_model, env.body_names
-    ends, pairs = Counter(), Counter()
+    ended, pairs = 0, Counter()
     watched = set(env.termination_bodies.tolist())
     check_termination = env._check_termination
 
-    def check_and_count() -> None:  # read the contacts before the step's reset overwrites them
+    def check_and_count() -> None:  # read the contact list before the step's reset overwrites it
+        nonlocal ended
         check_termination()
-        forces = torch.norm(env.contact_forces[:, env.termination_bodies], dim=-1) > 1.0
-        for w in (forces.any(dim=1) & env.reset_buf).nonzero().flatten().tolist():
-            ends["episodes ended by a contact"] += 1
+        for w in (env.termination_contact.any(dim=1) & env.reset_buf).nonzero().flatten().tolist():
+            ended += 1
             data = env.sim.host_state(w)
             for c in data.contact[: data.ncon]:
                 a, b = int(model.geom_bodyid[c.geom1]), int(model.geom_bodyid[c.geom2])
@@ -52,7 +52,7 @@ def main() -> None:
         with torch.no_grad():
             obs, _, dones, extras = env.step(policy(obs))
         timeouts += int((dones.bool() & extras["time_outs"].bool()).sum())
-    print(f"{mine.worlds} worlds x {mine.seconds:g} s: {ends['episodes ended by a contact']} episodes ended by a contact, "
+    print(f"{mine.worlds} worlds x {mine.seconds:g} s: {ended} episodes ended by a contact, "
           f"{timeouts} by the time limit")
     for pair, count in pairs.most_common(12):
         print(f"  {count:4d}  {pair}")

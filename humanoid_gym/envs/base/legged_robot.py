@@ -235,11 +235,10 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         self.foot_contact = self.contact_forces[:, self.foot_bodies, 2] > 5.0
 
     def _check_termination(self) -> None:
-        if len(self.termination_bodies) > 0:
-            forces = torch.norm(self.contact_forces[:, self.termination_bodies], dim=-1)
-            terminated = (forces > 1.0).any(dim=1)
-        else:
-            terminated = torch.zeros_like(self.reset_buf)
+        # (n, len(termination_bodies)): which of those bodies touch something; kept after the step
+        # (a reset does not clear it), so tools can say what ended an episode
+        self.termination_contact = torch.norm(self.contact_forces[:, self.termination_bodies], dim=-1) > 1.0
+        terminated = self.termination_contact.any(dim=1)
         self.time_out_buf = self.episode_length_buf >= self.max_episode_length
         self.extras["time_outs"] = self.time_out_buf
         self.reset_buf = terminated | self.time_out_buf
