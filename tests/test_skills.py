@@ -163,7 +163,7 @@ def test_wide_reaching_fills_the_shell_and_closes_the_hands_past_the_reference_b
         assert ((p >= b[:, 0] - 1e-6) & (p <= b[:, 1] + 1e-6)).all()
         # towards the midline farther than the reference ever asks (its box stops 0.10 m inward)
         ref_inward = max(inward * y for y in (ref.left_wrist_box, ref.right_wrist_box)[hand][1])
-        assert (p[:, 1] * inward).max() > ref_inward + 0.07
+        assert (p[:, 1] * inward).max() > ref_inward + 0.04
 
 
 def test_squat_heights_are_a_gaussian_clipped_to_the_reachable_range(skill_env):

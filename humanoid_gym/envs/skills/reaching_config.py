@@ -41,7 +41,8 @@ class ReachingWideCfg(ReachingCfg):
     """Reaching trained for grasping between the hands (PackageLift, PackageCarry): a departure.
     The reference's targets (0.25 m from home, each wrist kept 0.10 m outside its home) leave the
     wrists short of a 0.1 m package's faces (tools/lift_reach_probe.py); here targets fill the shell
-    from 0.05 to 0.30 m and reach 0.18 m inward (each wrist stays on its own side of the midline).
+    from 0.05 to 0.30 m and reach 0.15 m inward (each wrist stays on its own side of the midline; a run
+    with 0.18 m ended its episodes on the elbow meeting the torso, tools/termination_census.py).
     Down and forward stay the reference's 0.25 m: standing, the arm reaches no lower (the hanging
     wrist is 0.26 m under its home), and a first run with targets 0.40 m down fell in a third of
     its evaluations; the package tasks lower the wrists by squatting."""
@@ -49,8 +50,8 @@ class ReachingWideCfg(ReachingCfg):
     class goals(ReachingCfg.goals):
         wrist_max_radius = 0.30
         wrist_min_radius = 0.05
-        left_wrist_box = [[-0.10, 0.25], [-0.18, 0.25], [-0.25, 0.25]]
-        right_wrist_box = [[-0.10, 0.25], [-0.25, 0.18], [-0.25, 0.25]]
+        left_wrist_box = [[-0.10, 0.25], [-0.15, 0.25], [-0.25, 0.25]]
+        right_wrist_box = [[-0.10, 0.25], [-0.25, 0.15], [-0.25, 0.25]]
 
 
 class ReachingWideCfgPPO(ReachingCfgPPO):

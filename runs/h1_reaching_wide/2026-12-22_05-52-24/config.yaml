@@ -1,5 +1,5 @@
 task: h1_reaching_wide
-started: '2026-12-22T03:40:31.810915'
+started: '2026-12-22T05:52:24.979719'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -100,7 +100,7 @@ env:
     left_wrist_box:
     - - -0.1
       - 0.25
-    - - -0.18
+    - - -0.15
       - 0.25
     - - -0.25
       - 0.25
@@ -110,7 +110,7 @@ env:
     - - -0.1
       - 0.25
     - - -0.25
-      - 0.18
+      - 0.15
     - - -0.25
       - 0.25
     wrist_max_radius: 0.3
@@ -293,13 +293,13 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: -1
+    checkpoint: 1701
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_reaching_wide
     full_log_interval: 50
-    load_run: -1
+    load_run: 2026-12-22_04-49-34
     logger: tensorboard
     max_iterations: 37503
     min_env_steps: 20000000
@@ -307,7 +307,7 @@ train:
     plateau_min_improvement: 0.05
     plateau_patience: 5
     profile: cpu
-    resume: false
+    resume: true
     run_name: ''
     save_interval: 100
     stop_rule: evaluation
@@ -319,5 +319,5 @@ train:
     use_mirror_loss: false
 ended:
   how: interrupted
-  at: '2026-12-22T04:11:26'
-  env_steps: 7489536
+  at: '2026-12-22T05:54:11'
+  env_steps: 5637120
