@@ -1,5 +1,5 @@
 task: h1_reaching_wide
-started: '2026-12-22T05:52:24.979719'
+started: '2026-12-22T05:54:34.354241'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -293,13 +293,13 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 1701
+    checkpoint: 1834
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_reaching_wide
     full_log_interval: 50
-    load_run: 2026-12-22_04-49-34
+    load_run: 2026-12-22_05-52-24
     logger: tensorboard
     max_iterations: 37503
     min_env_steps: 20000000
@@ -319,5 +319,5 @@ train:
     use_mirror_loss: false
 ended:
   how: interrupted
-  at: '2026-12-22T05:54:11'
-  env_steps: 5637120
+  at: '2026-12-22T06:17:40'
+  env_steps: 10752000
