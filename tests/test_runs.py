@@ -81,10 +81,11 @@ def test_collect_chunks_keeps_one_chunk_per_task_and_method(tmp_path):
     for tool in ("collect_chunks.sh", "slim_chunk.py"):
         shutil.copy(os.path.join(root, "tools", tool), project / "tools")
 
-    def run_folder(parent, name, iteration):
+    def run_folder(parent, name, iteration, resume=False):
         folder = parent / name
         folder.mkdir(parents=True)
-        (folder / "config.yaml").write_text("task: h1_packagelift\n")
+        (folder / "config.yaml").write_text(f"task: h1_packagelift\ntrain:\n  runner:\n    resume: {str(resume).lower()}\n")
+        (folder / f"events.out.tfevents.{name}").write_text("curve")
         torch.save({"actor_state_dict": {"w": torch.ones(3)}, "optimizer_state_dict": {"state": {}}, "iter": iteration,
                     "infos": {"env_steps": 10}}, folder / f"model_{iteration}.pt")
         return folder
@@ -98,9 +99,15 @@ def test_collect_chunks_keeps_one_chunk_per_task_and_method(tmp_path):
     # PPO beside the blender: both stay
     assert collect(run_folder(logs, "2026-01-01_00-00-01_ppo", 7)) == ["2026-01-01_00-00-00_skillblender",
                                                                        "2026-01-01_00-00-01_ppo"]
-    # a newer blender chunk replaces the older one only
-    assert collect(run_folder(logs, "2026-01-02_00-00-00-2_skillblender", 9)) == ["2026-01-01_00-00-01_ppo",
-                                                                                  "2026-01-02_00-00-00-2_skillblender"]
+    # a newer blender chunk (resumed from it) replaces the older one only, and carries its curve on
+    assert collect(run_folder(logs, "2026-01-02_00-00-00-2_skillblender", 9, resume=True)) == [
+        "2026-01-01_00-00-01_ppo", "2026-01-02_00-00-00-2_skillblender"]
+
+    def events(name):
+        return sorted(p.name for p in (project / "runs" / "h1_packagelift" / name).glob("events.out.tfevents.*"))
+
+    assert events("2026-01-02_00-00-00-2_skillblender") == ["events.out.tfevents.2026-01-01_00-00-00_skillblender",
+                                                            "events.out.tfevents.2026-01-02_00-00-00-2_skillblender"]
     # a chunk keeps its networks, iteration and env-steps, not the optimiser state
     chunk = torch.load(project / "runs" / "h1_packagelift" / "2026-01-02_00-00-00-2_skillblender" / "model_9.pt")
     assert chunk["iter"] == 9 and chunk["infos"]["env_steps"] == 10 and "optimizer_state_dict" not in chunk
@@ -117,3 +124,5 @@ def test_collect_chunks_keeps_one_chunk_per_task_and_method(tmp_path):
     with tarfile.open(returned / f"{tags[1]}.tgz", "w:gz") as tgz:
         tgz.add(folder, arcname=folder.name)
     assert collect(returned) == ["2026-01-02_00-00-00-2_skillblender", "2026-01-03_00-00-00_ppo"]
+    # that PPO run started from scratch: the replaced PPO chunk's curve is not its own
+    assert events("2026-01-03_00-00-00_ppo") == ["events.out.tfevents.2026-01-03_00-00-00_ppo"]

@@ -28,8 +28,11 @@ for tgz in "$from"/*.tgz; do
   for old in runs/"$task"/*/; do
     [ -d "$old" ] || continue
     [ "$(method_tag "$(basename "$old")")" = "$tag" ] || continue  # another method's chunk stays
-    # the same run collected again (a run trained on in place) carries the earlier chunks' events too
-    cp -n "$old"/events.out.tfevents.* "$tmp/$name/" 2>/dev/null || true
+    # a resumed run (or the same run collected again) carries the earlier chunks' events too; a run
+    # started from scratch replaces the old chunk without them (its curve is its own)
+    if [ "$(basename "$old")" = "$name" ] || grep -qE '^ +resume: true' "$tmp/$name/config.yaml"; then
+      cp -n "$old"/events.out.tfevents.* "$tmp/$name/" 2>/dev/null || true
+    fi
     [ "$(basename "$old")" != "$name" ] || continue
     git rm -rq --cached "$old" 2>/dev/null || true
     rm -rf "$old"

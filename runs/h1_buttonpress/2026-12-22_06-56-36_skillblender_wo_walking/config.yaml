@@ -1,5 +1,5 @@
 task: h1_buttonpress
-started: '2026-12-22T00:02:52.794048'
+started: '2026-12-22T06:57:52.048954'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -73,7 +73,7 @@ env:
     critic_frame_stack: 3
     episode_length_s: 8.0
     final_observations: false
-    num_envs: 128
+    num_envs: 4096
   evaluation:
     overrides: {}
     paper:
@@ -153,7 +153,7 @@ env:
     - waist
     - arms
   sim:
-    backend: mujoco
+    backend: warp
     capture_env_step: false
     cone: pyramidal
     dt: 0.005
@@ -245,17 +245,18 @@ train:
     use_clipped_value_loss: true
     value_loss_coef: 1.0
   method:
-    actor_class_name: MLPModel
-    composes_skills: false
-    from_scratch: true
-    name: ppo
+    actor_class_name: humanoid_gym.rl.blend:BlendActorCritic
+    composes_skills: true
+    from_scratch: false
+    name: skillblender
     options: {}
     requires: []
     runner_class_name: humanoid_gym.rl.runner:Runner
-    without: []
+    without:
+    - walking
   policy:
     activation: elu
-    actor_class_name: MLPModel
+    actor_class_name: humanoid_gym.rl.blend:BlendActorCritic
     actor_hidden_dims:
     - 512
     - 256
@@ -284,29 +285,50 @@ train:
     critic_obs_normalization: true
     critic_vision: true
     init_noise_std: 1.0
-    skills: {}
+    skills:
+      reaching:
+        clamp:
+        - -1.0
+        - 1.0
+        arch:
+          skill: reaching
+          robot: h1
+          num_actions: 19
+          goal_dim: 6
+          obs_dim: 69
+          hidden_dims:
+          - 512
+          - 256
+          - 128
+          activation: elu
+          obs_normalization: true
   runner:
-    checkpoint: 2559
+    checkpoint: 7699
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_buttonpress
     full_log_interval: 50
-    load_run: 2026-12-21_20-53-09_ppo
+    load_run: 2026-12-21_23-59-46_skillblender_wo_walking
     logger: tensorboard
     max_iterations: 15001
     min_env_steps: 20000000
     num_steps_per_env: 24
     plateau_min_improvement: 0.05
     plateau_patience: 5
-    profile: cpu
+    profile: reference
     resume: true
     run_name: ''
     save_interval: 500
     stop_rule: evaluation
     threshold_evaluations: 3
   seed: 5
+  symmetry:
+    mirror_loss_coeff: 0.0
+    use_data_augmentation: false
+    use_mirror_loss: false
 ended:
-  how: 'stopped: evaluation Error plateaued at 0.0278 (no 5% improvement in 5 evaluations)'
-  at: '2026-12-22T01:10:01'
-  env_steps: 21504000
+  how: 'stopped: evaluation Error under the threshold 0.05 for 3 evaluations in a
+    row'
+  at: '2026-12-22T07:07:00'
+  env_steps: 208766976

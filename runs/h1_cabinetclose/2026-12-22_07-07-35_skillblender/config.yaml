@@ -1,5 +1,5 @@
 task: h1_cabinetclose
-started: '2026-12-22T02:08:05.820956'
+started: '2026-12-22T07:07:41.572922'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -90,7 +90,7 @@ env:
     critic_frame_stack: 3
     episode_length_s: 8.0
     final_observations: false
-    num_envs: 128
+    num_envs: 4096
   evaluation:
     overrides: {}
     paper:
@@ -163,7 +163,7 @@ env:
     - waist
     - arms
   sim:
-    backend: mujoco
+    backend: warp
     capture_env_step: false
     cone: pyramidal
     dt: 0.005
@@ -319,20 +319,20 @@ train:
           activation: elu
           obs_normalization: true
   runner:
-    checkpoint: 3646
+    checkpoint: 4654
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_cabinetclose
     full_log_interval: 50
-    load_run: 2026-12-22_01-16-15_skillblender
+    load_run: 2026-12-22_02-08-05_skillblender
     logger: tensorboard
     max_iterations: 15001
     min_env_steps: 20000000
     num_steps_per_env: 24
     plateau_min_improvement: 0.05
     plateau_patience: 5
-    profile: cpu
+    profile: reference
     resume: true
     run_name: ''
     save_interval: 500
@@ -344,6 +344,7 @@ train:
     use_data_augmentation: false
     use_mirror_loss: false
 ended:
-  how: interrupted
-  at: '2026-12-22T02:25:43'
-  env_steps: 14300160
+  how: 'stopped: evaluation Error under the threshold 0.01 for 3 evaluations in a
+    row'
+  at: '2026-12-22T07:10:59'
+  env_steps: 77706240

@@ -1,5 +1,5 @@
-task: h1_buttonpress
-started: '2026-12-22T00:01:04.304692'
+task: h1_cabinetclose
+started: '2026-12-22T07:11:31.583758'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -50,6 +50,23 @@ env:
     wrist_sites:
     - left_wrist
     - right_wrist
+  cabinet:
+    centre:
+    - 1.5
+    - 0.0
+    - 1.0
+    door_damping: 5.0
+    door_mass: 1.0
+    door_open_angle: 1.0
+    door_range:
+    - 0.0
+    - 1.5707963267948966
+    hand_clearance: 0.05
+    size:
+    - 0.4
+    - 0.7
+    - 0.6
+    wall: 0.02
   control:
     action_scale: 0.25
     decimation: 2
@@ -95,14 +112,7 @@ env:
       overrides: {}
       skip_first_rollouts: 0
       skip_first_steps: 0
-    success_threshold: 0.05
-  goal:
-    y:
-    - -0.5
-    - 0.5
-    z:
-    - 0.5
-    - 1.5
+    success_threshold: 0.01
   init_state:
     default_joint_angles:
       hip_pitch: -0.4
@@ -144,8 +154,8 @@ env:
     min_feet_dist: 0.2
     only_positive_rewards: true
     scales:
-      right_arm_default: 0.5
-      wrist_button_distance: 5.0
+      arti_obj_dof: 5.0
+      wrist_arti_obj_distance: 5.0
     target_feet_height: 0.06
     target_joint_pos_scale: 0.17
     tracking_sigma: 5.0
@@ -219,18 +229,9 @@ env:
     num_points: 256
     textures: true
     width: 64
-  wall:
-    centre:
-    - 1.5
-    - 0.0
-    - 1.5
-    size:
-    - 0.05
-    - 2.0
-    - 3.0
 train:
   algorithm:
-    class_name: PPO
+    class_name: humanoid_gym.rl.runner:PPO
     clip_param: 0.2
     desired_kl: 0.01
     entropy_coef: 0.001
@@ -238,25 +239,24 @@ train:
     lam: 0.9
     learning_rate: 0.001
     max_grad_norm: 1.0
-    num_learning_epochs: 2
-    num_mini_batches: 1
+    num_learning_epochs: 5
+    num_mini_batches: 4
     optimizer: adam
     schedule: adaptive
     use_clipped_value_loss: true
     value_loss_coef: 1.0
   method:
-    actor_class_name: humanoid_gym.rl.blend:BlendActorCritic
-    composes_skills: true
-    from_scratch: false
-    name: skillblender
+    actor_class_name: MLPModel
+    composes_skills: false
+    from_scratch: true
+    name: ppo
     options: {}
     requires: []
     runner_class_name: humanoid_gym.rl.runner:Runner
-    without:
-    - walking
+    without: []
   policy:
     activation: elu
-    actor_class_name: humanoid_gym.rl.blend:BlendActorCritic
+    actor_class_name: MLPModel
     actor_hidden_dims:
     - 512
     - 256
@@ -285,31 +285,15 @@ train:
     critic_obs_normalization: true
     critic_vision: true
     init_noise_std: 1.0
-    skills:
-      reaching:
-        clamp:
-        - -1.0
-        - 1.0
-        arch:
-          skill: reaching
-          robot: h1
-          num_actions: 19
-          goal_dim: 6
-          obs_dim: 69
-          hidden_dims:
-          - 512
-          - 256
-          - 128
-          activation: elu
-          obs_normalization: true
+    skills: {}
   runner:
-    checkpoint: 6581
+    checkpoint: -1
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
-    experiment_name: h1_buttonpress
+    experiment_name: h1_cabinetclose
     full_log_interval: 50
-    load_run: 2026-12-21_20-53-09_skillblender_wo_walking
+    load_run: -1
     logger: tensorboard
     max_iterations: 15001
     min_env_steps: 20000000
@@ -317,14 +301,18 @@ train:
     plateau_min_improvement: 0.05
     plateau_patience: 5
     profile: reference
-    resume: true
+    resume: false
     run_name: ''
     save_interval: 500
     stop_rule: evaluation
     threshold_evaluations: 3
   seed: 5
+  symmetry:
+    mirror_loss_coeff: 0.0
+    use_data_augmentation: false
+    use_mirror_loss: false
 ended:
-  how: 'stopped: evaluation Error under the threshold 0.05 for 3 evaluations in a
+  how: 'stopped: evaluation Error under the threshold 0.01 for 3 evaluations in a
     row'
-  at: '2026-12-22T00:13:50'
-  env_steps: 130123776
+  at: '2026-12-22T07:13:54'
+  env_steps: 39321600
