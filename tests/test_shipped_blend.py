@@ -1,6 +1,7 @@
-"""The shipped skill files blended in a real task: h1_packagelift (reaching + squatting, both
-shipped) trains, resumes, exports and runs in the second simulator with them, and its frozen
-skills act exactly as the shipped files do (their normalisers included)."""
+"""The shipped skill files blended in a real task: h1_packagelift (H1's grasping reach, the
+variant reaching_wide.pt, and squatting, both shipped) trains, resumes, exports and runs in the
+second simulator with them, and its frozen skills act exactly as the shipped files do (their
+normalisers included)."""
 
 import os
 
@@ -13,14 +14,14 @@ from humanoid_gym.utils.cli import get_args
 
 pytestmark = pytest.mark.slow
 FAST = ["--task=h1_packagelift", "--num_envs=4", "--device=cpu"]
-SKILLS = ("reaching", "squatting")
+SKILLS = {"reaching": "wide", "squatting": None}  # skill: the shipped variant H1's package tasks blend
 
 
 @pytest.fixture(scope="module")
 def lift_run(tmp_path_factory):
-    for skill in SKILLS:
-        if not os.path.isfile(default_skill_file("h1", skill)):
-            pytest.skip(f"the shipped h1 {skill} skill is missing")
+    for skill, variant in SKILLS.items():
+        if not os.path.isfile(default_skill_file("h1", skill, variant)):
+            pytest.skip(f"the shipped h1 {skill} skill ({variant or 'plain'}) is missing")
     from humanoid_gym.scripts.train import EXTRA, train
 
     patch = pytest.MonkeyPatch()
@@ -35,9 +36,10 @@ def test_the_run_holds_the_shipped_skills_frozen_with_their_normalisers(lift_run
     skills = saved["train"]["policy"]["skills"]
     assert list(skills) == list(SKILLS)
     assert skills["reaching"]["clamp"] == [-1.0, 1.0] and skills["squatting"]["clamp"] == [-1.0, 1.0]
+    assert skills["reaching"]["variant"] == "wide" and "variant" not in skills["squatting"]
     actor = torch.load(os.path.join(lift_run, "model_1.pt"), weights_only=False)["actor_state_dict"]
-    for i, skill in enumerate(SKILLS):
-        arch, state = read_skill(default_skill_file("h1", skill), skill)
+    for i, (skill, variant) in enumerate(SKILLS.items()):
+        arch, state = read_skill(default_skill_file("h1", skill, variant), skill)
         assert arch["obs_normalization"] and skills[skill]["arch"]["goal_dim"] == arch["goal_dim"]
         normaliser = [k for k in state if "normalizer" in k or "obs_norm" in k]
         assert normaliser, f"the shipped {skill} file keeps its observation normaliser"

@@ -11,25 +11,27 @@ from types import SimpleNamespace
 import pytest
 import torch
 
+from humanoid_gym.rl.skill_files import skill_key
 from humanoid_gym.rl.skills import default_skill_file, load_skill, resolve_skills
 from humanoid_gym.utils import task_registry
 
 ROBOT, NUM_ENVS, SECONDS = "h1", 4, 3.0
 
 
-def skill_env(skill: str):
-    """(env, frozen skill) for `skill`, evaluation settings (no noise, pushes or friction randomisation)."""
-    path = default_skill_file(ROBOT, skill)
+def skill_env(skill: str, variant: str | None = None):
+    """(env, frozen skill) for `skill` (or its shipped `variant`) in its own task, evaluation settings
+    (no noise, pushes or friction randomisation)."""
+    path, task = default_skill_file(ROBOT, skill, variant), f"{ROBOT}_{skill_key(skill, variant)}"
     if not os.path.isfile(path):
-        pytest.skip(f"no shipped {skill} skill ({path}): train it with "
-                    f"`train.py --task={ROBOT}_{skill}` and write it with `export_skill.py --task={ROBOT}_{skill}`")
+        pytest.skip(f"no shipped {skill_key(skill, variant)} skill ({path}): train it with "
+                    f"`train.py --task={task}` and write it with `export_skill.py --task={task}`")
     from humanoid_gym.evaluation.protocol import apply_evaluation_overrides
     from humanoid_gym.registry import disable_training_randomisation
 
-    env_cfg, _ = task_registry.get_cfgs(f"{ROBOT}_{skill}")
+    env_cfg, _ = task_registry.get_cfgs(task)
     disable_training_randomisation(env_cfg)
     apply_evaluation_overrides(env_cfg, "strict")
-    env, _ = task_registry.make_env(f"{ROBOT}_{skill}", SimpleNamespace(num_envs=NUM_ENVS, device="cpu", seed=1), env_cfg)
+    env, _ = task_registry.make_env(task, SimpleNamespace(num_envs=NUM_ENVS, device="cpu", seed=1), env_cfg)
     entry = resolve_skills({skill: {"file": path, "clamp": [-1.0, 1.0]}}, ROBOT, env.num_actions)[skill]
     return env, load_skill(skill, entry, ROBOT, env.num_actions)
 
@@ -58,31 +60,35 @@ def test_walking_follows_a_forward_command_without_falling():
     assert (env.root_pos[:, :2] - start).norm(dim=1).min() > 1.5
 
 
-@pytest.mark.parametrize("skill, error", [("reaching", "wrist_error"), ("squatting", "height_error"),
-                                          ("stepping", "foot_error")])
-def test_a_goal_skill_closes_on_its_goal(skill, error):
-    env, policy = skill_env(skill)
+@pytest.mark.parametrize("skill, variant, error", [("reaching", None, "wrist_error"), ("reaching", "wide", "wrist_error"),
+                                                   ("squatting", None, "height_error"), ("stepping", None, "foot_error")])
+def test_a_goal_skill_closes_on_its_goal(skill, variant, error):
+    env, policy = skill_env(skill, variant)
     interval = env.goal_interval  # one goal per interval: compare its start with its end
     first = getattr(env, error)().abs().reshape(env.num_envs, -1).mean(dim=1).clone()
     fell = run(env, policy, seconds=(interval - 2) * env.dt)
     last = getattr(env, error)().abs().reshape(env.num_envs, -1).mean(dim=1)
     assert not fell.any()
-    # halved, or already inside the threshold where a goal happened to start close
-    assert ((last < 0.5 * first) | (last < 0.02)).all(), f"{skill}: error {first.tolist()} -> {last.tolist()}"
+    # halved (the wide reach: cut by 30 %, its shell's targets start as near as 0.05 m), or already
+    # inside the threshold where a goal happened to start close
+    shrink = 0.7 if variant == "wide" else 0.5
+    assert ((last < shrink * first) | (last < 0.02)).all(), f"{skill}: error {first.tolist()} -> {last.tolist()}"
     assert last.mean() < 0.05
 
 
-@pytest.mark.parametrize("skill", ["reaching", "squatting", pytest.param("walking", marks=pytest.mark.slow)])
-def test_the_readme_command_evaluates_a_shipped_skill_file(skill, monkeypatch, capsys):
-    """`evaluate.py --skill=<file>`, as the README's Results give it, on a few rollouts."""
+@pytest.mark.parametrize("skill, variant", [("reaching", None), ("reaching", "wide"), ("squatting", None),
+                                            pytest.param("walking", None, marks=pytest.mark.slow)])
+def test_the_readme_command_evaluates_a_shipped_skill_file(skill, variant, monkeypatch, capsys):
+    """`evaluate.py --skill=<file>`, as the README's Results give it, on a few rollouts; a variant's
+    file in its own task's env (h1_reaching_wide), which the file records."""
     from helpers import run_script
 
-    path = default_skill_file(ROBOT, skill)
+    path = default_skill_file(ROBOT, skill, variant)
     if not os.path.isfile(path):
-        pytest.skip(f"no shipped {skill} skill ({path})")
+        pytest.skip(f"no shipped {skill_key(skill, variant)} skill ({path})")
     code, out, err = run_script("evaluate", f"--skill={path}", "--device=cpu", "--rollouts=4", "--num_envs=2",
                                 monkeypatch=monkeypatch, capsys=capsys)
     assert code == 0, err
-    row = next(line for line in out.splitlines() if line.startswith(f"| {ROBOT}_{skill} "))
+    row = next(line for line in out.splitlines() if line.startswith(f"| {ROBOT}_{skill_key(skill, variant)} "))
     error = float(row.split("|")[3].split("±")[0])
     assert error < {"walking": 0.2}.get(skill, 0.05), row  # walking's threshold is in m/s

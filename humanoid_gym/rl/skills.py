@@ -210,7 +210,14 @@ def write_skill_file(run_dir: str, checkpoint: int = -1, out: str | None = None,
     loaded = runs.load_checkpoint(path, map_location="cpu")  # read once: the actor and its std
     arch, state = _skill_from(path, loaded, skill)
     check_arch(arch, skill, robot, arch["num_actions"], path)
-    return _write_skill_record(target, arch, state, path, _action_std_from(loaded))
+    # the training task names the env the file is evaluated in: a variant's (h1_reaching_wide) differs from its skill's
+    task = runs.load_config(run_dir).get("task")
+    return _write_skill_record(target, arch, state, path, _action_std_from(loaded), task)
+
+
+def skill_file_task(skill_file: str) -> str | None:
+    """The task a skill file's run trained (files written before it was recorded: None)."""
+    return torch.load(skill_file, map_location="cpu", weights_only=False).get("task")
 
 
 def skill_file_source(skill_file: str) -> str:
@@ -226,9 +233,11 @@ def save_skill(skill: FrozenSkill, out: str, source: str = "", action_std=None) 
     return _write_skill_record(out, skill.arch, skill.state_dict(), source, action_std)
 
 
-def _write_skill_record(out: str, arch: dict, state: dict, source: str, action_std) -> str:
+def _write_skill_record(out: str, arch: dict, state: dict, source: str, action_std, task: str | None = None) -> str:
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
     record = {"format": SKILL_FORMAT, **arch, "state_dict": state, "source": source}
+    if task:
+        record["task"] = task
     if action_std is not None:
         record["action_std"] = torch.as_tensor(action_std, dtype=torch.float32)
     torch.save(record, out)

@@ -108,17 +108,21 @@ def evaluate_run(args) -> tuple[str, dict]:
 
 
 def evaluate_skill_file(args) -> tuple[str, dict]:
-    """Evaluate a skill file in `<robot>_<skill>` built from the config classes (no run folder)."""
+    """Evaluate a skill file in the task its run trained (recorded in the file; older files:
+    `<robot>_<skill>`), built from the config classes (no run folder)."""
     from types import SimpleNamespace
 
     from humanoid_gym.evaluation.rollouts import run_protocol
     from humanoid_gym.registry import disable_training_randomisation, task_registry
-    from humanoid_gym.rl.skills import load_skill, read_skill, resolve_skills
+    from humanoid_gym.rl.skills import load_skill, read_skill, resolve_skills, skill_file_task
 
     if not os.path.isfile(args.skill):
         raise UserError(f"--skill={args.skill}: no such file")
     arch, _ = read_skill(args.skill, None)
-    task = f"{arch['robot']}_{arch['skill']}"
+    task = skill_file_task(args.skill) or f"{arch['robot']}_{arch['skill']}"
+    if task not in task_registry.task_classes:
+        raise UserError(f"--skill={args.skill}: its run trained task '{task}', which is not registered here "
+                        "(--import the module that registers it)")
     protocol = getattr(args, "protocol", None) or "paper"
     env_cfg, _ = task_registry.get_cfgs(task)
     disable_training_randomisation(env_cfg)

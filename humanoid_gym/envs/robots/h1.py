@@ -1,6 +1,11 @@
 """Unitree H1 (19 DoF). Skills and tasks are written at H1's scale, so it overrides little."""
 
 from humanoid_gym.envs.robots.robot import Robot
+from humanoid_gym.envs.skills.contract import skill_set
+
+# the package tasks squeeze a 0.1 m package between the wrists: they blend the grasping reach
+# (h1_reaching_wide, docs/departures.md), whose targets come 0.15 m inward, not the reference's 0.10
+GRIP = {"reaching": "wide"}
 
 H1 = Robot(
     name="h1",
@@ -18,5 +23,9 @@ H1 = Robot(
         # the reference's foot collider (its training mesh is a 0.30 x 0.03 m keel, sole at -0.070)
         "*": {"asset": {"reference_foot_box": [0.15, 0.015, 0.01, 0.05, 0.0, -0.06]}},
         # walking's and squatting's numbers are H1's already (the skills' own config classes)
+    },
+    ppo_overrides={
+        "packagelift": {"policy": {"skills": skill_set("reaching", "squatting", variants=GRIP)}},
+        "packagecarry": {"policy": {"skills": skill_set("walking", "reaching", "squatting", variants=GRIP)}},
     },
 )
