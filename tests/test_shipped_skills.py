@@ -92,3 +92,18 @@ def test_the_readme_command_evaluates_a_shipped_skill_file(skill, variant, monke
     row = next(line for line in out.splitlines() if line.startswith(f"| {ROBOT}_{skill_key(skill, variant)} "))
     error = float(row.split("|")[3].split("±")[0])
     assert error < {"walking": 0.2}.get(skill, 0.05), row  # walking's threshold is in m/s
+
+
+def test_a_skill_file_of_a_task_not_registered_here_is_one_error_line(tmp_path, monkeypatch, capsys):
+    """A file whose run trained an --import'ed task: evaluate.py names that task, without a traceback."""
+    from helpers import run_script
+
+    path = default_skill_file(ROBOT, "reaching")
+    if not os.path.isfile(path):
+        pytest.skip(f"no shipped reaching skill ({path})")
+    record = torch.load(path, map_location="cpu", weights_only=False)
+    record["task"] = "h1_reaching_elsewhere"
+    torch.save(record, tmp_path / "reaching.pt")
+    code, out, err = run_script("evaluate", f"--skill={tmp_path / 'reaching.pt'}", "--device=cpu",
+                                monkeypatch=monkeypatch, capsys=capsys)
+    assert code != 0 and len(err) == 1 and "h1_reaching_elsewhere" in err[0] and "not registered" in err[0], err
