@@ -3,7 +3,12 @@ prints every 0.25 s the pelvis height, each wrist's offset from the package's ce
 the package is 0.5 × 0.1 × 1.0 m, so its faces are at y ±0.05 and its top at z +0.5), the package's
 height, and which contacts end each episode; then each world's largest rise of the package.
 
+With --stand_at=T the trained high level is overridden from T s on (a SkillBlender run): its
+squatting subgoal asks for a pelvis at --stand_z, its reaching subgoals ask for both wrists --raise m
+higher (and --squeeze m further inward): can the policy's own grip lift the package if it stands up?
+
     python tools/lift_rollout.py --load_run=<run> [--task=h1_packagelift] [--checkpoint=-1] [--worlds=8]
+        [--stand_at=2.0 --stand_z=0.95 --raise=0.3 --squeeze=0.0]
 """
 
 from __future__ import annotations
@@ -13,7 +18,31 @@ import argparse
 import torch
 
 from humanoid_gym.registry import load_run
+from humanoid_gym.rl.blend import SkillBlend
 from humanoid_gym.utils.cli import get_args
+
+
+def override_high_level(blend: SkillBlend, env, a: argparse.Namespace, clock: dict) -> None:
+    """From clock["t"] >= a.stand_at on, replace squatting's subgoal and shift reaching's (wrist − target)."""
+    if not {"reaching", "squatting"} <= set(blend.skill_names):
+        raise SystemExit("--stand_at needs a blend of reaching and squatting")
+    start = {name: sum(blend.goal_dims[:i]) for i, name in enumerate(blend.skill_names)}
+    r, s = start["reaching"], start["squatting"]
+    trained = blend.high_level.forward
+
+    def overridden(x: torch.Tensor) -> torch.Tensor:
+        out = trained(x)
+        if clock["t"] < a.stand_at:
+            return out
+        out = out.clone()
+        out[:, s] = env.root_pos[:, 2] - a.stand_z  # squatting's goal: pelvis height − target
+        out[:, r + 2] -= a.raise_by  # each wrist's target higher
+        out[:, r + 5] -= a.raise_by
+        out[:, r + 1] += a.squeeze  # left wrist's target towards the midline (−y)
+        out[:, r + 4] -= a.squeeze  # right wrist's (+y)
+        return out
+
+    blend.high_level.forward = overridden
 
 
 def main() -> None:
@@ -23,16 +52,24 @@ def main() -> None:
     p.add_argument("--checkpoint", default="-1")
     p.add_argument("--worlds", type=int, default=8)
     p.add_argument("--seconds", type=float, default=4.0)
+    p.add_argument("--stand_at", type=float, default=None, help="override the high level from this time [s]")
+    p.add_argument("--stand_z", type=float, default=0.95, help="squatting's target pelvis height when overridden [m]")
+    p.add_argument("--raise", dest="raise_by", type=float, default=0.3, help="how much higher the wrists' targets go [m]")
+    p.add_argument("--squeeze", type=float, default=0.0, help="how much further inward the wrists' targets go [m]")
     a = p.parse_args()
     args = get_args(argv=[f"--task={a.task}", f"--num_envs={a.worlds}", "--device=cpu", f"--load_run={a.load_run}",
                           f"--checkpoint={a.checkpoint}", "--backend=mujoco", "--headless"])
     env, _, runner, *_ = load_run(args, default_num_envs=a.worlds)
     policy = runner.get_inference_policy(device="cpu")
+    clock = {"t": 0.0}
+    if a.stand_at is not None:
+        override_high_level(next(m for m in runner.alg.actor.modules() if isinstance(m, SkillBlend)), env, a, clock)
     obs = env.get_observations()
     z0 = env.box_pos[:, 2].clone()
     rise = torch.zeros(env.num_envs)
     alive = torch.ones(env.num_envs, dtype=torch.bool)
     for step in range(int(a.seconds / env.dt)):
+        clock["t"] = step * env.dt
         with torch.no_grad():
             obs, _, dones, extras = env.step(policy(obs))
         for i in (dones.bool() & alive).nonzero().flatten().tolist():
@@ -48,6 +85,7 @@ def main() -> None:
                   f"  wrist - package: x {rel[..., 0].mean():+.2f}  y left {rel[:, 0, 1].mean():+.3f} right {rel[:, 1, 1].mean():+.3f}"
                   f"  z {rel[..., 2].mean():+.2f}  package z {env.box_pos[alive, 2].mean():.3f}")
     print("largest rise of the package while the episode lasted [m]:", " ".join(f"{r:.3f}" for r in rise.tolist()))
+    print("package height at the end, from its start [m]:", " ".join(f"{d:.3f}" for d in (env.box_pos[:, 2] - z0).tolist()))
 
 
 if __name__ == "__main__":
