@@ -97,8 +97,8 @@ def main() -> None:
                                  reaching(torch.cat((wrist_goal, proprio), 1)))
         _, _, dones, _ = env.step(action)
         for i in (dones.bool() & ~fell).nonzero().flatten().tolist():
-            why = [env.body_names[b] for b, hit in zip(env.termination_bodies.tolist(), env.termination_contact[i].tolist()) if hit]
-            print(f"  world {i} ended at t={t:.2f} s ({', '.join(why) or 'no termination contact'})")
+            why = ', '.join(env.termination_contact_names(i)) or 'no termination contact'
+            print(f"  world {i} ended at t={t:.2f} s ({why})")
         fell |= dones.bool()
         alive = ~fell
         best = torch.where(alive, torch.minimum(best, (env.wrist_pos - target).norm(dim=-1).mean(1)), best)

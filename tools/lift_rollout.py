@@ -73,8 +73,8 @@ def main() -> None:
         with torch.no_grad():
             obs, _, dones, extras = env.step(policy(obs))
         for i in (dones.bool() & alive).nonzero().flatten().tolist():
-            why = [env.body_names[b] for b, hit in zip(env.termination_bodies.tolist(), env.termination_contact[i].tolist()) if hit]
-            print(f"  world {i} ended at {step * env.dt:.2f} s ({'time-out' if extras['time_outs'][i] else ', '.join(why)})")
+            why = 'time-out' if extras['time_outs'][i] else ', '.join(env.termination_contact_names(i))
+            print(f"  world {i} ended at {step * env.dt:.2f} s ({why})")
         alive &= ~dones.bool()
         if not alive.any():
             break

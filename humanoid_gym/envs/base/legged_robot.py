@@ -243,6 +243,11 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         self.extras["time_outs"] = self.time_out_buf
         self.reset_buf = terminated | self.time_out_buf
 
+    def termination_contact_names(self, world: int) -> list[str]:
+        """Names of the termination bodies in contact in `world` at the last step (what ended its episode)."""
+        hits = self.termination_contact[world].tolist()
+        return [self.body_names[b] for b, hit in zip(self.termination_bodies.tolist(), hits) if hit]
+
     def _sites_at_default_pose(self, sites: torch.Tensor, joint_noise: float = 0.0) -> torch.Tensor:
         """(num_envs, k, 3) positions of `sites` relative to the root, with the robot upright at yaw
         0 in its default pose, each joint off by U(-joint_noise, joint_noise) per env (world and
