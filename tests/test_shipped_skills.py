@@ -12,8 +12,7 @@ import pytest
 import torch
 
 from humanoid_gym.rl.skill_files import skill_key
-from humanoid_gym.rl.skills import default_skill_file, load_skill, resolve_skills
-from humanoid_gym.utils import task_registry
+from humanoid_gym.rl.skills import default_skill_file
 
 ROBOT, NUM_ENVS, SECONDS = "h1", 4, 3.0
 
@@ -25,15 +24,11 @@ def skill_env(skill: str, variant: str | None = None):
     if not os.path.isfile(path):
         pytest.skip(f"no shipped {skill_key(skill, variant)} skill ({path}): train it with "
                     f"`train.py --task={task}` and write it with `export_skill.py --task={task}`")
-    from humanoid_gym.evaluation.protocol import apply_evaluation_overrides
-    from humanoid_gym.registry import disable_training_randomisation
+    from humanoid_gym.evaluation.skill_file import skill_file_in_its_env
 
-    env_cfg, _ = task_registry.get_cfgs(task)
-    disable_training_randomisation(env_cfg)
-    apply_evaluation_overrides(env_cfg, "strict")
-    env, _ = task_registry.make_env(task, SimpleNamespace(num_envs=NUM_ENVS, device="cpu", seed=1), env_cfg)
-    entry = resolve_skills({skill: {"file": path, "clamp": [-1.0, 1.0]}}, ROBOT, env.num_actions)[skill]
-    return env, load_skill(skill, entry, ROBOT, env.num_actions)
+    built, env, _, frozen = skill_file_in_its_env(path, SimpleNamespace(num_envs=NUM_ENVS, device="cpu", seed=1), "strict")
+    assert built == task  # the file names the task that trained it (older files: <robot>_<skill>)
+    return env, frozen
 
 
 def run(env, skill, seconds=SECONDS, each_step=None):

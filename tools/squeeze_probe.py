@@ -15,10 +15,8 @@ from types import SimpleNamespace
 
 import torch
 
-from humanoid_gym.evaluation.protocol import apply_evaluation_overrides
-from humanoid_gym.registry import disable_training_randomisation
-from humanoid_gym.rl.skills import default_skill_file, load_skill, resolve_skills
-from humanoid_gym.utils import task_registry
+from humanoid_gym.evaluation.skill_file import skill_file_in_its_env
+from humanoid_gym.rl.skills import default_skill_file
 
 
 def main() -> None:
@@ -30,14 +28,9 @@ def main() -> None:
     a = p.parse_args()
     variant = "wide" if a.reaching == "wide" else None
     path = a.reaching if a.reaching not in (None, "wide") else default_skill_file("h1", "reaching", variant)
-    task = "h1_reaching_wide" if variant else "h1_reaching"
-    env_cfg, _ = task_registry.get_cfgs(task)
-    disable_training_randomisation(env_cfg)
-    apply_evaluation_overrides(env_cfg, "strict")
-    env, _ = task_registry.make_env(task, SimpleNamespace(num_envs=a.worlds, device="cpu", seed=1, backend=a.backend,
-                                                           headless=True), env_cfg)
-    entry = resolve_skills({"reaching": {"file": path, "clamp": [-1.0, 1.0]}}, "h1", env.num_actions)["reaching"]
-    skill = load_skill("reaching", entry, "h1", env.num_actions).eval()
+    world = SimpleNamespace(num_envs=a.worlds, device="cpu", seed=1, backend=a.backend, headless=True)
+    _, env, _, skill = skill_file_in_its_env(path, world, "strict")
+    skill.eval()
     home = env.wrist_home.expand(env.num_envs, 2, 3)
     print(f"{path}: wrists' |y| from the midline after {a.seconds:.1f} s at held targets (homes at "
           f"{home[0, 0, 1]:+.3f} / {home[0, 1, 1]:+.3f})")

@@ -113,25 +113,15 @@ def evaluate_skill_file(args) -> tuple[str, dict]:
     from types import SimpleNamespace
 
     from humanoid_gym.evaluation.rollouts import run_protocol
-    from humanoid_gym.registry import disable_training_randomisation, task_registry
-    from humanoid_gym.rl.skills import load_skill, read_skill, resolve_skills, skill_file_task
+    from humanoid_gym.evaluation.skill_file import skill_file_in_its_env
 
     if not os.path.isfile(args.skill):
         raise UserError(f"--skill={args.skill}: no such file")
-    arch, _ = read_skill(args.skill, None)
-    task = skill_file_task(args.skill) or f"{arch['robot']}_{arch['skill']}"
-    if task not in task_registry.task_classes:
-        raise UserError(f"--skill={args.skill}: its run trained task '{task}', which is not registered here "
-                        "(--import the module that registers it)")
     protocol = getattr(args, "protocol", None) or "paper"
-    env_cfg, _ = task_registry.get_cfgs(task)
-    disable_training_randomisation(env_cfg)
-    apply_evaluation_overrides(env_cfg, protocol, getattr(args, "terrain", None), parse_command(args.command))
     world = SimpleNamespace(num_envs=args.num_envs or DEFAULT_NUM_ENVS, device=args.device, seed=args.seed,
                             threads=args.threads, backend=args.backend)
-    env, env_cfg = task_registry.make_env(task, world, env_cfg)
-    entry = resolve_skills({arch["skill"]: {"file": args.skill, "clamp": [-1.0, 1.0]}}, arch["robot"], env.num_actions)
-    skill = load_skill(arch["skill"], entry[arch["skill"]], arch["robot"], env.num_actions)
+    task, env, env_cfg, skill = skill_file_in_its_env(args.skill, world, protocol, getattr(args, "terrain", None),
+                                                      parse_command(args.command))
     _, summary = run_protocol(env, lambda obs: skill(obs["policy"]), args.rollouts, protocol)
     summary.update(task=task, method="skill file", run=os.path.basename(args.skill), terrain=terrain_label(env_cfg),
                    env_steps=None)
