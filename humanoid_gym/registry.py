@@ -35,6 +35,7 @@ from humanoid_gym.rl.methods import apply_method, method_label, run_tag, saved_m
 from humanoid_gym.rl.profiles import resolve_ppo_profile
 from humanoid_gym.rl.runner import Runner, rsl_rl_config
 from humanoid_gym.rl.skill_files import check_skill_sources
+from humanoid_gym.rl.skills import SKILL_FORMAT, load_skill, resolve_skills
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.cli import CPU_NUM_ENVS, check_seed, check_task, default_device, is_verbose
 from humanoid_gym.utils.config_check import check_saved_types, check_values
@@ -421,6 +422,29 @@ def load_run(args, default_num_envs: int = 1, edit_env_cfg=None):
     runner = build_runner(env, run.train_cfg)
     runner.load(run.checkpoint)
     return env, env_cfg, runner, run.train_cfg, run.run_dir, run.checkpoint
+
+
+def skill_file_in_its_env(path: str, world, protocol: str = "paper", terrain: str | None = None,
+                          command=None) -> tuple:
+    """(task, env, env_cfg, frozen skill) for a shipped skill file in its own env: the task its run
+    trained (recorded in the file; older files: `<robot>_<skill>`), built from today's config
+    classes with `protocol`'s settings; `world` carries num_envs, device, seed (and optionally
+    threads, backend) as make_env takes them. evaluate.py --skill, the shipped-skill tests and
+    tools/squeeze_probe.py share it."""
+    record = runs.load_checkpoint(path, map_location="cpu")  # read once: its skill, robot and task
+    if record.get("format") != SKILL_FORMAT:
+        raise UserError(f"--skill={path} is not a skill file ({SKILL_FORMAT}): write one with export_skill.py")
+    skill, robot = str(record["skill"]), str(record["robot"])
+    task = str(record.get("task") or f"{robot}_{skill}")
+    if task not in task_registry.task_classes:
+        raise UserError(f"--skill={path}: its run trained task '{task}', which is not registered here "
+                        "(--import the module that registers it)")
+    env_cfg, _ = task_registry.get_cfgs(task)
+    disable_training_randomisation(env_cfg)
+    apply_evaluation_overrides(env_cfg, protocol, terrain, command)
+    env, env_cfg = task_registry.make_env(task, world, env_cfg)
+    entry = resolve_skills({skill: {"file": path, "clamp": [-1.0, 1.0]}}, robot, env.num_actions)
+    return task, env, env_cfg, load_skill(skill, entry[skill], robot, env.num_actions)
 
 
 def print_run_config(args, default_num_envs: int = 1, edit_env_cfg=None,

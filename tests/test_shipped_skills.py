@@ -24,7 +24,7 @@ def skill_env(skill: str, variant: str | None = None):
     if not os.path.isfile(path):
         pytest.skip(f"no shipped {skill_key(skill, variant)} skill ({path}): train it with "
                     f"`train.py --task={task}` and write it with `export_skill.py --task={task}`")
-    from humanoid_gym.evaluation.skill_file import skill_file_in_its_env
+    from humanoid_gym.registry import skill_file_in_its_env
 
     built, env, _, frozen = skill_file_in_its_env(path, SimpleNamespace(num_envs=NUM_ENVS, device="cpu", seed=1), "strict")
     assert built == task  # the file names the task that trained it (older files: <robot>_<skill>)

@@ -15,7 +15,7 @@ from types import SimpleNamespace
 
 import torch
 
-from humanoid_gym.evaluation.skill_file import skill_file_in_its_env
+from humanoid_gym.registry import skill_file_in_its_env
 from humanoid_gym.rl.skills import default_skill_file
 
 

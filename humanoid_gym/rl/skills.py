@@ -215,11 +215,6 @@ def write_skill_file(run_dir: str, checkpoint: int = -1, out: str | None = None,
     return _write_skill_record(target, arch, state, path, _action_std_from(loaded), task)
 
 
-def skill_file_task(skill_file: str) -> str | None:
-    """The task a skill file's run trained (files written before it was recorded: None)."""
-    return torch.load(skill_file, map_location="cpu", weights_only=False).get("task")
-
-
 def skill_file_source(skill_file: str) -> str:
     """The checkpoint a skill file was written from, as its record says."""
     try:

@@ -113,7 +113,7 @@ def evaluate_skill_file(args) -> tuple[str, dict]:
     from types import SimpleNamespace
 
     from humanoid_gym.evaluation.rollouts import run_protocol
-    from humanoid_gym.evaluation.skill_file import skill_file_in_its_env
+    from humanoid_gym.registry import skill_file_in_its_env
 
     if not os.path.isfile(args.skill):
         raise UserError(f"--skill={args.skill}: no such file")
