@@ -1,5 +1,5 @@
 task: h1_packagelift
-started: '2026-12-22T06:57:52.159616'
+started: '2026-12-22T08:51:55.814100'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -339,13 +339,13 @@ train:
           activation: elu
           obs_normalization: true
   runner:
-    checkpoint: -1
+    checkpoint: 1199
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_packagelift
     full_log_interval: 50
-    load_run: -1
+    load_run: 2026-12-22_08-44-19_skillblender
     logger: tensorboard
     max_iterations: 30001
     min_env_steps: 20000000
@@ -353,7 +353,7 @@ train:
     plateau_min_improvement: 0.05
     plateau_patience: 5
     profile: reference
-    resume: false
+    resume: true
     run_name: ''
     save_interval: 500
     stop_rule: evaluation
@@ -364,6 +364,6 @@ train:
     use_data_augmentation: false
     use_mirror_loss: false
 ended:
-  how: 'stopped: evaluation Error plateaued at 0.4659 (no 5% improvement in 5 evaluations)'
-  at: '2026-12-22T07:07:07'
-  env_steps: 58982400
+  how: 'stopped: evaluation Error plateaued at 0.4627 (no 5% improvement in 5 evaluations)'
+  at: '2026-12-22T08:57:04'
+  env_steps: 176947200
