@@ -5,10 +5,11 @@ height, and which contacts end each episode; then each world's largest rise of t
 
 With --stand_at=T the trained high level is overridden from T s on (a SkillBlender run): its
 squatting subgoal asks for a pelvis at --stand_z, its reaching subgoals ask for both wrists --raise m
-higher (and --squeeze m further inward): can the policy's own grip lift the package if it stands up?
+higher (and --squeeze m further inward), over --ramp s; with --arms_to_reaching the reaching skill also
+gets every arm and torso joint: can the policy's own grip lift the package if it stands up?
 
     python tools/lift_rollout.py --load_run=<run> [--task=h1_packagelift] [--checkpoint=-1] [--worlds=8]
-        [--stand_at=2.0 --stand_z=0.95 --raise=0.3 --squeeze=0.0]
+        [--stand_at=2.0 --stand_z=0.95 --raise=0.3 --squeeze=0.0 --ramp=0.0 --arms_to_reaching]
 """
 
 from __future__ import annotations
@@ -29,17 +30,25 @@ def override_high_level(blend: SkillBlend, env, a: argparse.Namespace, clock: di
     start = {name: sum(blend.goal_dims[:i]) for i, name in enumerate(blend.skill_names)}
     r, s = start["reaching"], start["squatting"]
     trained = blend.high_level.forward
+    arm_joints = [j for j, name in enumerate(env.dof_names) if any(k in name for k in ("shoulder", "elbow", "torso"))]
 
     def overridden(x: torch.Tensor) -> torch.Tensor:
         out = trained(x)
         if clock["t"] < a.stand_at:
             return out
+        if "z0" not in clock:  # the pelvis height the ramp starts from
+            clock["z0"] = env.root_pos[:, 2].clone()
+        part = min((clock["t"] - a.stand_at) / a.ramp, 1.0) if a.ramp > 0 else 1.0
         out = out.clone()
-        out[:, s] = env.root_pos[:, 2] - a.stand_z  # squatting's goal: pelvis height − target
-        out[:, r + 2] -= a.raise_by  # each wrist's target higher
-        out[:, r + 5] -= a.raise_by
+        out[:, s] = env.root_pos[:, 2] - (clock["z0"] + part * (a.stand_z - clock["z0"]))  # squatting's goal: pelvis − target
+        out[:, r + 2] -= part * a.raise_by  # each wrist's target higher
+        out[:, r + 5] -= part * a.raise_by
         out[:, r + 1] += a.squeeze  # left wrist's target towards the midline (−y)
         out[:, r + 4] -= a.squeeze  # right wrist's (+y)
+        if a.arms_to_reaching:  # reaching's action on every arm and torso joint, whatever the trained weights
+            logits = out[:, blend.num_subgoals:].view(-1, blend.num_skills, blend.num_actions)
+            logits[:, :, arm_joints] = -20.0
+            logits[:, blend.skill_names.index("reaching"), arm_joints] = 20.0
         return out
 
     blend.high_level.forward = overridden
@@ -56,6 +65,10 @@ def main() -> None:
     p.add_argument("--stand_z", type=float, default=0.95, help="squatting's target pelvis height when overridden [m]")
     p.add_argument("--raise", dest="raise_by", type=float, default=0.3, help="how much higher the wrists' targets go [m]")
     p.add_argument("--squeeze", type=float, default=0.0, help="how much further inward the wrists' targets go [m]")
+    p.add_argument("--arms_to_reaching", action="store_true",
+                   help="when overridden, also give reaching's action every arm and torso joint (weight 1)")
+    p.add_argument("--ramp", type=float, default=0.0,
+                   help="seconds over which the pelvis and wrist targets move from where they are to the override's (0: at once)")
     a = p.parse_args()
     args = get_args(argv=[f"--task={a.task}", f"--num_envs={a.worlds}", "--device=cpu", f"--load_run={a.load_run}",
                           f"--checkpoint={a.checkpoint}", "--backend=mujoco", "--headless"])
