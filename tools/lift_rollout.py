@@ -5,11 +5,12 @@ height, and which contacts end each episode; then each world's largest rise of t
 
 With --stand_at=T the trained high level is overridden from T s on (a SkillBlender run): its
 squatting subgoal asks for a pelvis at --stand_z, its reaching subgoals ask for both wrists --raise m
-higher (and --squeeze m further inward), over --ramp s; with --arms_to_reaching the reaching skill also
-gets every arm and torso joint: can the policy's own grip lift the package if it stands up?
+higher (and --squeeze m further inward), over --ramp s; with --track they hold the wrists where they
+were across the package instead (closed loop); with --arms_to_reaching the reaching skill also gets
+every arm and torso joint: can the policy's own grip lift the package if it stands up?
 
     python tools/lift_rollout.py --load_run=<run> [--task=h1_packagelift] [--checkpoint=-1] [--worlds=8]
-        [--stand_at=2.0 --stand_z=0.95 --raise=0.3 --squeeze=0.0 --ramp=0.0 --arms_to_reaching]
+        [--stand_at=2.0 --stand_z=0.95 --raise=0.3 --squeeze=0.0 --ramp=0.0 --arms_to_reaching --track] [--partners]
 """
 
 from __future__ import annotations
@@ -21,6 +22,34 @@ import torch
 from humanoid_gym.registry import load_run
 from humanoid_gym.rl.blend import SkillBlend
 from humanoid_gym.utils.cli import get_args
+
+
+def tracked_wrist_goal(env, clock: dict, a: argparse.Namespace, part: float) -> torch.Tensor:
+    """Reaching's goal (n, 6) that holds each wrist where it was at --stand_at across the package
+    (its x, y from the package, --squeeze m further inward) and at its height above the pelvis then
+    (plus part x --raise): the subgoals a high level that kept the grip while standing would give."""
+    if "across" not in clock:
+        clock["across"] = env.to_heading(env.wrist_pos - env.box_pos[:, None])  # (n, 2, 3)
+        clock["above_pelvis"] = env.wrist_pos[..., 2] - env.root_pos[:, None, 2]  # (n, 2)
+    across = clock["across"].clone()
+    across[:, 0, 1] -= a.squeeze  # the left wrist is on the package's +y side
+    across[:, 1, 1] += a.squeeze
+    target = env.box_pos[:, None] + env.heading_to_world(across)
+    target[..., 2] = env.root_pos[:, None, 2] + clock["above_pelvis"] + part * a.raise_by
+    return env.to_heading(env.wrist_pos - target).reshape(env.num_envs, 6)
+
+
+def termination_partners(env, world: int) -> list[str]:
+    """'body-other body' for each contact of a termination body in `world` now (what may end it)."""
+    model, data = env.sim.mj_model, env.sim.host_state(world)
+    watched = set(env.termination_bodies.tolist())
+    found = []
+    for c in data.contact[:data.ncon]:
+        b1, b2 = int(model.geom_bodyid[c.geom1]), int(model.geom_bodyid[c.geom2])
+        for mine, other in ((b1, b2), (b2, b1)):
+            if mine in watched:
+                found.append(f"{env.body_names[mine]}-{env.body_names[other] or 'world'}")
+    return sorted(set(found))
 
 
 def override_high_level(blend: SkillBlend, env, a: argparse.Namespace, clock: dict) -> None:
@@ -41,10 +70,13 @@ def override_high_level(blend: SkillBlend, env, a: argparse.Namespace, clock: di
         part = min((clock["t"] - a.stand_at) / a.ramp, 1.0) if a.ramp > 0 else 1.0
         out = out.clone()
         out[:, s] = env.root_pos[:, 2] - (clock["z0"] + part * (a.stand_z - clock["z0"]))  # squatting's goal: pelvis − target
-        out[:, r + 2] -= part * a.raise_by  # each wrist's target higher
-        out[:, r + 5] -= part * a.raise_by
-        out[:, r + 1] += a.squeeze  # left wrist's target towards the midline (−y)
-        out[:, r + 4] -= a.squeeze  # right wrist's (+y)
+        if a.track:
+            out[:, r:r + 6] = tracked_wrist_goal(env, clock, a, part)
+        else:
+            out[:, r + 2] -= part * a.raise_by  # each wrist's target higher
+            out[:, r + 5] -= part * a.raise_by
+            out[:, r + 1] += a.squeeze  # left wrist's target towards the midline (−y)
+            out[:, r + 4] -= a.squeeze  # right wrist's (+y)
         if a.arms_to_reaching:  # reaching's action on every arm and torso joint, whatever the trained weights
             logits = out[:, blend.num_subgoals:].view(-1, blend.num_skills, blend.num_actions)
             logits[:, :, arm_joints] = -20.0
@@ -67,6 +99,10 @@ def main() -> None:
     p.add_argument("--squeeze", type=float, default=0.0, help="how much further inward the wrists' targets go [m]")
     p.add_argument("--arms_to_reaching", action="store_true",
                    help="when overridden, also give reaching's action every arm and torso joint (weight 1)")
+    p.add_argument("--track", action="store_true",
+                   help="when overridden, reaching's subgoals hold the wrists across the package (closed loop) instead of shifting the trained ones")
+    p.add_argument("--partners", action="store_true",
+                   help="name what each termination body touched the step before an episode ended (slower)")
     p.add_argument("--ramp", type=float, default=0.0,
                    help="seconds over which the pelvis and wrist targets move from where they are to the override's (0: at once)")
     a = p.parse_args()
@@ -81,13 +117,17 @@ def main() -> None:
     z0 = env.box_pos[:, 2].clone()
     rise = torch.zeros(env.num_envs)
     alive = torch.ones(env.num_envs, dtype=torch.bool)
+    touching = {}  # world -> the termination bodies' contacts of the step before (a reset clears them)
     for step in range(int(a.seconds / env.dt)):
         clock["t"] = step * env.dt
         with torch.no_grad():
             obs, _, dones, extras = env.step(policy(obs))
         for i in (dones.bool() & alive).nonzero().flatten().tolist():
             why = 'time-out' if extras['time_outs'][i] else ', '.join(env.termination_contact_names(i))
-            print(f"  world {i} ended at {step * env.dt:.2f} s ({why})")
+            partners = f"; touching a step before: {', '.join(touching.get(i, [])) or 'nothing'}" if a.partners else ""
+            print(f"  world {i} ended at {step * env.dt:.2f} s ({why}{partners})")
+        if a.partners:
+            touching = {i: termination_partners(env, i) for i in (alive & ~dones.bool()).nonzero().flatten().tolist()}
         alive &= ~dones.bool()
         if not alive.any():
             break
