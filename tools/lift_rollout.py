@@ -100,11 +100,13 @@ def main() -> None:
     p.add_argument("--arms_to_reaching", action="store_true",
                    help="when overridden, also give reaching's action every arm and torso joint (weight 1)")
     p.add_argument("--track", action="store_true",
-                   help="when overridden, reaching's subgoals hold the wrists across the package (closed loop) instead of shifting the trained ones")
+                   help="when overridden, reaching's subgoals hold the wrists across the package (closed loop) "
+                        "instead of shifting the trained ones")
     p.add_argument("--partners", action="store_true",
                    help="name what each termination body touched the step before an episode ended (slower)")
     p.add_argument("--ramp", type=float, default=0.0,
-                   help="seconds over which the pelvis and wrist targets move from where they are to the override's (0: at once)")
+                   help="seconds over which the pelvis and wrist targets move from where they are to the override's "
+                        "(0: at once)")
     a = p.parse_args()
     args = get_args(argv=[f"--task={a.task}", f"--num_envs={a.worlds}", "--device=cpu", f"--load_run={a.load_run}",
                           f"--checkpoint={a.checkpoint}", "--backend=mujoco", "--headless"])
