@@ -363,7 +363,7 @@ def _for_training(args, method, skills, vision, layers) -> ResolvedRun:
             args.num_envs = int(env_cfg.env.num_envs)
             print(f"resuming with the run's own {args.num_envs} envs (--num_envs changes it)", flush=True)
         # make_alg_runner loads the checkpoint checked here, not one that -1 finds later
-        train_cfg.runner.load_run = os.path.basename(run)
+        train_cfg.runner.load_run = run if runs.is_path(str(args.load_run or "")) else os.path.basename(run)
         train_cfg.runner.checkpoint = next(it for it, path in runs.checkpoints(run) if path == resume_path)
     if vision is not None:
         env_cfg.vision.groups = list(vision)

@@ -460,6 +460,24 @@ def test_a_resumed_run_continues_with_its_saved_config_edits_included(run_copy, 
     assert "model_1.pt" in os.listdir(resumed)
 
 
+def test_a_committed_chunk_resumes_from_its_path_without_copying_it_into_logs(run_copy, tmp_path, monkeypatch, capsys):
+    """`--load_run=runs/<task>/<run>` (a chunk committed outside logs/): the new run goes to logs/,
+    the chunk stays as it was."""
+    chunk = tmp_path / "runs" / "h1_walking" / os.path.basename(run_copy)
+    shutil.move(run_copy, chunk)
+    before = sorted(os.listdir(chunk))
+    monkeypatch.chdir(tmp_path)
+    code, out, err = run_script("train", "--task=h1_walking", "--resume", "--max_iterations=1", *CPU,
+                                f"--load_run=runs/h1_walking/{chunk.name}", monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 0, err
+    resumed = out.splitlines()[-1].removeprefix("done: ")
+    assert os.path.dirname(resumed) == str(tmp_path / "logs" / "h1_walking")
+    assert "model_1.pt" in os.listdir(resumed)
+    assert sorted(os.listdir(chunk)) == before
+    one_error(run_script("train", "--task=h1_walking", "--resume", *CPU, "--load_run=runs/h1_walking/nothing",
+                         monkeypatch=monkeypatch, capsys=capsys), "not found", str(tmp_path / "runs" / "h1_walking" / "nothing"))
+
+
 # ------------------------------------------------------------------------ memory that cannot fit
 def test_a_world_count_that_cannot_fit_is_one_line_before_anything_is_allocated(logs_root, monkeypatch, capsys):
     line = one_error(run_script("train", "--num_envs=100000000", "--max_iterations=1", "--device=cpu",

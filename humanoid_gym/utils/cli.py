@@ -27,7 +27,8 @@ COMMON_FLAGS: dict[str, dict] = {
     "num_envs": dict(type=int, default=None,
                      help=f"parallel worlds (default: the task's config on cuda, {CPU_NUM_ENVS} on cpu)"),
     "resume": dict(action="store_true", help="continue training a run (the latest, or --load_run)"),
-    "load_run": dict(type=str, default=None, help="run folder name, or -1 for the newest run (default: -1)"),
+    "load_run": dict(type=str, default=None, help="run folder name in logs/<task>/, a run folder's path (runs/<task>/<run>), "
+                                                    "or -1 for the newest run (default: -1)"),
     "checkpoint": dict(type=int, default=None, help="iteration of model_<it>.pt to load (default: -1, the last)"),
     "experiment_name": dict(type=str, default=None, help="log folder under logs/ (default: the task name)"),
     "run_name": dict(type=str, default=None, help="suffix of the run folder name"),

@@ -76,12 +76,17 @@ def started_at(run_dir: str) -> float:
         return os.path.getmtime(path) if os.path.isfile(path) else 0.0
 
 
+def is_path(load_run: str) -> bool:
+    return os.sep in load_run or "/" in load_run
+
+
 def find_run(experiment_name: str, load_run: str | int = -1) -> str:
     """A run folder by name, or (-1) the newest run of the experiment, by recorded start time,
     that holds a checkpoint (folder names can be copied or renamed; the record travels with them)."""
     root = experiment_dir(experiment_name)
     if str(load_run) not in ("-1", ""):
-        path = os.path.join(root, str(load_run))  # an absolute load_run stays itself
+        # a name is a folder of logs/<experiment>/; a path (a committed chunk in runs/) is itself
+        path = os.path.abspath(load_run) if is_path(str(load_run)) else os.path.join(root, str(load_run))
         if not os.path.isdir(path):
             known = [os.path.join(root, d) for d in os.listdir(root)] if os.path.isdir(root) else []
             recent = sorted((r for r in known if os.path.isdir(r)), key=started_at, reverse=True)[:5]
