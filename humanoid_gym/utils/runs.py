@@ -86,7 +86,7 @@ def find_run(experiment_name: str, load_run: str | int = -1) -> str:
     root = experiment_dir(experiment_name)
     if str(load_run) not in ("-1", ""):
         # a name is a folder of logs/<experiment>/; a path (a committed chunk in runs/) is itself
-        path = os.path.abspath(load_run) if is_path(str(load_run)) else os.path.join(root, str(load_run))
+        path = os.path.abspath(str(load_run)) if is_path(str(load_run)) else os.path.join(root, str(load_run))
         if not os.path.isdir(path):
             known = [os.path.join(root, d) for d in os.listdir(root)] if os.path.isdir(root) else []
             recent = sorted((r for r in known if os.path.isdir(r)), key=started_at, reverse=True)[:5]
