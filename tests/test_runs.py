@@ -126,3 +126,37 @@ def test_collect_chunks_keeps_one_chunk_per_task_and_method(tmp_path):
     assert collect(returned) == ["2026-01-02_00-00-00-2_skillblender", "2026-01-03_00-00-00_ppo"]
     # that PPO run started from scratch: the replaced PPO chunk's curve is not its own
     assert events("2026-01-03_00-00-00_ppo") == ["events.out.tfevents.2026-01-03_00-00-00_ppo"]
+
+
+def test_collect_chunks_keeps_the_curve_of_a_run_resumed_here_several_times(tmp_path):
+    """A CPU run resumed from logs/ after each plateau stop: the chunk of the last carries every
+    stretch's events, following each config.yaml's train.runner.load_run (a name or a path)."""
+    import subprocess
+
+    import torch
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    project = tmp_path / "project"
+    (project / "tools").mkdir(parents=True)
+    for tool in ("collect_chunks.sh", "slim_chunk.py"):
+        shutil.copy(os.path.join(root, "tools", tool), project / "tools")
+    logs = tmp_path / "logs" / "h1_boxpush"
+    unrelated = logs / "2025-12-31_00-00-00_ppo"  # an older run of the same method that no one resumed
+    before = None
+    for name in (unrelated.name, "2026-01-01_00-00-00_ppo", "2026-01-01_01-00-00_ppo", "2026-01-01_02-00-00_ppo"):
+        folder = logs / name
+        folder.mkdir(parents=True)
+        resumed = "" if before is None or name == "2026-01-01_00-00-00_ppo" else f"    load_run: {before}\n"
+        (folder / "config.yaml").write_text("task: h1_boxpush\ntrain:\n  runner:\n"
+                                            f"    resume: {str(bool(resumed)).lower()}\n{resumed}")
+        (folder / f"events.out.tfevents.{name}").write_text("curve")
+        torch.save({"actor_state_dict": {"w": torch.ones(3)}, "iter": 1, "infos": {"env_steps": 1}}, folder / "model_1.pt")
+        # the second resume names its run by path, as --load_run=logs/<task>/<run> does
+        before = str(folder) if name == "2026-01-01_00-00-00_ppo" else name
+    subprocess.run(["bash", str(project / "tools" / "collect_chunks.sh"), str(logs / "2026-01-01_02-00-00_ppo")],
+                   check=True, capture_output=True)
+    chunk = project / "runs" / "h1_boxpush" / "2026-01-01_02-00-00_ppo"
+    assert sorted(p.name for p in chunk.glob("events.out.tfevents.*")) == [
+        f"events.out.tfevents.2026-01-01_0{h}-00-00_ppo" for h in range(3)]
+    assert sorted(p.name for p in chunk.iterdir()) == ["config.yaml", *sorted(p.name for p in chunk.glob("events*")),
+                                                       "model_1.pt"]

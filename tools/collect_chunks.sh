@@ -11,8 +11,28 @@ from=$(realpath "$1")
 cd "$(dirname "$0")/.."
 if [ -f "$from/config.yaml" ]; then  # a run folder: pack it as gpu_runs.sh packs a returned run
   task=$(basename "$(dirname "$from")"); last=$(ls "$from" | grep -E '^model_[0-9]+\.pt$' | sort -t_ -k2 -n | tail -1)
-  packed=$(mktemp -d); name=$(basename "$from")
-  (cd "$from/.." && tar czf "$packed/$task.tgz" "$name/config.yaml" ${last:+"$name/$last"} $(cd "$from/.." && ls -d "$name"/events.out.tfevents.* 2>/dev/null))
+  packed=$(mktemp -d); name=$(basename "$from"); mkdir "$packed/$name"
+  cp "$from/config.yaml" ${last:+"$from/$last"} "$packed/$name/"
+  # its events, and those of the runs it resumed from here (train.runner.load_run, one after the
+  # other: a CPU run resumed after each plateau stop), so the chunk's curve has every stretch
+  for run in "$from" $(python3 - "$from" <<'PY'
+import os, sys, yaml
+run, seen = sys.argv[1], set()
+while run not in seen:
+    seen.add(run)
+    with open(os.path.join(run, "config.yaml")) as f:
+        runner = (yaml.safe_load(f) or {}).get("train", {}).get("runner", {})
+    if not runner.get("resume"):
+        break
+    before = str(runner.get("load_run", ""))
+    before = before if os.sep in before else os.path.join(os.path.dirname(run), before)
+    if not os.path.isfile(os.path.join(before, "config.yaml")):
+        break
+    run = before
+    print(run)
+PY
+  ); do cp -n "$run"/events.out.tfevents.* "$packed/$name/" 2>/dev/null || true; done
+  (cd "$packed" && tar czf "$task.tgz" "$name" && rm -rf "$name")
   from=$packed
 fi
 # a run folder's name without its date stamp (YYYY-MM-DD_HH-MM-SS, perhaps -2, ...): the method and run name
