@@ -1,5 +1,5 @@
 task: h1_boxpush
-started: '2026-12-22T09:47:05.936968'
+started: '2026-12-22T11:02:17.483844'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -94,7 +94,7 @@ env:
     critic_frame_stack: 3
     episode_length_s: 8.0
     final_observations: false
-    num_envs: 4096
+    num_envs: 128
   evaluation:
     overrides: {}
     paper:
@@ -179,7 +179,7 @@ env:
     - waist
     - arms
   sim:
-    backend: warp
+    backend: mujoco
     capture_env_step: false
     cone: pyramidal
     dt: 0.005
@@ -264,8 +264,8 @@ train:
     lam: 0.9
     learning_rate: 0.001
     max_grad_norm: 1.0
-    num_learning_epochs: 5
-    num_mini_batches: 4
+    num_learning_epochs: 2
+    num_mini_batches: 1
     optimizer: adam
     schedule: adaptive
     use_clipped_value_loss: true
@@ -344,21 +344,21 @@ train:
           activation: elu
           obs_normalization: true
   runner:
-    checkpoint: -1
+    checkpoint: 2699
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_boxpush
     full_log_interval: 50
-    load_run: -1
+    load_run: 2026-12-22_10-40-48_skillblender
     logger: tensorboard
     max_iterations: 30001
     min_env_steps: 20000000
     num_steps_per_env: 24
     plateau_min_improvement: 0.05
     plateau_patience: 5
-    profile: reference
-    resume: false
+    profile: cpu
+    resume: true
     run_name: ''
     save_interval: 500
     stop_rule: evaluation
@@ -369,6 +369,6 @@ train:
     use_data_augmentation: false
     use_mirror_loss: false
 ended:
-  how: interrupted
-  at: '2026-12-22T09:49:06'
-  env_steps: 15335424
+  how: 'stopped: evaluation Error plateaued at 0.08425 (no 5% improvement in 5 evaluations)'
+  at: '2026-12-22T11:15:15'
+  env_steps: 25300992
