@@ -1,5 +1,5 @@
 task: h1_boxpush
-started: '2026-12-22T11:02:17.483844'
+started: '2026-12-22T11:22:03.184891'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -344,13 +344,13 @@ train:
           activation: elu
           obs_normalization: true
   runner:
-    checkpoint: 2699
+    checkpoint: 3399
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_boxpush
     full_log_interval: 50
-    load_run: 2026-12-22_10-40-48_skillblender
+    load_run: 2026-12-22_11-02-17_skillblender
     logger: tensorboard
     max_iterations: 30001
     min_env_steps: 20000000
@@ -369,6 +369,6 @@ train:
     use_data_augmentation: false
     use_mirror_loss: false
 ended:
-  how: 'stopped: evaluation Error plateaued at 0.08425 (no 5% improvement in 5 evaluations)'
-  at: '2026-12-22T11:15:15'
-  env_steps: 25300992
+  how: 'stopped: evaluation Error plateaued at 0.07485 (no 5% improvement in 5 evaluations)'
+  at: '2026-12-22T11:42:53'
+  env_steps: 28680192

@@ -1,5 +1,5 @@
 task: h1_boxpush
-started: '2026-12-22T10:51:48.204977'
+started: '2026-12-22T11:37:42.523213'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -312,13 +312,13 @@ train:
     init_noise_std: 1.0
     skills: {}
   runner:
-    checkpoint: 2299
+    checkpoint: 2999
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_boxpush
     full_log_interval: 50
-    load_run: 2026-12-22_10-30-03_ppo
+    load_run: 2026-12-22_10-51-48_ppo
     logger: tensorboard
     max_iterations: 30001
     min_env_steps: 20000000
@@ -337,6 +337,6 @@ train:
     use_data_augmentation: false
     use_mirror_loss: false
 ended:
-  how: 'stopped: evaluation Error plateaued at 0.1006 (no 5% improvement in 5 evaluations)'
-  at: '2026-12-22T11:02:26'
-  env_steps: 25024512
+  how: 'stopped: evaluation Error plateaued at 0.08545 (no 5% improvement in 5 evaluations)'
+  at: '2026-12-22T11:47:44'
+  env_steps: 27174912
