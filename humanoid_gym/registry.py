@@ -348,12 +348,13 @@ def _for_training(args, method, skills, vision, layers) -> ResolvedRun:
     and seed (`args.device`, `args.seed`)."""
     registered = task_registry.train_cfgs[args.task].runner
     saved, where, run, resume_path = None, f"the config of {args.task}", None, None
+    load_run = registered.load_run if args.load_run is None else args.load_run
     if args.resume or registered.resume:
         # the run's config.yaml wins over the task's config classes, hand edits included, as when
         # play.py and evaluate.py rebuild it; the flags given still override it
         run, resume_path, saved, where = saved_run(
-            args.task, registered.load_run if args.load_run is None else args.load_run,
-            registered.checkpoint if args.checkpoint is None else args.checkpoint, args.experiment_name)
+            args.task, load_run, registered.checkpoint if args.checkpoint is None else args.checkpoint,
+            args.experiment_name)
         runs.load_checkpoint(resume_path)  # a broken checkpoint fails before the env is built
     env_cfg, train_cfg = task_registry.get_cfgs(args.task, saved=saved, method=method, skills=skills, where=where,
                                                 layers=layers)
@@ -363,7 +364,7 @@ def _for_training(args, method, skills, vision, layers) -> ResolvedRun:
             args.num_envs = int(env_cfg.env.num_envs)
             print(f"resuming with the run's own {args.num_envs} envs (--num_envs changes it)", flush=True)
         # make_alg_runner loads the checkpoint checked here, not one that -1 finds later
-        train_cfg.runner.load_run = run if runs.is_path(str(args.load_run or "")) else os.path.basename(run)
+        train_cfg.runner.load_run = run if runs.is_path(str(load_run)) else os.path.basename(run)
         train_cfg.runner.checkpoint = next(it for it, path in runs.checkpoints(run) if path == resume_path)
     if vision is not None:
         env_cfg.vision.groups = list(vision)
