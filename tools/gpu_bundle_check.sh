@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fail() { echo "bundle: $*"; exit 1; }
-parts=(); for d in .gpuA .gpuB .gpuC .gpuD; do [ -d "$d" ] && parts+=("$d"); done
+parts=(); for d in .gpuA .gpuB .gpuC .gpuD .gpuE .gpuF; do [ -d "$d" ] && parts+=("$d"); done
 [ ${#parts[@]} -gt 0 ] || fail "no .gpuA/: run  bash ../shared/device/prepare.sh"
 last=${parts[-1]}
 [ -f "$last/parts" ] || fail "$last/parts missing: rebuild with prepare.sh"

@@ -32,3 +32,8 @@ class SteppingCfgPPO(LeggedRobotCfgPPO):
     class runner(LeggedRobotCfgPPO.runner):
         # it stands at the feet-at-home level for millions of env-steps first
         min_env_steps = 15_000_000
+
+    class symmetry(LeggedRobotCfgPPO.symmetry):
+        # on from the first iteration: H1 stepping trained without it for 92 % of 253.6M env-steps
+        # and stayed lopsided (one foot hovers, the other never lifts); the reference trains without
+        use_data_augmentation = True
