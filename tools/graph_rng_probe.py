@@ -53,10 +53,6 @@ def warp_stream_then_torch(side):
     return torch.rand(16, device="cuda")
 
 
-case("torch.rand alone", torch_only)
-case("warp external capture, then torch.rand", warp_then_torch)
-case("warp on the torch stream (no warp capture), then torch.rand", warp_stream_then_torch)
-
 from humanoid_gym.sim import simulator  # noqa: E402
 from humanoid_gym.utils import task_registry  # noqa: E402
 
@@ -72,7 +68,7 @@ def loud_capture(self, x):
         self.graph = graph
         print("env step: captured")
     except Exception:
-        print("env step: FAILED\n" + "".join(traceback.format_exc().splitlines(True)[-14:]))
+        print("env step: FAILED\n" + "".join(traceback.format_exc().splitlines(True)[-40:]))
         self.enabled = False
 
 
@@ -80,6 +76,27 @@ simulator.CapturedStep._capture = loud_capture
 cfg, _ = task_registry.get_cfgs("h1_walking")
 cfg.sim.capture_env_step = True
 env, _ = task_registry.make_env("h1_walking", SimpleNamespace(num_envs=64, device="cuda:0", seed=3), cfg)
-for _ in range(6):
-    env.step(torch.zeros(64, env.num_actions, device="cuda:0"))
-print("captured:", env.step_graph.captured)
+try:
+    for _ in range(6):
+        env.step(torch.zeros(64, env.num_actions, device="cuda:0"))
+    print("captured:", env.step_graph.captured)
+except Exception as e:  # the step after a failed capture
+    print(f"env step after the capture: {type(e).__name__}: {e}")
+
+# last: a capture that fails leaves torch's generator in capture mode, and every later draw fails
+case("torch.rand alone", torch_only)
+case("warp external capture, then torch.rand", warp_then_torch)
+
+
+with wp.ScopedCapture() as cap:  # recorded by warp alone, before the torch capture
+    wp.launch(_add_one, dim=16, inputs=[buf], device="cuda:0")
+
+
+def warp_graph_in_torch_graph(side):
+    a = torch.rand(16, device="cuda")
+    wp.capture_launch(cap.graph, stream=wp.stream_from_torch(side))
+    return a + torch.rand(16, device="cuda")
+
+
+case("a warp graph launched inside the torch graph", warp_graph_in_torch_graph)
+case("warp on the torch stream (no warp capture), then torch.rand", warp_stream_then_torch)

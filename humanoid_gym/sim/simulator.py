@@ -169,8 +169,13 @@ class Simulator(ModelLookup):
         graph = self._graphs.get(name)
         with wp.ScopedDevice(self.wp_device):
             if self._torch_capture_stream is not None:
-                # inside a torch CUDA graph being recorded: record the warp work on its stream
-                with wp.ScopedCapture(stream=self._torch_capture_stream, external=True):
+                # inside a torch CUDA graph being recorded: record the warp work on its stream. Warp's
+                # current stream must be that stream too (ScopedCapture does not set it): mujoco_warp
+                # allocates and runs its solver's conditional loop on the current stream, and a
+                # synchronising stream switch would tie the capture to uncaptured work
+                stream = self._torch_capture_stream
+                with (wp.ScopedStream(stream, sync_enter=False, sync_exit=False),
+                      wp.ScopedCapture(stream=stream, external=True)):
                     fn()
             elif graph is not None:
                 wp.capture_launch(graph)

@@ -115,6 +115,9 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         self.bad_world_buf = torch.zeros(n, dtype=torch.bool, device=dev)  # reset as bad in the last step
         self._curricula_on = False
         self.spawn_pos = torch.zeros(n, 3, device=dev)
+        # made here, not in reset_idx: a tensor built from a list inside a captured CUDA step is a host copy
+        self._init_pos = torch.tensor(self.cfg.init_state.pos, dtype=torch.float, device=dev)
+        self._init_rot = torch.tensor(self.cfg.init_state.rot, dtype=torch.float, device=dev)
         self._ended_means: dict[str, torch.Tensor] = {}
         self._in_step = False
         self.extras = {"time_outs": self.time_out_buf, "log": {}}
@@ -170,8 +173,7 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         self.policy_obs.clamp_(-clip_obs, clip_obs)
         self.critic_obs.clamp_(-clip_obs, clip_obs)
         self._log_keys = list(self.extras["log"])
-        self._log_values = torch.stack([torch.as_tensor(v, dtype=torch.float, device=self.device).reshape(())
-                                        for v in self.extras["log"].values()])
+        self._log_values = torch.stack([_log_scalar(v, self.device) for v in self.extras["log"].values()])
 
     def _step_outputs(self):
         """Copies of this step's results: a replayed graph overwrites its buffers in place, and
@@ -272,13 +274,13 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         qpos = s.qpos.clone()
         noise = self.cfg.init_state.joint_pos_noise
         qpos[:, self.dof_qpos_idx] = self.default_dof_pos + noise * (2 * torch.rand(n, self.num_dofs, device=dev) - 1)
-        qpos[:, 0:3] = torch.tensor(self.cfg.init_state.pos, device=dev)
+        qpos[:, 0:3] = self._init_pos
         if self.terrain is not None:
             xy = self.cfg.terrain.spawn_xy_noise * (2 * torch.rand(n, 2, device=dev) - 1)
             qpos[:, 0:3] += self.terrain.env_origins
             qpos[:, 0:2] += xy
         self.spawn_pos[:] = torch.where(mask[:, None], qpos[:, 0:3], self.spawn_pos)
-        quat = torch.tensor(self.cfg.init_state.rot, device=dev).expand(n, 4)
+        quat = self._init_rot.expand(n, 4)
         if self.cfg.init_state.random_yaw:
             quat = yaw_quat((2 * torch.rand(n, device=dev) - 1) * math.pi)
         qpos[:, 3:7] = quat
@@ -361,3 +363,10 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         k = 0 where the goal is no point (walking's velocity command)."""
         return torch.zeros(self.num_envs, 0, 3, device=self.device)
 
+
+def _log_scalar(value, device) -> torch.Tensor:
+    """A logged value as a 0-d float tensor on `device`; a Python number by a fill, not a host copy
+    (which a captured CUDA step refuses)."""
+    if isinstance(value, torch.Tensor):
+        return value.to(device=device, dtype=torch.float).reshape(())
+    return torch.full((), float(value), device=device)

@@ -33,6 +33,7 @@ class WalkingEnv(SkillEnv):
         # v_x's range as a tensor: the curriculum widens it inside a captured step
         self.lin_vel_x_range = torch.tensor(self.cfg.commands.ranges.lin_vel_x, dtype=torch.float, device=dev)
         self.global_steps = torch.zeros((), dtype=torch.long, device=dev)
+        self._fixed_commands: dict[tuple, torch.Tensor] = {}
         self._tracking_sum = torch.zeros((), device=dev)  # mean tracking of the episodes ended since the last check
         self._tracking_count = torch.zeros((), device=dev)
         self._init_gait_joints()
@@ -93,7 +94,10 @@ class WalkingEnv(SkillEnv):
         fixed = self.cfg.commands.fixed
         if fixed is not None:
             k = len(fixed)
-            value = torch.as_tensor(fixed, device=self.device, dtype=torch.float)
+            key = tuple(float(v) for v in fixed)  # the viewer changes it between steps
+            if key not in self._fixed_commands:  # made once: a host copy inside a captured step fails
+                self._fixed_commands[key] = torch.tensor(key, device=self.device)
+            value = self._fixed_commands[key]
             self.commands[:, :k] = torch.where(mask[:, None], value, self.commands[:, :k])
 
     def _reset_goals(self, mask: torch.Tensor) -> None:
