@@ -54,13 +54,25 @@ def set_seed(seed: int) -> None:
 # (terrain.mesh_type was retired once and is read again since rough terrain came: it is kept.)
 RETIRED_ENV_KEYS = (("env", "send_timeouts"),)
 # the stop on the training log's Task/error, replaced by runner.stop_rule (evaluation/evaluator.py)
-RETIRED_TRAIN_KEYS = (("runner", "stop_at_threshold"), ("runner", "stop_at_error"), ("runner", "stop_patience"))
+RETIRED_TRAIN_KEYS = (("runner", "stop_at_threshold"), ("runner", "stop_at_error"), ("runner", "stop_patience"),
+                      # counted in evaluations and a relative margin until the stop rule counted env-steps
+                      # and standard errors: a resumed run takes the new rule's values
+                      ("runner", "plateau_patience"), ("runner", "plateau_min_improvement"))
+
+
+# settings added after runs were saved, with the value those runs trained under: a saved run that
+# lacks one is rebuilt with it, not with the new default (an edited config never changes an old run)
+PREDATED_ENV_KEYS = {("sim", "impratio"): 1.0}
 
 
 def _without_retired(saved: dict, retired=RETIRED_ENV_KEYS) -> dict:
     saved = copy.deepcopy(saved)
     for group, key in retired:
         saved.get(group, {}).pop(key, None)
+    if retired is RETIRED_ENV_KEYS:
+        for (group, key), value in PREDATED_ENV_KEYS.items():
+            if group in saved:
+                saved[group].setdefault(key, value)
     return saved
 
 
@@ -269,8 +281,8 @@ def make_evaluator(env, train_cfg) -> tuple[Evaluator | None, StopRule | None]:
     print(building_line("the in-training evaluation", cfg, str(env.device)), flush=True)
     evaluator = Evaluator(type(env)(cfg=cfg, device=str(env.device)), int(r.eval_rollouts))
     # the idle level under the protocol's own goals (walking: its fixed evaluation command)
-    return evaluator, StopRule(r.plateau_patience, r.plateau_min_improvement, threshold, r.threshold_evaluations,
-                               evaluator.env.idle_error(), r.min_env_steps)
+    return evaluator, StopRule(r.plateau_patience_env_steps, r.plateau_significance, threshold, r.threshold_evaluations,
+                               evaluator.idle_error(), r.min_env_steps, r.idle_floor_env_steps)
 
 
 def config_dicts(env_cfg, train_cfg) -> tuple[dict, dict]:

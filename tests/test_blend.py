@@ -233,6 +233,8 @@ def test_a_skill_loads_from_a_training_run_and_converts_to_a_skill_file(tmp_path
         write_skill_file(str(run), out=out)  # a skill file is never overwritten silently
     assert (tmp_path / "walking.pt").read_bytes() == before
     assert write_skill_file(str(run), out=out, replace=True) == out
+    # the record names the run, not this machine's disk (the logs here lie outside the project)
+    assert torch.load(out, weights_only=False)["source"] == os.path.join("h1_walking", "2026-01-01_00-00-00", "model_7.pt")
     arch, state = read_skill(out, "walking")
     assert arch["robot"] == "h1" and arch["goal_dim"] == 3 and arch["obs_normalization"]
     shipped = load_skill("walking", {"arch": arch, "weights": out}, "h1", D)

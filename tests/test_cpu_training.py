@@ -47,6 +47,12 @@ def test_the_cpu_profile_is_resolved_recorded_and_kept_on_resume(logs_root):
     reference = train("--profile=reference")
     _, classes = task_registry.get_cfgs("h1_reaching")
     assert saved(reference)["train"]["algorithm"]["num_mini_batches"] == classes.algorithm.num_mini_batches
+    # asked for on a resume of a cpu-profile run, a profile is applied, not only recorded: the
+    # reference's values are the config classes', back over the saved 2 epochs x 1 mini-batch
+    moved = saved(train("--resume", f"--load_run={os.path.basename(run)}", "--profile=reference"))["train"]
+    assert moved["runner"]["profile"] == "reference"
+    for key in PPO_PROFILES["cpu"]["algorithm"]:
+        assert moved["algorithm"][key] == getattr(classes.algorithm, key)
 
 
 def test_profile_resolution_by_device_and_bad_names():

@@ -72,10 +72,12 @@ def test_summary_on_the_synthetic_trajectory_matches_the_hand_computed_values():
 
 def test_tables_show_the_summary():
     s = summarize(_collect(), success_threshold=0.05)
-    rows = [("h1_reaching run_a", s), ("h1_stepping run_b", s)]
+    rows = [("h1_reaching run_a", s), ("h1_stepping run_b", {**s, "idle_error": 0.08})]
     md = markdown_table(rows).splitlines()
-    assert len(md) == 4 and "Tilt" in md[0] and "P_ref" in md[0]
-    assert "| h1_reaching run_a | – | 0.057 ± 0.031 | 50% | 1/4 | 0.240 | 0.920 | 2.20 | 1.60 | 1.87 |" == md[2]
+    assert len(md) == 4 and "Tilt" in md[0] and "P_ref" in md[0] and md[0].endswith("| idle |")
+    assert "| h1_reaching run_a | – | 0.057 ± 0.031 | 50% | 1/4 | 0.240 | 0.920 | 2.20 | 1.60 | 1.87 | – |" == md[2]
+    assert md[3].endswith("| 1.87 | 0.080 |")  # the level an untouched object or a held pose scores
+    assert s["error_sem"] == pytest.approx(s["error_std"] / math.sqrt(3))  # three rollouts completed
     tex = latex_table(rows)
     assert r"h1\_reaching run\_a & -- & 0.057 $\pm$ 0.031 & 50\% & 1/4" in tex and r"\bottomrule" in tex
     parsed = list(csv.DictReader(io.StringIO(csv_table(rows))))

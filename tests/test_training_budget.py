@@ -26,9 +26,10 @@ class EvaluateEveryIterationPPO(H1SquattingCfgPPO):
         eval_interval = 1
         eval_worlds = 2
         eval_rollouts = 2
-        plateau_patience = 1
-        plateau_min_improvement = 1.0  # nothing after the first evaluation counts as an improvement
+        plateau_patience_env_steps = 1  # the second evaluation ends it, unless it improved...
+        plateau_significance = 1e9  # ...which nothing after the first evaluation counts as
         min_env_steps = 0  # (squatting's own budget would keep this short run going)
+        idle_floor_env_steps = 0  # (a random policy's falls would hold the clock)
 
 
 class FixedBudgetPPO(EvaluateEveryIterationPPO):
@@ -36,39 +37,72 @@ class FixedBudgetPPO(EvaluateEveryIterationPPO):
         stop_rule = "none"
 
 
-def test_plateau_rule_stops_after_patience_evaluations_without_a_relative_improvement():
-    rule = StopRule(plateau_patience=3, plateau_min_improvement=0.05)
-    # 0.100 -> 0.090 improves (below 0.095); 0.089, 0.088, 0.087 are gains under 5 %: three in a row
-    assert [rule.update(e) for e in (0.1, 0.09, 0.089, 0.088)] == [None] * 4
-    assert "plateaued at 0.087" in rule.update(0.087)
-    rule = StopRule(plateau_patience=2, plateau_min_improvement=0.05)
-    assert all(rule.update(0.1 * 0.9 ** k) is None for k in range(20))  # 10 % better every time: never
-    assert rule.update(math.nan) is None and rule.update(math.nan) is not None  # no completed rollout twice
+def test_plateau_patience_is_counted_in_env_steps_whatever_the_evaluation_spacing():
+    """128 worlds evaluate ~100x as often per env-step as 16,384: the same patience in env-steps."""
+    for spacing in (3_072, 393_216):  # 100 iterations x 24 steps at 128 and at 16,384 worlds
+        rule = StopRule(patience_env_steps=10_000_000)
+        steps = [spacing * k for k in range(1, 10_000_000 // spacing + 3)]
+        verdicts = [rule.update(0.1, env_steps=n) for n in steps]
+        stopped = steps[next(i for i, v in enumerate(verdicts) if v is not None)]
+        assert stopped - steps[0] >= 10_000_000 > stopped - steps[0] - spacing  # the first evaluation past it
+        assert "plateaued at 0.1" in verdicts[steps.index(stopped)]
 
 
-def test_plateau_does_not_count_evaluations_at_the_idle_error():
-    """Stepping that stands but does not step yet (Error at its feet-at-home level) goes on training."""
-    rule = StopRule(plateau_patience=2, plateau_min_improvement=0.05, idle_error=0.08)
-    assert all(rule.update(e) is None for e in (0.19, 0.1, 0.094, 0.093, 0.093, 0.094, 0.093, 0.08))
-    assert rule.update(0.07) is None and rule.update(0.069) is None  # under it: the patience counts
-    assert "plateaued at 0.068" in rule.update(0.068)
-    nan = StopRule(plateau_patience=2, plateau_min_improvement=0.05, idle_error=0.08)
-    assert nan.update(math.nan) is None and nan.update(math.nan) is not None  # NaN still counts
+def test_an_improvement_must_exceed_two_standard_errors_of_the_evaluation():
+    """BoxPush's 20-rollout mean has a standard error of ~0.011 m: 0.100 -> 0.097 is noise, 0.070 is not."""
+    rule = StopRule(patience_env_steps=100)
+    assert rule.update(0.100, env_steps=0, sem=0.011) is None
+    assert rule.update(0.097, env_steps=60, sem=0.011) is None  # within the noise: the clock runs on
+    assert rule.best == 0.100 and rule.best_env_steps == 0
+    assert "plateaued at 0.097" in rule.update(0.099, env_steps=100, sem=0.011)
+    rule = StopRule(patience_env_steps=100)
+    assert rule.update(0.100, env_steps=0, sem=0.011) is None
+    assert rule.update(0.070, env_steps=60, sem=0.011) is None and rule.best_env_steps == 60
+    assert rule.update(0.069, env_steps=100, sem=0.011) is None  # 40 env-steps since the improvement
+    assert rule.update(math.nan, env_steps=160) is not None  # no completed rollout: no improvement
 
 
-def test_plateau_does_not_count_evaluations_in_which_most_rollouts_fell():
-    """A walking run whose every evaluation falls (Error flat at the fall level) is not stopped."""
-    rule = StopRule(plateau_patience=2, plateau_min_improvement=0.05)
-    assert all(rule.update(0.534, fall_fraction=1.0) is None for _ in range(50))
-    assert rule.update(0.534, fall_fraction=0.5) is None  # half or fewer fell: the patience counts
-    assert "plateaued" in rule.update(0.534, fall_fraction=0.0)
+def test_evaluations_at_the_idle_level_hold_the_clock_until_the_floor():
+    """PackageLift at its untouched level (0.466) is a run that has not started: not stopped before
+    the floor, and stopped after it if it never leaves that level."""
+    rule = StopRule(patience_env_steps=100, idle_error=0.466, idle_floor_env_steps=1_000)
+    assert all(rule.update(0.466 + d, env_steps=n, sem=0.019) is None
+               for d, n in zip((0.0, -0.02, 0.01, -0.03) * 5, range(50, 1_000, 50)))
+    assert rule.update(0.46, env_steps=1_000, sem=0.019) is None  # from the floor the clock runs (from 950)
+    assert "plateaued" in rule.update(0.46, env_steps=1_050, sem=0.019)
+    # an evaluation below the idle level by more than two standard errors has started: it counts
+    started = StopRule(patience_env_steps=100, idle_error=0.466, idle_floor_env_steps=1_000)
+    assert started.update(0.40, env_steps=50, sem=0.019) is None
+    assert "plateaued" in started.update(0.40, env_steps=150, sem=0.019)
+
+
+def test_evaluations_in_which_most_rollouts_fell_hold_the_clock_until_the_floor():
+    rule = StopRule(patience_env_steps=100, idle_floor_env_steps=10_000)
+    assert all(rule.update(0.534, fall_fraction=1.0, env_steps=n) is None for n in range(100, 10_000, 100))
+    assert "plateaued" in rule.update(0.534, fall_fraction=1.0, env_steps=10_000)  # at the floor
+    half = StopRule(patience_env_steps=100, idle_floor_env_steps=10_000)
+    assert half.update(0.534, fall_fraction=1.0, env_steps=100) is None
+    assert half.update(0.534, fall_fraction=0.5, env_steps=150) is None  # half or fewer fell: it counts
+    assert "plateaued" in half.update(0.534, fall_fraction=0.5, env_steps=200)
 
 
 def test_plateau_waits_for_the_minimum_budget_of_env_steps():
-    rule = StopRule(plateau_patience=1, plateau_min_improvement=0.05, min_env_steps=1_000_000)
+    rule = StopRule(patience_env_steps=1, min_env_steps=1_000_000)
     assert rule.update(0.1, env_steps=100_000) is None
     assert all(rule.update(0.1, env_steps=k * 100_000) is None for k in range(2, 10))
     assert "plateaued" in rule.update(0.1, env_steps=1_000_000)
+
+
+def test_the_stop_rule_state_survives_a_resume():
+    """The best, its env-steps and the clock travel in the checkpoint: a resumed chunk does not
+    start its patience afresh from a new best."""
+    rule = StopRule(patience_env_steps=1_000, threshold=0.05, threshold_evaluations=3)
+    for error, n in ((0.3, 100), (0.1, 200), (0.04, 300), (0.099, 400)):
+        rule.update(error, env_steps=n, sem=0.001)
+    resumed = StopRule(patience_env_steps=1_000, threshold=0.05, threshold_evaluations=3)
+    resumed.load_state_dict(rule.state_dict())
+    assert (resumed.best, resumed.best_env_steps, resumed.clock_from) == (0.04, 300, 300)
+    assert "plateaued at 0.04" in resumed.update(0.05, env_steps=1_300, sem=0.001)
 
 
 def test_skills_state_their_minimum_budget():
@@ -78,10 +112,10 @@ def test_skills_state_their_minimum_budget():
 
 
 def test_threshold_rule_needs_k_evaluations_in_a_row_under_the_threshold():
-    rule = StopRule(plateau_patience=100, plateau_min_improvement=0.05, threshold=0.1, threshold_evaluations=3)
+    rule = StopRule(patience_env_steps=10**9, threshold=0.1, threshold_evaluations=3)
     assert [rule.update(e) for e in (0.5, 0.09, 0.2, 0.09, 0.08)] == [None] * 5  # the 0.2 broke the run of three
     assert "under the threshold 0.1 for 3 evaluations" in rule.update(0.07)
-    skill = StopRule(plateau_patience=100, plateau_min_improvement=0.05, threshold=0.1, threshold_evaluations=None)
+    skill = StopRule(patience_env_steps=10**9, threshold=0.1, threshold_evaluations=None)
     assert all(skill.update(e) is None for e in (0.05 * 0.9 ** k for k in range(10)))  # skills: no threshold stop
 
 
@@ -114,6 +148,13 @@ def test_training_evaluates_logs_eval_and_stops_on_the_plateau(logs_root, capsys
     errors = [e.value for e in events.Scalars("Eval/error")]
     assert len(errors) == 2 and all(e >= 0 for e in errors)  # squatting's Error: |Δz| in metres
     assert len(events.Scalars("Eval/success_rate")) == 2
+    # the stop rule's best and its env-steps are in the checkpoint; a resume judges on from them, so
+    # its first evaluation (no improvement on the carried best) ends it at once
+    assert torch.load(os.path.join(run, "model_1.pt"), weights_only=False)["infos"]["stop_rule"]["best_env_steps"] == 96
+    resumed = train(get_args(argv=["--task=h1_squatting_eval_stop", "--num_envs=4", "--device=cpu", "--max_iterations=5",
+                                   "--resume", f"--load_run={os.path.basename(run)}"]))
+    assert "stopped at iteration 2 (288 env-steps): evaluation Error plateaued" in capsys.readouterr().out
+    assert sorted(f for f in os.listdir(resumed) if f.startswith("model_")) == ["model_2.pt"]
 
     run = train(get_args(argv=["--task=h1_squatting_budget", "--num_envs=4", "--device=cpu", "--max_iterations=4"]))
     assert "model_3.pt" in os.listdir(run)
@@ -161,3 +202,24 @@ def test_an_unknown_stop_rule_is_one_clear_error():
     env, _ = task_registry.make_env("h1_squatting_typo_rule", SimpleNamespace(num_envs=2, device="cpu", seed=0))
     with pytest.raises(UserError, match="runner.stop_rule is one of evaluation, none, not 'plateau'"):
         task_registry.make_alg_runner(env, "h1_squatting_typo_rule", log_root=None)
+
+
+def test_every_task_has_an_idle_level_and_an_untouched_box_is_it():
+    """Tasks measure their idle level by doing nothing (the default pose held, objects untouched):
+    BoxPush's untouched box scores its distance to the goal, not a success."""
+    from types import SimpleNamespace
+
+    from humanoid_gym.envs.tasks.task_env import TaskEnv
+    from humanoid_gym.evaluation.evaluator import Evaluator
+    from humanoid_gym.evaluation.protocol import apply_evaluation_overrides
+    from humanoid_gym.registry import disable_training_randomisation
+
+    tasks = [n for n in task_registry.task_names() if issubclass(task_registry.get_task_class(n), TaskEnv)]
+    assert len(tasks) >= 24 and all(task_registry.get_task_class(n).idle_by_doing_nothing for n in tasks)
+    cfg, _ = task_registry.get_cfgs("h1_boxpush")
+    disable_training_randomisation(cfg)
+    apply_evaluation_overrides(cfg, "paper")
+    cfg.sim.backend = "mujoco"
+    env, _ = task_registry.make_env("h1_boxpush", SimpleNamespace(num_envs=2, device="cpu", seed=1), cfg)
+    idle = Evaluator(env, rollouts=2).idle_error()
+    assert math.isfinite(idle) and idle > cfg.evaluation.success_threshold

@@ -17,6 +17,20 @@ import os
 import yaml
 
 
+def idle_level(run_dir: str) -> float | None:
+    """The run's logged idle level (Eval/idle_error: an untouched object, a held pose), the newest."""
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    newest = None
+    for path in glob.glob(os.path.join(run_dir, "events.out.tfevents.*")):
+        acc = EventAccumulator(path, size_guidance={"scalars": 0})
+        acc.Reload()
+        if "Eval/idle_error" in acc.Tags().get("scalars", []):
+            last = acc.Scalars("Eval/idle_error")[-1]
+            newest = last if newest is None or last.wall_time > newest.wall_time else newest
+    return None if newest is None else newest.value
+
+
 def eval_curve(run_dir: str, chunk_envs: list[int] | None = None) -> tuple[list[float], list[float], list[float]]:
     """(env-steps, minutes, Eval/error) at each evaluation of the run and of the chunks in its events.
     Env-steps are Eval/env_steps where the events have them, else counted from the iterations with
@@ -78,8 +92,13 @@ def main() -> None:
             if not e < 10.0:
                 print(f"{label}: evaluation at {s_ / 1e6:.1f}M env-steps has Error {e:.3g}: above the plot")
         top = max([top] + [e for e in errors if e < 10.0])
-        by_steps.plot([s / 1e6 for s in steps], errors, marker=".", label=label)
+        line, = by_steps.plot([s / 1e6 for s in steps], errors, marker=".", label=label)
         by_time.plot(minutes, errors, marker=".", label=label)
+        idle = idle_level(run)
+        if idle is not None:  # the level the curve must leave, in the run's colour
+            for ax in (by_steps, by_time):
+                ax.axhline(idle, color=line.get_color(), linestyle=":", linewidth=1, label=f"{label}: idle")
+            top = max(top, idle)
     for ax, xlabel in ((by_steps, "env-steps [M]"), (by_time, "wall-clock of training [min]")):
         if args.threshold is not None:
             ax.axhline(args.threshold, color="grey", linestyle="--", linewidth=1, label="threshold")

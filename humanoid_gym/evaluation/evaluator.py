@@ -4,13 +4,16 @@ Every `runner.eval_interval` iterations the current policy (deterministic action
 protocol on evaluation worlds of its own (`Evaluator`), and the result goes to TensorBoard as
 Eval/error, Eval/success_rate, Eval/falls, Eval/diverged. `StopRule` reads those evaluations:
 
-- plateau (skills and tasks): the best Error so far improves when an evaluation is below
-  best · (1 − plateau_min_improvement); after `plateau_patience` evaluations in a row without an
-  improvement the run stops (its Error has stopped improving); evaluations at or above the env's
-  `idle_error()` (the Error of a policy that holds its pose: stepping's feet kept at home) do not
-  count, since there learning has not started yet, not stopped, and neither do evaluations in
-  which more than half the rollouts fell; and no plateau ends a run before `runner.min_env_steps`
-  (each skill's budget, README);
+- plateau (skills and tasks), counted in env-steps: an evaluation improves on the best when its
+  Error is below it by more than `runner.plateau_significance` standard errors of its mean (20
+  rollouts are noisy: a fixed relative margin let chance set the best); once
+  `runner.plateau_patience_env_steps` have passed without an improvement the run stops, but never
+  before `runner.min_env_steps` (each skill's and task's budget). Until
+  `runner.idle_floor_env_steps`, evaluations that have not left the env's `idle_error()` (an
+  untouched object, a held pose, stepping's feet kept at home) by that many standard errors, or in
+  which more than half the rollouts fell, hold the clock: learning has not started there, not
+  stopped. The best, its env-steps and the clock are saved in each checkpoint and carried on by a
+  resume;
 - threshold (tasks, `threshold_evaluations` set): the run stops once that many evaluations in a row
   had a mean Error under the task's paper success threshold.
 
@@ -32,49 +35,69 @@ STOP_RULES = ("evaluation", "none")
 
 
 class StopRule:
-    def __init__(self, plateau_patience: int, plateau_min_improvement: float, threshold: float | None = None,
+    """The stop rule's verdict after each evaluation, counted in env-steps (the same rule at 128 worlds
+    as at 16,384) and judged against each evaluation's own noise. Its state (the best evaluation and
+    its env-steps) goes into every checkpoint and comes back on a resume (`state_dict`)."""
+
+    def __init__(self, patience_env_steps: int, significance: float = 2.0, threshold: float | None = None,
                  threshold_evaluations: int | None = None, idle_error: float | None = None,
-                 min_env_steps: int = 0, max_fall_fraction: float = 0.5) -> None:
-        self.plateau_patience = max(int(plateau_patience), 1)
+                 min_env_steps: int = 0, idle_floor_env_steps: int = 0, max_fall_fraction: float = 0.5) -> None:
+        self.patience_env_steps = max(int(patience_env_steps), 1)
+        self.significance = float(significance)
         self.idle_error = idle_error
-        self.min_improvement = float(plateau_min_improvement)
         self.threshold = threshold if threshold_evaluations else None
         self.threshold_evaluations = int(threshold_evaluations or 0)
         self.min_env_steps = int(min_env_steps or 0)
+        self.idle_floor_env_steps = int(idle_floor_env_steps or 0)
         self.max_fall_fraction = float(max_fall_fraction)
-        self.best = math.inf
-        self.without_improvement = 0
+        self.best = math.inf  # the last significant improvement's Error
+        self.best_env_steps: int | None = None
+        self.lowest = math.inf  # the lowest Error seen, significant or not (the stop line names it)
+        self.clock_from = 0  # [env-steps] where the patience's clock last started
         self.under_threshold = 0
 
-    def not_started(self, error: float, fall_fraction: float) -> bool:
-        """An evaluation that says learning has not started yet, so it cannot have stopped: most
-        rollouts fell, or the Error is no better than holding the pose (the env's idle_error())."""
+    def state_dict(self) -> dict:
+        return {"best": self.best, "best_env_steps": self.best_env_steps, "lowest": self.lowest,
+                "clock_from": self.clock_from, "under_threshold": self.under_threshold}
+
+    def load_state_dict(self, state: dict) -> None:
+        for key in self.state_dict():
+            if key in state:
+                setattr(self, key, state[key])
+
+    def not_started(self, error: float, fall_fraction: float, sem: float = 0.0) -> bool:
+        """An evaluation that says learning has not started yet: most rollouts fell, or the Error has
+        not left the env's idle level (an untouched object, a held pose: idle_error()) by more than
+        `significance` standard errors."""
         if fall_fraction > self.max_fall_fraction:
             return True
-        return math.isfinite(error) and self.idle_error is not None and error >= self.idle_error
+        return (math.isfinite(error) and self.idle_error is not None
+                and error > self.idle_error - self.significance * sem)
 
-    def update(self, error: float, fall_fraction: float = 0.0, env_steps: int | None = None) -> str | None:
-        """One evaluation's mean Error, the fraction of its rollouts that fell and the env-steps
-        trained so far; the reason to stop now, or None. A NaN Error (no rollout completed) counts
-        as no improvement and not under the threshold. The plateau may end a run only after
-        `min_env_steps` (None: the budget is not known, so it is taken as met)."""
-        first = math.isinf(self.best)  # (inf x 0 would be NaN)
-        if math.isfinite(error) and (first or error < self.best * (1.0 - self.min_improvement)):
-            self.best, self.without_improvement = error, 0
-        else:
-            if not self.not_started(error, fall_fraction):
-                self.without_improvement += 1
-            if error < self.best:  # a small gain still moves the best, not the patience
-                self.best = error
+    def update(self, error: float, fall_fraction: float = 0.0, env_steps: int = 0, sem: float = 0.0) -> str | None:
+        """One evaluation: its mean Error, the fraction of its rollouts that fell, the env-steps trained
+        so far and the standard error of its mean; the reason to stop now, or None.
+
+        An improvement is an Error below the best by more than `significance` standard errors; the
+        plateau ends the run once `patience_env_steps` passed without one, after `min_env_steps`. Before
+        `idle_floor_env_steps`, an evaluation that has not started (not_started) holds the clock. A NaN
+        Error (no rollout completed) is no improvement and not under the threshold."""
+        env_steps = int(env_steps)
+        if math.isfinite(error):
+            self.lowest = min(self.lowest, error)
+        if math.isfinite(error) and (math.isinf(self.best) or error < self.best - self.significance * sem):
+            self.best, self.best_env_steps, self.clock_from = error, env_steps, env_steps
+        elif self.not_started(error, fall_fraction, sem) and env_steps < self.idle_floor_env_steps:
+            self.clock_from = env_steps
         under = self.threshold is not None and error < self.threshold
         self.under_threshold = self.under_threshold + 1 if under else 0
         if self.threshold is not None and self.under_threshold >= self.threshold_evaluations:
             return (f"evaluation Error under the threshold {self.threshold:g} for "
                     f"{self.threshold_evaluations} evaluations in a row")
-        budget_met = env_steps is None or env_steps >= self.min_env_steps
-        if self.without_improvement >= self.plateau_patience and budget_met:
-            return (f"evaluation Error plateaued at {self.best:.4g} (no {self.min_improvement:.0%} improvement "
-                    f"in {self.plateau_patience} evaluations)")
+        if env_steps - self.clock_from >= self.patience_env_steps and env_steps >= self.min_env_steps:
+            since = f"since {self.best:.4g} at {self.best_env_steps:,}" if self.best_env_steps is not None else ""
+            return (f"evaluation Error plateaued at {self.lowest:.4g} (no improvement beyond {self.significance:g} "
+                    f"standard errors in {env_steps - self.clock_from:,} env-steps{', ' + since if since else ''})")
         return None
 
 
@@ -89,6 +112,25 @@ class Evaluator:
         env = self.env
         env.reset_envs(torch.ones(env.num_envs, dtype=torch.bool, device=env.device))
         return run_protocol(env, policy, self.rollouts, "paper", report=False)[1]
+
+    def idle_error(self) -> float | None:
+        """The level a policy must leave: the env's own (a held pose, stepping's feet at home), or,
+        for an env that says `idle_by_doing_nothing` (tasks), this evaluation of zero actions (the
+        default pose held, objects untouched)."""
+        return idle_error(self.env, self.rollouts)
+
+
+def idle_error(env, rollouts: int) -> float | None:
+    """`env`'s idle level (Evaluator.idle_error) over `rollouts` rollouts; `env` is reset by it."""
+    level = env.idle_error()
+    if level is None and getattr(env, "idle_by_doing_nothing", False):
+        env.reset_envs(torch.ones(env.num_envs, dtype=torch.bool, device=env.device))
+        zeros = torch.zeros(env.num_envs, env.num_actions, device=env.device)
+        done, summary = run_protocol(env, lambda obs: zeros, rollouts, "paper", report=False)
+        level = summary["error_mean"]
+        if not math.isfinite(level) and done:  # every rollout fell (H1 FarReach's zero actions do): their Error
+            level = float(sum(r.error for r in done) / len(done))
+    return level
 
 
 class PeriodicEvaluation:
@@ -128,11 +170,25 @@ class PeriodicEvaluation:
               f"{result['success_rate']:.0%}, falls {falls_cell(result)}", flush=True)
         self.evaluations.append((it, result))
         falls = result["falls"] / max(result["rollouts"], 1)
-        reason = self.stop_rule.update(result["error_mean"], falls, env_steps) if self.stop_rule is not None else None
+        rule = self.stop_rule
+        if writer is not None and rule is not None and rule.idle_error is not None:
+            writer.add_scalar("Eval/idle_error", rule.idle_error, it)  # the level the curve must leave
+        reason = rule.update(result["error_mean"], falls, env_steps or 0, result.get("error_sem", 0.0)) \
+            if rule is not None else None
         stop = agree(reason is not None) if agree is not None else reason is not None
         if stop:
             self.stopped_at, self.stop_reason = it, reason
         return stop
+
+    def checkpoint_infos(self) -> dict:
+        """What a checkpoint keeps of the stop rule, so that a resume judges on from the same best."""
+        return {"stop_rule": self.stop_rule.state_dict()} if self.stop_rule is not None else {}
+
+    def resume_from(self, infos: dict) -> None:
+        """A checkpoint's stop-rule state (none in checkpoints from before it was saved)."""
+        state = (infos or {}).get("stop_rule")
+        if self.stop_rule is not None and state:
+            self.stop_rule.load_state_dict(state)
 
     def stopped_line(self, env_steps: int) -> str:
         return f"stopped at iteration {self.stopped_at} ({env_steps:,} env-steps): {self.stop_reason}"

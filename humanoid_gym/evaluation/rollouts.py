@@ -178,6 +178,8 @@ def summarize(rollouts: list[Rollout], success_threshold: float | None = None, f
         "diverged": sum(r.diverged for r in rollouts),  # of the falls
         "error_mean": error_mean,
         "error_std": float(completed.std()) if completed.size else math.nan,
+        # the standard error of error_mean: the stop rule's measure of an evaluation's noise
+        "error_sem": float(completed.std() / math.sqrt(completed.size)) if completed.size else math.nan,
         "success_rate": success,
         "success_threshold": success_threshold,
         "mean_success": (success_threshold is not None and not math.isnan(error_mean) and error_mean < success_threshold),

@@ -10,12 +10,14 @@ import os
 
 from humanoid_gym.evaluation.rollouts import STEP_QUANTITIES, Rollout
 
-HEADERS = ("run", "protocol", "Error", "success", "falls", "Tilt [rad]", "h [m]", "τ [N·m]", "P [W]", "P_ref [W]")
+# idle: the Error of an untouched object or a held pose (the env's idle_error()), the level a
+# trained policy must leave; – where the env has none
+HEADERS = ("run", "protocol", "Error", "success", "falls", "Tilt [rad]", "h [m]", "τ [N·m]", "P [W]", "P_ref [W]", "idle")
 LATEX_HEADERS = ("run", "protocol", "Error", "success", "falls", r"Tilt [rad]", r"$h$ [m]", r"$\tau$ [N$\cdot$m]",
-                 r"$P$ [W]", r"$P_\mathrm{ref}$ [W]")
+                 r"$P$ [W]", r"$P_\mathrm{ref}$ [W]", "idle")
 CSV_FIELDS = ("run", "protocol", "rollouts", "falls", "diverged", "falls_in_error", "error_mean", "error_std",
               "success_rate", "success_threshold", "mean_success", "tilt", "height", "torque", "power", "power_ref", "steps",
-              "env_steps")
+              "env_steps", "error_sem", "idle_error")
 
 
 def env_steps_text(n: int | None) -> str:
@@ -65,6 +67,7 @@ def _cells(label: str, s: dict, pm: str) -> list[str]:
         _num(s["torque"], 2),
         _num(s["power"], 2),
         _num(s["power_ref"], 2),
+        "–" if s.get("idle_error") is None else _num(s["idle_error"], 3),
     ]
 
 

@@ -441,7 +441,8 @@ class DreamerV3Runner(EvaluatedLearner):
     def save(self, path: str, infos: dict | None = None) -> None:
         state = {f"{name}_state_dict": part.state_dict() for name, part in self._models().items()}
         state.update(method="dreamerv3", iter=self.current_learning_iteration,
-                     infos={**(infos or {}), "env_steps": self.policy_steps, "gradient_steps": self.gradient_steps})
+                     infos={**(infos or {}), **self.periodic.checkpoint_infos(), "env_steps": self.policy_steps,
+                            "gradient_steps": self.gradient_steps})
         tmp = path + ".tmp"
         torch.save(state, tmp)
         os.replace(tmp, path)  # a run stopped mid-write leaves no half checkpoint under the real name
@@ -460,6 +461,7 @@ class DreamerV3Runner(EvaluatedLearner):
         infos = loaded.get("infos") or {}
         self.env_steps_before = self.policy_steps = int(infos.get("env_steps", 0))
         self.gradient_steps = int(infos.get("gradient_steps", 0))
+        self.periodic.resume_from(infos)
         # a resumed run plays its policy (no random actions) and trains once its new buffer holds
         # learning_starts steps
         self.random_until = 0

@@ -9,7 +9,8 @@ is chosen for its 1.75x env-steps per minute, with its learning rate never at th
 
 A new run resolves "auto" (the default) to "cpu" on a CPU device and "reference" elsewhere; the
 resolved name and values are saved in config.yaml, so a resumed run keeps them unless --profile
-is given again.
+is given again; then the profile asked for is applied over the config classes' values, not the
+saved run's.
 """
 
 from __future__ import annotations
@@ -34,6 +35,11 @@ def resolve_ppo_profile(train_cfg, device: str, requested: str | None = None) ->
         return None  # resolved when the run started: its saved values stand
     if name not in PPO_PROFILES:
         raise UserError(f"unknown PPO profile '{name}'; known: auto, {', '.join(PPO_PROFILES)}")
+    # every value a profile sets goes back to its config class's first, so a profile asked for on a
+    # resumed run replaces the saved run's (the reference's {} would otherwise keep a cpu run's 2 x 1)
+    for group, key in sorted({(g, k) for p in PPO_PROFILES.values() for g, values in p.items() for k in values}):
+        section = getattr(train_cfg, group)
+        setattr(section, key, getattr(type(section), key))
     for group, values in PPO_PROFILES[name].items():
         for key, value in values.items():
             setattr(getattr(train_cfg, group), key, value)

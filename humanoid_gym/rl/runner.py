@@ -205,7 +205,7 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
 
     def save(self, path: str, infos: dict | None = None) -> None:
         """rsl_rl's checkpoint, its infos holding the env-steps so far (tables report them)."""
-        super().save(path, {**(infos or {}), "env_steps": self.env_steps})
+        super().save(path, {**(infos or {}), **self.periodic.checkpoint_infos(), "env_steps": self.env_steps})
 
     def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None) -> dict:
         loaded = runs.load_checkpoint(path, map_location=map_location or self.device)
@@ -229,4 +229,5 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
         self.env_steps_before = int(infos.get("env_steps", estimate))
         # rsl_rl's "Total steps" counts on from there, as the checkpoints and config.yaml's `ended` do
         self.logger.tot_timesteps = self.env_steps_before
+        self.periodic.resume_from(infos)
         return loaded.get("infos")

@@ -26,6 +26,7 @@ import torch
 from rsl_rl.modules import MLP, EmpiricalNormalization
 from torch import nn
 
+from humanoid_gym import ROOT_DIR
 from humanoid_gym.envs.skills.contract import SKILL_GOALS, goal_obs_dims, proprio_dim
 from humanoid_gym.rl.skill_files import default_skill_file, skill_source  # noqa: F401 (their old address too)
 from humanoid_gym.utils import runs
@@ -212,7 +213,16 @@ def write_skill_file(run_dir: str, checkpoint: int = -1, out: str | None = None,
     check_arch(arch, skill, robot, arch["num_actions"], path)
     # the training task names the env the file is evaluated in: a variant's (h1_reaching_wide) differs from its skill's
     task = runs.load_config(run_dir).get("task")
-    return _write_skill_record(target, arch, state, path, _action_std_from(loaded), task)
+    return _write_skill_record(target, arch, state, _portable_source(path), _action_std_from(loaded), task)
+
+
+def _portable_source(checkpoint: str) -> str:
+    """A checkpoint's name as a shipped file records it: relative to the project where it lies inside,
+    else `<task folder>/<run>/model_<it>.pt` (an absolute path names one machine's disk)."""
+    path = os.path.abspath(checkpoint)
+    if os.path.commonpath([path, ROOT_DIR]) == ROOT_DIR:
+        return os.path.relpath(path, ROOT_DIR)
+    return os.path.join(*path.split(os.sep)[-3:])
 
 
 def skill_file_source(skill_file: str) -> str:

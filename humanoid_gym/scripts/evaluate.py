@@ -56,6 +56,7 @@ EXAMPLE = ("python humanoid_gym/scripts/evaluate.py --task=h1_reaching --load_ru
 def evaluate_run(args) -> tuple[str, dict]:
     """Evaluate --task/--load_run/--checkpoint; writes its tables, returns (label, summary)."""
     # torch, warp and mujoco (and numpy) load here, after the flags are parsed: a bad flag answers at once
+    from humanoid_gym.evaluation.evaluator import idle_error
     from humanoid_gym.evaluation.rollouts import run_protocol
     from humanoid_gym.evaluation.tables import env_steps_text, rollouts_csv, write_tables
     from humanoid_gym.registry import load_run, print_run_config
@@ -83,7 +84,8 @@ def evaluate_run(args) -> tuple[str, dict]:
     if len(rollouts) < args.rollouts:
         print(f"warning: only {len(rollouts)} of {args.rollouts} rollouts ended within the step limit")
     summary.update(task=args.task, method=method_label(train_cfg), run=os.path.basename(run_dir),
-                   terrain=terrain_label(env_cfg), env_steps=runner.env_steps_before or None)
+                   terrain=terrain_label(env_cfg), env_steps=runner.env_steps_before or None,
+                   idle_error=idle_error(env, args.rollouts))
     tag = os.path.splitext(os.path.basename(checkpoint))[0]
     label = f"{args.task} {os.path.basename(run_dir)} {tag}"
     if summary["env_steps"]:  # what the policy trained on (checkpoints from before this was saved: unknown)
@@ -112,6 +114,7 @@ def evaluate_skill_file(args) -> tuple[str, dict]:
     `<robot>_<skill>`), built from the config classes (no run folder)."""
     from types import SimpleNamespace
 
+    from humanoid_gym.evaluation.evaluator import idle_error
     from humanoid_gym.evaluation.rollouts import run_protocol
     from humanoid_gym.registry import skill_file_in_its_env
 
@@ -124,7 +127,7 @@ def evaluate_skill_file(args) -> tuple[str, dict]:
                                                       parse_command(args.command))
     _, summary = run_protocol(env, lambda obs: skill(obs["policy"]), args.rollouts, protocol)
     summary.update(task=task, method="skill file", run=os.path.basename(args.skill), terrain=terrain_label(env_cfg),
-                   env_steps=None)
+                   env_steps=None, idle_error=idle_error(env, args.rollouts))
     label = f"{task} {args.skill}" + (f" ({summary['terrain']})" if summary["terrain"] != "flat" else "")
     print(f"evaluated {args.skill} ({protocol} protocol): {summary['rollouts']} rollouts on {env.num_envs} envs")
     return label, summary

@@ -44,7 +44,7 @@ class PlainSimulator(ModelLookup):
     use_graphs = False
 
     def __init__(self, mj_model: mujoco.MjModel, num_worlds: int, device: str, decimation: int,
-                 batched_fields: tuple[str, ...] = ("geom_friction", "body_mass"), threads: int = 1,
+                 batched_fields: tuple[str, ...] = ("geom_friction", "body_mass", "body_inertia"), threads: int = 1,
                  **_warp_only) -> None:
         self.device = torch.device(device)
         if self.device.type != "cpu":
@@ -57,8 +57,9 @@ class PlainSimulator(ModelLookup):
         self._rows = {name: self.batch.bind(name) for name in STATE_VIEWS + DERIVED_VIEWS}
         for name in STATE_VIEWS + DERIVED_VIEWS:
             setattr(self, name, torch.zeros(self._rows[name].shape, dtype=torch.float32))
-        self._model_rows = {name: self.batch.expand(name) for name in ("geom_friction", "body_mass")}
+        self._model_rows = {name: self.batch.expand(name) for name in ("geom_friction", "body_mass", "body_inertia")}
         self.body_mass = torch.as_tensor(mj_model.body_mass, dtype=torch.float32).repeat(num_worlds, 1)
+        self.body_inertia = torch.as_tensor(mj_model.body_inertia, dtype=torch.float32).repeat(num_worlds, 1, 1)
         self.geom_friction = torch.as_tensor(mj_model.geom_friction, dtype=torch.float32).repeat(num_worlds, 1, 1)
         self._friction_written = self.geom_friction.numpy().copy()
         self._written = {}  # qpos / qvel as last read back: what the env changed since differs from it
@@ -141,6 +142,7 @@ class PlainSimulator(ModelLookup):
         """Recompute model constants after editing the per-world masses."""
         self._write()
         self._model_rows["body_mass"][:] = self.body_mass.numpy()
+        self._model_rows["body_inertia"][:] = self.body_inertia.numpy()
         self.batch.set_const()
         self._host_models.clear()
         self.batch.forward(stage=_STAGE.mjSTAGE_ACC)

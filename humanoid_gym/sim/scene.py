@@ -28,6 +28,7 @@ def build_scene(
     timestep: float,
     integrator: str = "implicitfast",
     cone: str = "pyramidal",
+    impratio: float = 1.0,
     iterations: int = 10,
     ls_iterations: int = 20,
     ground_friction: float = 1.0,
@@ -60,6 +61,7 @@ def build_scene(
     spec.option.timestep = timestep
     spec.option.integrator = INTEGRATORS[integrator]
     spec.option.cone = CONES[cone]
+    spec.option.impratio = impratio
     spec.option.iterations = iterations
     spec.option.ls_iterations = ls_iterations
 

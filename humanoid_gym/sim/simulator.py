@@ -114,6 +114,7 @@ class Simulator(ModelLookup):
         self._contact_dist = wp.to_torch(self.data.contact.dist)
         self._contact_world = wp.to_torch(self.data.contact.worldid)
         self.body_mass = wp.to_torch(self.model.body_mass)
+        self.body_inertia = wp.to_torch(self.model.body_inertia)
         self.geom_friction = wp.to_torch(self.model.geom_friction)
 
         self.use_graphs = use_graphs

@@ -196,6 +196,10 @@ class LeggedRobotCfg(BaseConfig):
         dt = 0.005
         integrator = "implicitfast"
         cone = "pyramidal"
+        # frictional-to-normal impedance ratio: at 1 a package squeezed between the wrists at 30 N
+        # crept down 6 mm/s (48 mm/s and 50 mm deep at its old friction 5); at 10 it holds (0.8 mm/s,
+        # 0.05 mm): tools/contact_squeeze.py, tests/test_contact_model.py
+        impratio = 10.0
         iterations = 10
         ls_iterations = 20
         nconmax = 32  # expected contacts per world (pooled over worlds)
@@ -239,8 +243,13 @@ class LeggedRobotCfgPPO(BaseConfig):
         # 0.108 m on 4 worlds, 0.046 m on 20), so the stop is judged on the tables' numbers
         eval_worlds = 4
         eval_rollouts = 20
-        plateau_patience = 5  # [evaluations] without an improvement
-        plateau_min_improvement = 0.05  # an improvement: Error below best x (1 - this)
+        # [env-steps] without an improvement: 50M is the 5 evaluations x 100 iterations it was at
+        # 4,096 worlds, now the same at 128 worlds (where it was 1.5M) and at 16,384
+        plateau_patience_env_steps = 50_000_000
+        plateau_significance = 2.0  # an improvement: Error below the best by more than this many standard errors
+        # [env-steps] until this, evaluations still at the idle level (or mostly falling) hold the
+        # patience's clock: a run that has not started is not stopped as plateaued
+        idle_floor_env_steps = 100_000_000
         threshold_evaluations = None  # [evaluations]; None: no threshold stop (skills)
         # [env-steps] the plateau never ends a run before this (a skill's README budget): early
         # evaluations of a skill that has not started to learn look like a plateau

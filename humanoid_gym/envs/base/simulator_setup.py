@@ -26,6 +26,7 @@ def build_simulator(cfg, device: str, add_objects, vision: bool = False):
         timestep=cfg.sim.dt,
         integrator=cfg.sim.integrator,
         cone=cfg.sim.cone,
+        impratio=cfg.sim.impratio,
         iterations=cfg.sim.iterations,
         ls_iterations=cfg.sim.ls_iterations,
         ground_friction=cfg.terrain.friction,
@@ -47,7 +48,7 @@ def build_simulator(cfg, device: str, add_objects, vision: bool = False):
         decimation=cfg.control.decimation,
         nconmax=cfg.sim.nconmax,
         njmax=cfg.sim.njmax,
-        batched_fields=("geom_friction", "body_mass"),
+        batched_fields=("geom_friction", "body_mass", "body_inertia"),
         use_graphs=cfg.sim.use_graphs,
         threads=cfg.sim.threads,
     )

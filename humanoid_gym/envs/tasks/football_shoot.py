@@ -51,7 +51,7 @@ class FootballShootEnv(TaskEnv):
 
     def _randomize_objects(self) -> bool:
         self.ball_mass = uniform(self.cfg.ball.mass_range, self.num_envs, self.device)[:, None]
-        self.sim.body_mass[:, self.ball_body] = self.ball_mass[:, 0]
+        self.set_object_mass(self.ball_body, self.ball_mass[:, 0])
         return True
 
     @property

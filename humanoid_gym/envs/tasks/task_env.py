@@ -72,6 +72,10 @@ class TaskEnv(LeggedRobot):
         """(num_envs,) the task's Error (§11.2) in the current state."""
         raise NotImplementedError
 
+    # the idle level is the Error of doing nothing (evaluation/evaluator.Evaluator.idle_error): the
+    # robot holding its default pose for the whole rollout, every object untouched
+    idle_by_doing_nothing = True
+
     # rollout_boundary(): LeggedRobot's, the last step of an episode (the next one times out)
 
     def success(self) -> torch.Tensor:
@@ -109,8 +113,16 @@ class BoxTaskEnv(TaskEnv):
         if lo_hi is None:
             return False
         self.box_mass = uniform(lo_hi, self.num_envs, self.device)[:, None]
-        self.sim.body_mass[:, self.box_body] = self.box_mass[:, 0]
+        self.set_object_mass(self.box_body, self.box_mass[:, 0])
         return True
+
+    def set_object_mass(self, body: int, mass: torch.Tensor) -> None:
+        """Per-world masses (num_envs,) of a uniform object, its inertia scaled with them (the model's
+        inertia is that of its nominal mass; a 0.1 kg package kept a 1 kg one's)."""
+        nominal_mass = float(self.sim.mj_model.body_mass[body])
+        nominal = torch.as_tensor(self.sim.mj_model.body_inertia[body], dtype=torch.float, device=self.device)
+        self.sim.body_mass[:, body] = mass
+        self.sim.body_inertia[:, body] = nominal * (mass / nominal_mass)[:, None]
 
     # --------------------------------------------------------------------------- state
     @property
