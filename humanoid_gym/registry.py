@@ -60,19 +60,11 @@ RETIRED_TRAIN_KEYS = (("runner", "stop_at_threshold"), ("runner", "stop_at_error
                       ("runner", "plateau_patience"), ("runner", "plateau_min_improvement"))
 
 
-# settings added after runs were saved, with the value those runs trained under: a saved run that
-# lacks one is rebuilt with it, not with the new default (an edited config never changes an old run)
-PREDATED_ENV_KEYS = {("sim", "impratio"): 1.0}
-
 
 def _without_retired(saved: dict, retired=RETIRED_ENV_KEYS) -> dict:
     saved = copy.deepcopy(saved)
     for group, key in retired:
         saved.get(group, {}).pop(key, None)
-    if retired is RETIRED_ENV_KEYS:
-        for (group, key), value in PREDATED_ENV_KEYS.items():
-            if group in saved:
-                saved[group].setdefault(key, value)
     return saved
 
 

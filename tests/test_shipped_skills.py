@@ -14,13 +14,23 @@ import torch
 from humanoid_gym.rl.skill_files import skill_key
 from humanoid_gym.rl.skills import default_skill_file
 
-ROBOT, NUM_ENVS, SECONDS = "h1", 4, 3.0
+NUM_ENVS, SECONDS = 4, 3.0
+ROBOTS = ("h1", "g1", "h1_2")
+VARIANTS = {"h1": {"reaching": ("wide",)}}  # shipped variants of a robot's skill
 
 
-def skill_env(skill: str, variant: str | None = None):
-    """(env, frozen skill) for `skill` (or its shipped `variant`) in its own task, evaluation settings
-    (no noise, pushes or friction randomisation)."""
-    path, task = default_skill_file(ROBOT, skill, variant), f"{ROBOT}_{skill_key(skill, variant)}"
+def shipped(skills, slow=()):
+    """pytest params (robot, skill, variant) for every robot's `skills` and their variants; the
+    `slow` skills marked slow."""
+    return [pytest.param(robot, skill, variant, marks=[pytest.mark.slow] if skill in slow else [],
+                         id=f"{robot}-{skill_key(skill, variant)}")
+            for robot in ROBOTS for skill in skills for variant in (None, *VARIANTS.get(robot, {}).get(skill, ()))]
+
+
+def skill_env(skill: str, variant: str | None = None, robot: str = "h1"):
+    """(env, frozen skill) for `robot`'s `skill` (or its shipped `variant`) in its own task,
+    evaluation settings (no noise, pushes or friction randomisation)."""
+    path, task = default_skill_file(robot, skill, variant), f"{robot}_{skill_key(skill, variant)}"
     if not os.path.isfile(path):
         pytest.skip(f"no shipped {skill_key(skill, variant)} skill ({path}): train it with "
                     f"`train.py --task={task}` and write it with `export_skill.py --task={task}`")
@@ -44,8 +54,9 @@ def run(env, skill, seconds=SECONDS, each_step=None):
     return fell
 
 
-def test_walking_follows_a_forward_command_without_falling():
-    env, skill = skill_env("walking")
+@pytest.mark.parametrize("robot", ROBOTS)
+def test_walking_follows_a_forward_command_without_falling(robot):
+    env, skill = skill_env("walking", robot=robot)
     start = env.root_pos[:, :2].clone()
     velocities = []
     fell = run(env, skill, each_step=lambda: velocities.append(env.base_lin_vel[:, 0].clone()))
@@ -55,10 +66,13 @@ def test_walking_follows_a_forward_command_without_falling():
     assert (env.root_pos[:, :2] - start).norm(dim=1).min() > 1.5
 
 
-@pytest.mark.parametrize("skill, variant, error", [("reaching", None, "wrist_error"), ("reaching", "wide", "wrist_error"),
-                                                   ("squatting", None, "height_error"), ("stepping", None, "foot_error")])
-def test_a_goal_skill_closes_on_its_goal(skill, variant, error):
-    env, policy = skill_env(skill, variant)
+ERRORS = {"reaching": "wrist_error", "squatting": "height_error", "stepping": "foot_error"}
+
+
+@pytest.mark.parametrize("robot, skill, variant", shipped(ERRORS))
+def test_a_goal_skill_closes_on_its_goal(robot, skill, variant):
+    env, policy = skill_env(skill, variant, robot)
+    error = ERRORS[skill]
     interval = env.goal_interval  # one goal per interval: compare its start with its end
     first = getattr(env, error)().abs().reshape(env.num_envs, -1).mean(dim=1).clone()
     fell = run(env, policy, seconds=(interval - 2) * env.dt)
@@ -71,20 +85,19 @@ def test_a_goal_skill_closes_on_its_goal(skill, variant, error):
     assert last.mean() < 0.05
 
 
-@pytest.mark.parametrize("skill, variant", [("reaching", None), ("reaching", "wide"), ("squatting", None),
-                                            pytest.param("walking", None, marks=pytest.mark.slow)])
-def test_the_readme_command_evaluates_a_shipped_skill_file(skill, variant, monkeypatch, capsys):
+@pytest.mark.parametrize("robot, skill, variant", shipped(("reaching", "squatting", "walking"), slow=("walking",)))
+def test_the_readme_command_evaluates_a_shipped_skill_file(robot, skill, variant, monkeypatch, capsys):
     """`evaluate.py --skill=<file>`, as the README's Results give it, on a few rollouts; a variant's
     file in its own task's env (h1_reaching_wide), which the file records."""
     from helpers import run_script
 
-    path = default_skill_file(ROBOT, skill, variant)
+    path = default_skill_file(robot, skill, variant)
     if not os.path.isfile(path):
         pytest.skip(f"no shipped {skill_key(skill, variant)} skill ({path})")
     code, out, err = run_script("evaluate", f"--skill={path}", "--device=cpu", "--rollouts=4", "--num_envs=2",
                                 monkeypatch=monkeypatch, capsys=capsys)
     assert code == 0, err
-    row = next(line for line in out.splitlines() if line.startswith(f"| {ROBOT}_{skill_key(skill, variant)} "))
+    row = next(line for line in out.splitlines() if line.startswith(f"| {robot}_{skill_key(skill, variant)} "))
     error = float(row.split("|")[3].split("±")[0])
     assert error < {"walking": 0.2}.get(skill, 0.05), row  # walking's threshold is in m/s
 
@@ -93,7 +106,7 @@ def test_a_skill_file_of_a_task_not_registered_here_is_one_error_line(tmp_path, 
     """A file whose run trained an --import'ed task: evaluate.py names that task, without a traceback."""
     from helpers import run_script
 
-    path = default_skill_file(ROBOT, "reaching")
+    path = default_skill_file("h1", "reaching")
     if not os.path.isfile(path):
         pytest.skip(f"no shipped reaching skill ({path})")
     record = torch.load(path, map_location="cpu", weights_only=False)

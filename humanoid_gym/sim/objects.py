@@ -19,9 +19,11 @@ def add_fixed_box(spec, name: str, size, pos, rgba=(0.55, 0.45, 0.35, 1.0), fric
                             rgba=list(rgba), **_contact(friction))
 
 
-def add_free_body(spec, name: str, geom_type: str, size, pos, mass: float, rgba, friction=1.0) -> None:
+def add_free_body(spec, name: str, geom_type: str, size, pos, mass: float, rgba, friction=1.0,
+                  priority: int = 0, solimp=None) -> None:
     """A free-floating box (size = full lengths) or sphere (size = radius); its free joint is named
-    `<name>_free`, its geom `<name>_geom`."""
+    `<name>_free`, its geom `<name>_geom`. `priority` above the robot's (0) makes its contacts take
+    this geom's friction and `solimp` alone (MuJoCo averages them otherwise)."""
     body = spec.worldbody.add_body(name=name, pos=list(pos))
     body.add_freejoint(name=f"{name}_free")
     if geom_type == "box":
@@ -30,8 +32,9 @@ def add_free_body(spec, name: str, geom_type: str, size, pos, mass: float, rgba,
         half = [float(size), 0.0, 0.0]
     else:
         raise ValueError(f"free bodies are boxes or spheres, not {geom_type}")
+    extra = {} if solimp is None else {"solimp": [*solimp, 0.5, 2.0][:5]}
     body.add_geom(name=f"{name}_geom", type=GEOM_TYPES[geom_type], size=half, mass=mass, rgba=list(rgba),
-                  **_contact(friction))
+                  priority=int(priority), **_contact(friction), **extra)
 
 
 def add_box(body, name: str, half, pos, rgba, **geom) -> None:

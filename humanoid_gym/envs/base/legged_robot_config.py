@@ -196,10 +196,10 @@ class LeggedRobotCfg(BaseConfig):
         dt = 0.005
         integrator = "implicitfast"
         cone = "pyramidal"
-        # frictional-to-normal impedance ratio: at 1 a package squeezed between the wrists at 30 N
-        # crept down 6 mm/s (48 mm/s and 50 mm deep at its old friction 5); at 10 it holds (0.8 mm/s,
-        # 0.05 mm): tools/contact_squeeze.py, tests/test_contact_model.py
-        impratio = 10.0
+        # frictional-to-normal impedance ratio (MuJoCo's impratio). 10 held a squeezed package too,
+        # but every shipped skill was trained at 1 and walking slowed to 0.65 m/s at a 1 m/s command
+        # under it; held objects get hard contacts of their own instead (task box.contact_*)
+        impratio = 1.0
         iterations = 10
         ls_iterations = 20
         nconmax = 32  # expected contacts per world (pooled over worlds)

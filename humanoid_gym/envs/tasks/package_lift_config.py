@@ -14,9 +14,7 @@ class PackageLiftCfg(BoxTaskCfg):
     class box(BoxTaskCfg.box):
         size = [0.5, 0.1, 1.0]
         mass_range = [0.1, 2.0]
-        # the reference's 5 made its contacts soft (pyramidal cone): squeezed at 30 N the wrists sank
-        # 50 mm into it and it crept out at 48 mm/s; standing it sank 16 mm (tools/contact_squeeze.py)
-        friction = 1.0
+        friction = 5.0  # the reference's; held by the hard contacts of BoxTaskCfg.box.contact_*
         spawn_x = [0.5, 0.7]  # 1.0 + U(−0.5, −0.3)
         spawn_y = [-0.05, 0.05]
         spawn_z = 0.5  # standing on the ground: half its height

@@ -67,6 +67,14 @@ class TaskEnv(LeggedRobot):
         """Per-world object masses etc., drawn once at creation; True if a mass changed."""
         return False
 
+    def set_object_mass(self, body: int, mass: torch.Tensor) -> None:
+        """Per-world masses (num_envs,) of a uniform object, its inertia scaled with them (the model's
+        inertia is that of its nominal mass; a 0.1 kg package kept a 1 kg one's)."""
+        nominal_mass = float(self.sim.mj_model.body_mass[body])
+        nominal = torch.as_tensor(self.sim.mj_model.body_inertia[body], dtype=torch.float, device=self.device)
+        self.sim.body_mass[:, body] = mass
+        self.sim.body_inertia[:, body] = nominal * (mass / nominal_mass)[:, None]
+
     # ====================================================================== evaluation
     def evaluation_error(self) -> torch.Tensor:
         """(num_envs,) the task's Error (§11.2) in the current state."""
@@ -93,7 +101,8 @@ class BoxTaskEnv(TaskEnv):
             self.add_fixed_box(spec, f"table_{i}", t.size, centre)
         mass = b.mass if b.mass_range is None else 0.5 * (b.mass_range[0] + b.mass_range[1])
         start = [0.5 * (b.spawn_x[0] + b.spawn_x[1]), 0.5 * (b.spawn_y[0] + b.spawn_y[1]), b.spawn_z]
-        self.add_free_body(spec, "box", "box", b.size, start, mass, b.rgba, b.friction)
+        self.add_free_body(spec, "box", "box", b.size, start, mass, b.rgba, b.friction, b.contact_priority,
+                           b.contact_solimp)
 
     def _find_indices(self) -> None:
         super()._find_indices()
@@ -116,13 +125,6 @@ class BoxTaskEnv(TaskEnv):
         self.set_object_mass(self.box_body, self.box_mass[:, 0])
         return True
 
-    def set_object_mass(self, body: int, mass: torch.Tensor) -> None:
-        """Per-world masses (num_envs,) of a uniform object, its inertia scaled with them (the model's
-        inertia is that of its nominal mass; a 0.1 kg package kept a 1 kg one's)."""
-        nominal_mass = float(self.sim.mj_model.body_mass[body])
-        nominal = torch.as_tensor(self.sim.mj_model.body_inertia[body], dtype=torch.float, device=self.device)
-        self.sim.body_mass[:, body] = mass
-        self.sim.body_inertia[:, body] = nominal * (mass / nominal_mass)[:, None]
 
     # --------------------------------------------------------------------------- state
     @property

@@ -50,6 +50,12 @@ class BoxTaskCfg(TaskCfg):
         mass = 1.0  # the reference's default density 1000 kg/m^3 for a 0.1 m cube
         mass_range = None  # [lo, hi]: drawn per world at creation instead of `mass`
         friction = 1.0
+        # its contacts' parameters are its own (priority above the robot's 0 and 1), and hard: with
+        # MuJoCo's defaults averaged with the wrists' a package squeezed at 30 N crept out at 48 mm/s
+        # with the wrists 50 mm inside it (friction 5), 6 mm/s at friction 1; with these 0.4 mm/s,
+        # 0.6 mm (tools/contact_squeeze.py, tests/test_contact_model.py)
+        contact_priority = 2
+        contact_solimp = [0.999, 0.9999, 0.001]
         spawn_x = [0.55, 0.65]  # world position of the centre at reset
         spawn_y = [-0.3, 0.3]
         spawn_z = 1.05
