@@ -17,7 +17,7 @@ HUMANOID_GYM_ROOT_DIR = ROOT_DIR  # legged_gym's name (its scripts build paths f
 # install writes to ./logs of the working folder, never into site-packages.
 def logs_dir() -> str:
     default = os.path.join(ROOT_DIR, "logs") if IS_CHECKOUT else os.path.join(os.getcwd(), "logs")
-    return os.environ.get("HUMANOID_GYM_LOGS", default)
+    return os.environ.get("HUMANOID_GYM_LOGS") or default  # set but empty: the default, not ./<task>/
 
 
 def project_path(path: str) -> str:

@@ -50,9 +50,13 @@ def set_seed(seed: int) -> None:
         torch.cuda.manual_seed_all(seed)
 
 
-# settings runs saved before they were removed (nothing read them): dropped when such a run is rebuilt.
+# settings of a saved run that its rebuild does not take: those removed since (nothing read them), and
+# those of how a run is stepped rather than what it trained.
 # (terrain.mesh_type was retired once and is read again since rough terrain came: it is kept.)
-RETIRED_ENV_KEYS = (("env", "send_timeouts"),)
+RETIRED_ENV_KEYS = (("env", "send_timeouts"),
+                    # how a run is stepped, not what it trained (the captured step is the same physics):
+                    # the config classes' value, so runs saved when it was off step captured too
+                    ("sim", "capture_env_step"))
 # the stop on the training log's Task/error, replaced by runner.stop_rule (evaluation/evaluator.py)
 RETIRED_TRAIN_KEYS = (("runner", "stop_at_threshold"), ("runner", "stop_at_error"), ("runner", "stop_patience"),
                       # counted in evaluations and a relative margin until the stop rule counted env-steps
@@ -253,7 +257,8 @@ def build_runner(env, train_cfg, log_dir: str | None = None, evaluator=None, sto
                             stop_rule=stop_rule, eval_interval=train_cfg.runner.eval_interval, verbose=is_verbose())
     return Runner(env, rsl_rl_config(train_cfg, env), log_dir=log_dir, device=str(env.device),
                   full_log_interval=train_cfg.runner.full_log_interval, verbose=is_verbose(),
-                  evaluator=evaluator, stop_rule=stop_rule, eval_interval=train_cfg.runner.eval_interval)
+                  evaluator=evaluator, stop_rule=stop_rule, eval_interval=train_cfg.runner.eval_interval,
+                  keep_checkpoints=train_cfg.runner.keep_checkpoints)
 
 
 def make_evaluator(env, train_cfg) -> tuple[Evaluator | None, StopRule | None]:

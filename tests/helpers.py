@@ -31,9 +31,9 @@ def catalog_robots() -> list[str]:
 ROBOTS = catalog_robots()
 
 
-def interrupt_after(argv: list[str], prefix: str, timeout: float, **popen) -> tuple[int, str]:
-    """Run `argv`, send SIGINT once a line of its output starts with `prefix` (Ctrl-C at that point),
-    and return (exit status, the output after that line)."""
+def interrupt_after(argv: list[str], prefix: str, timeout: float, sig=None, **popen) -> tuple[int, str]:
+    """Run `argv`, send SIGINT (or `sig`) once a line of its output starts with `prefix` (Ctrl-C at
+    that point), and return (exit status, the output after that line)."""
     import signal
     import subprocess
 
@@ -42,7 +42,7 @@ def interrupt_after(argv: list[str], prefix: str, timeout: float, **popen) -> tu
         for line in proc.stdout:
             if line.startswith(prefix):
                 break
-        proc.send_signal(signal.SIGINT)
+        proc.send_signal(signal.SIGINT if sig is None else sig)
         out, _ = proc.communicate(timeout=timeout)
     finally:
         if proc.poll() is None:

@@ -79,6 +79,15 @@ def test_a_misspelt_task_gets_did_you_mean(logs_root, monkeypatch, capsys):
     line = one_error(run_script("train", "--task=h1_walkng", *CPU, monkeypatch=monkeypatch, capsys=capsys),
                      "unknown task 'h1_walkng'", "did you mean h1_walking")
     assert "h1_farreach" in line  # and the list of known tasks
+    one_error(run_script("train", "--task=H1_WALKING", *CPU, monkeypatch=monkeypatch, capsys=capsys),
+              "unknown task 'H1_WALKING'; did you mean h1_walking?")
+
+
+def test_load_run_naming_a_checkpoint_file_says_how_to_name_it(run_copy, monkeypatch, capsys):
+    checkpoint = sorted(f for f in os.listdir(run_copy) if f.startswith("model_"))[-1]
+    one_error(run_script("play", "--task=h1_walking", f"--load_run={os.path.join(run_copy, checkpoint)}", *CPU,
+                         monkeypatch=monkeypatch, capsys=capsys),
+              "names a run folder, not a checkpoint", f"--load_run={run_copy}", "--checkpoint=")
 
 
 def test_an_unwritable_log_folder_is_one_line_and_leaves_nothing(monkeypatch, capsys):
@@ -324,7 +333,7 @@ def test_a_newest_run_with_broken_yaml_is_called_so(run_copy, capsys):
     os.utime(os.path.join(broken, "config.yaml"))  # newest by its file time: its record cannot be read
     assert runs.find_run("h1_walking", -1) == run_copy
     out = capsys.readouterr().out
-    assert "broken has a config.yaml that is not valid YAML" in out and "killed" not in out
+    assert "config.yaml cannot be read as a run record: broken" in out and "killed" not in out
 
 
 def test_print_config_names_the_cpu_default_not_the_command_line(monkeypatch, capsys):
@@ -504,6 +513,22 @@ def test_sigint_stops_and_saves_a_run_started_with_sigint_ignored(tmp_path):
     assert any(f.name.startswith("model_") for f in run.iterdir())
 
 
+@pytest.mark.slow
+def test_sigterm_stops_a_run_as_ctrl_c_does(tmp_path):
+    """A scheduler's kill saves the iterations since the last checkpoint and records the ending."""
+    import signal
+
+    import yaml
+
+    logs = tmp_path / "logs"
+    env = dict(os.environ, HUMANOID_GYM_LOGS=str(logs), PYTHONUNBUFFERED="1")
+    code, out = interrupt_after([sys.executable, os.path.join(SCRIPTS, "train.py"), "--task=h1_reaching", *CPU], "it ",
+                                120, sig=signal.SIGTERM, env=env)
+    assert code == 130 and "interrupted: saved" in out, out[-2000:]
+    run = next((logs / "h1_reaching").iterdir())
+    assert yaml.safe_load((run / "config.yaml").read_text())["ended"]["how"] == "interrupted"
+
+
 def test_abbreviated_flags_are_refused(logs_root, monkeypatch, capsys):
     code, _, err = run_script("train", "--task=h1_walking", "--num_env=4", "--device=cpu",
                               monkeypatch=monkeypatch, capsys=capsys)
@@ -515,3 +540,34 @@ def test_run_and_experiment_names_with_a_path_are_refused(flag, logs_root, monke
     code, _, err = run_script("train", "--task=h1_walking", flag, "--device=cpu", monkeypatch=monkeypatch, capsys=capsys)
     assert code == 2 and len(err) == 1 and "without '/'" in err[0]
     assert not logs_root.exists() or not any(logs_root.rglob("config.yaml"))
+
+
+def test_evaluate_and_play_never_write_into_a_committed_chunk(run_copy, tmp_path, monkeypatch, capsys):
+    """A chunk under the project's runs/ is tracked: its tables and exports go under logs/ instead."""
+    from humanoid_gym.utils import runs
+
+    project = tmp_path / "project"
+    chunk = project / "runs" / "h1_walking" / os.path.basename(run_copy)
+    shutil.copytree(run_copy, chunk)
+    monkeypatch.setattr(runs, "ROOT_DIR", str(project))
+    before = sorted(os.listdir(chunk))
+    code, out, err = run_script("evaluate", "--task=h1_walking", f"--load_run={chunk}", "--rollouts=1", *CPU,
+                                monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 0, err
+    code, _, err = run_script("play", "--task=h1_walking", f"--load_run={chunk}", "--steps=2", "--no_video", *CPU,
+                              monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 0, err
+    assert sorted(os.listdir(chunk)) == before
+    elsewhere = os.path.join(os.environ["HUMANOID_GYM_LOGS"], "h1_walking", os.path.basename(run_copy))
+    assert os.listdir(os.path.join(elsewhere, "evaluation")) and os.listdir(os.path.join(elsewhere, "exported"))
+
+
+@pytest.mark.parametrize("kind", ["a file", "read-only"])
+def test_an_out_that_cannot_be_written_is_one_line_before_any_rollout(kind, run_copy, tmp_path, monkeypatch, capsys):
+    target = tmp_path / "table.md" if kind == "a file" else "/proc/humanoid_gym_out"
+    if kind == "a file":
+        target.write_text("x")
+    for script in ("evaluate", "play"):
+        line = one_error(run_script(script, "--task=h1_walking", f"--load_run={os.path.basename(run_copy)}",
+                                    f"--out={target}", *CPU, monkeypatch=monkeypatch, capsys=capsys), str(target))
+        assert ("is a file" in line) if kind == "a file" else ("cannot write into" in line)

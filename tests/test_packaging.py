@@ -48,6 +48,7 @@ def test_installed_wheel_trains_outside_the_checkout(wheel, tmp_path):
          "--max_iterations=1", "--device=cpu", "--headless"],
         cwd=work, env=env, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+    assert "--headless is accepted for legged_gym's scripts and changes nothing" in done.stdout  # said, once
     (run,) = (work / "logs" / "h1_reaching").iterdir()  # the working folder's logs/, not site-packages
     assert (run / "model_0.pt").is_file()
     config = (run / "config.yaml").read_text()

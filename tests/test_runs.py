@@ -54,6 +54,32 @@ def test_runs_record_how_they_ended_and_minus_one_skips_a_killed_run(logs_root, 
     note = capsys.readouterr().out
     assert "did not end" in note and os.path.basename(killed) in note
     assert runs.find_run("h1_reaching", os.path.basename(killed)) == killed  # by name it is still there
+    # a config.yaml that is not UTF-8, or empty, in another run: skipped by -1 with one line naming it
+    for name, content in (("_latin1", "task: h1_reaching\nnote: caf\xe9\n".encode("latin-1")), ("_empty", b"")):
+        bad = finished + name
+        shutil.copytree(finished, bad)
+        with open(os.path.join(bad, runs.CONFIG_FILE), "wb") as f:
+            f.write(content)
+    capsys.readouterr()
+    assert runs.find_run("h1_reaching", -1) == finished
+    note = capsys.readouterr().out
+    assert "cannot be read" in note and os.path.basename(finished) + "_latin1" in note and "_empty" in note
+    assert runs.find_run("h1_reaching", os.path.basename(finished) + "_empty") == finished + "_empty"
+    import pytest
+
+    from humanoid_gym.utils.errors import UserError
+
+    with pytest.raises(UserError, match="is not UTF-8 text"):  # chosen by name, it is one clear line
+        runs.load_config(finished + "_latin1")
+
+
+def test_an_empty_logs_variable_means_the_default_folder(monkeypatch):
+    import humanoid_gym
+
+    monkeypatch.delenv("HUMANOID_GYM_LOGS", raising=False)
+    default = humanoid_gym.logs_dir()
+    monkeypatch.setenv("HUMANOID_GYM_LOGS", "")
+    assert humanoid_gym.logs_dir() == default and os.path.isabs(default)
 
 
 def test_two_runs_started_in_the_same_second_get_their_own_folders(logs_root, monkeypatch):
@@ -160,3 +186,39 @@ def test_collect_chunks_keeps_the_curve_of_a_run_resumed_here_several_times(tmp_
         f"events.out.tfevents.2026-01-01_0{h}-00-00_ppo" for h in range(3)]
     assert sorted(p.name for p in chunk.iterdir()) == ["config.yaml", *sorted(p.name for p in chunk.glob("events*")),
                                                        "model_1.pt"]
+
+
+def test_a_checkpoint_that_cannot_be_written_is_one_error_and_leaves_nothing_truncated(logs_root, monkeypatch):
+    """A full disk: torch.save writes part of the file, then fails. The run ends with one UserError
+    naming the folder and the space needed, records that ending, and no model_<it>.pt is truncated."""
+    import pytest
+    import torch
+
+    from humanoid_gym.utils.errors import UserError
+
+    real_save, calls = torch.save, []
+
+    def full_disk(obj, f, *a, **k):
+        calls.append(str(f))
+        if len(calls) > 1:  # the first checkpoint fits, the next does not
+            with open(f, "wb") as out:
+                out.write(b"partial")
+            raise RuntimeError("[enforce fail at inline_container.cc] . PytorchStreamWriter failed writing file")
+        return real_save(obj, f, *a, **k)
+
+    monkeypatch.setattr(torch, "save", full_disk)
+    with pytest.raises(UserError, match=r"could not write model_1\.pt in .*: it needs about [0-9.]+ MB, [0-9.]+ MB are free"):
+        _train("--max_iterations=2", "--seed=1")
+    run = max((os.path.join(runs.experiment_dir("h1_reaching"), d) for d in os.listdir(runs.experiment_dir("h1_reaching"))),
+              key=os.path.getmtime)
+    assert calls[-1].endswith("model_1.pt.tmp")  # written under a temporary name
+    assert sorted(os.listdir(run)) == sorted(f for f in os.listdir(run) if not f.endswith(".tmp"))
+    assert [it for it, _ in runs.checkpoints(run)] == [0]  # the good one only; nothing half-written
+    assert runs.ended_how(run).startswith("failed: could not write model_1.pt")
+
+
+def test_keep_checkpoints_keeps_the_newest(tmp_path):
+    for it in (0, 100, 200, 300):
+        (tmp_path / f"model_{it}.pt").write_bytes(b"x")
+    runs.drop_old_checkpoints(str(tmp_path), 2)
+    assert [it for it, _ in runs.checkpoints(str(tmp_path))] == [200, 300]

@@ -123,7 +123,7 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
 
     def __init__(self, env, train_cfg: dict, log_dir: str | None = None, device: str = "cpu",
                  full_log_interval: int = 50, verbose: bool = False, evaluator=None, stop_rule=None,
-                 eval_interval: int = 100) -> None:
+                 eval_interval: int = 100, keep_checkpoints: int = 0) -> None:
         steps = train_cfg["num_steps_per_env"]
         check_fits(rollout_bytes(env, steps), torch.device(device),
                    f"PPO's rollout storage for {env.num_envs:,} worlds x {steps} steps",
@@ -144,6 +144,7 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
             gpu_global_rank=self.gpu_global_rank, device=self.device,
             full_log_interval=full_log_interval, verbose=verbose)
         self.env_steps_before = 0  # of the runs this one resumed (their checkpoints' infos)
+        self.keep_checkpoints = int(keep_checkpoints)
         # the evaluation and stop rule after each iteration: `stopped_at`, `stop_reason`, `evaluations`
         self.periodic = PeriodicEvaluation(evaluator, stop_rule, eval_interval)
         # the run records this project's commit and diff (rsl_rl's git/ folder), as legged_gym's do
@@ -204,8 +205,16 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
         return int(self.logger.tot_timesteps)
 
     def save(self, path: str, infos: dict | None = None) -> None:
-        """rsl_rl's checkpoint, its infos holding the env-steps so far (tables report them)."""
-        super().save(path, {**(infos or {}), **self.periodic.checkpoint_infos(), "env_steps": self.env_steps})
+        """rsl_rl's checkpoint, its infos holding the env-steps so far (tables report them) and the stop
+        rule's state; written whole under a temporary name, then renamed, so a full disk or a kill
+        never leaves a truncated model_<it>.pt; `keep_checkpoints` > 0 keeps that many of the newest."""
+        saved = self.alg.save()
+        saved["iter"] = self.current_learning_iteration
+        saved["infos"] = {**(infos or {}), **self.periodic.checkpoint_infos(), "env_steps": self.env_steps}
+        runs.save_checkpoint(saved, path)
+        self.logger.save_model(path, self.current_learning_iteration)  # rsl_rl's upload (W&B, Neptune)
+        if self.keep_checkpoints > 0:
+            runs.drop_old_checkpoints(os.path.dirname(path), self.keep_checkpoints)
 
     def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None) -> dict:
         loaded = runs.load_checkpoint(path, map_location=map_location or self.device)

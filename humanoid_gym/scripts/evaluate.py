@@ -30,6 +30,7 @@ import os
 
 from humanoid_gym.evaluation.protocol import PROTOCOLS, TERRAINS, apply_evaluation_overrides, parse_command, terrain_label
 from humanoid_gym.rl.methods import method_label
+from humanoid_gym.utils import runs
 from humanoid_gym.utils.cli import RUN_FLAGS, check_task, get_args, run_main
 from humanoid_gym.utils.errors import UserError
 
@@ -40,7 +41,9 @@ EXTRA = [
     {"name": "--skill", "type": str, "default": None,
      "help": "a skill file (export_skill.py's, e.g. resources/checkpoints/h1/squatting.pt) instead of a run: "
              "evaluated in its skill's env as the task's config classes build it today"},
-    {"name": "--out", "type": str, "default": None, "help": "folder for the combined table of all runs"},
+    {"name": "--out", "type": str, "default": None,
+     "help": "folder for the tables: the combined one, and each run's in <task>_<run>/ (default: each run's "
+             "evaluation/ folder; a committed chunk's, or a read-only run's, under logs/<task>/<run>/)"},
     {"name": "--protocol", "type": str, "default": "paper", "choices": PROTOCOLS,
      "help": "paper: the reference's evaluation, for tables next to the paper's; strict: this project's (default: paper)"},
     {"name": "--terrain", "type": str, "default": None, "choices": TERRAINS,
@@ -74,6 +77,9 @@ def evaluate_run(args) -> tuple[str, dict]:
         return "", {}
     env, env_cfg, runner, train_cfg, run_dir, checkpoint = load_run(
         args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=protocol_overrides)
+    # checked before any rollout: the run's evaluation/ (a committed chunk's goes under logs/), or --out
+    out_dir = runs.output_dir(run_dir, "evaluation", os.path.join(args.out, f"{args.task}_{os.path.basename(run_dir)}")
+                              if getattr(args, "out", None) else None)
     policy = runner.get_inference_policy(device=str(env.device))
     if BlendWeightRecorder.applies(policy):  # a blended task: keep env 0's per-joint skill weights
         policy = BlendWeightRecorder(policy)
@@ -98,7 +104,6 @@ def evaluate_run(args) -> tuple[str, dict]:
     if command is not None:
         label += " (command " + ",".join(f"{v:g}" for v in command) + ")"
         tag += "_command_" + "_".join(f"{v:g}" for v in command)
-    out_dir = os.path.join(run_dir, "evaluation")
     write_tables(out_dir, tag, [(label, summary)])
     with open(os.path.join(out_dir, f"{tag}_rollouts.csv"), "w") as f:
         f.write(rollouts_csv(rollouts))
@@ -154,6 +159,8 @@ def evaluate(args) -> list[tuple[str, dict]]:
     from humanoid_gym.evaluation.tables import markdown_table, write_tables
 
     rows = []
+    if getattr(args, "out", None) and not getattr(args, "print_config", False):
+        runs.writable_folder(args.out)  # before any rollout: a bad --out is one line, not a lost evaluation
     if getattr(args, "skill", None):
         rows.append(evaluate_skill_file(args))
     for task, run, checkpoint in ([] if getattr(args, "skill", None) else run_specs(args)):

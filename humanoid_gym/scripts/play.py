@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import os
 
+from humanoid_gym.utils import runs
 from humanoid_gym.utils.cli import RUN_FLAGS, get_args, run_main
 from humanoid_gym.utils.errors import UserError
 from humanoid_gym.utils.progress import Progress
@@ -15,6 +16,9 @@ EXTRA = [
     {"name": "--steps", "type": int, "default": 500, "min": 1, "help": "policy steps to run (default: %(default)s)"},
     {"name": "--no_video", "action": "store_true", "help": "skip the mp4"},
     {"name": "--no_export", "action": "store_true", "help": "skip TorchScript/ONNX export"},
+    {"name": "--out", "type": str, "default": None,
+     "help": "folder for the exports and the video (default: the run's exported/; a committed chunk's, or a "
+             "read-only run's, under logs/<task>/<run>/exported)"},
 ]
 EXAMPLE = "python humanoid_gym/scripts/play.py --task=h1_walking --load_run=-1"
 
@@ -33,7 +37,8 @@ def play(args) -> dict:
         return {}
     env, env_cfg, runner, _, run_dir, checkpoint = load_run(args, default_num_envs=1)
     policy = runner.get_inference_policy(device=str(env.device))
-    out_dir = os.path.join(run_dir, "exported")
+    # made before anything runs: the run's exported/ (a committed chunk's goes under logs/), or --out
+    out_dir = runs.output_dir(run_dir, "exported", getattr(args, "out", None))
     tag = os.path.splitext(os.path.basename(checkpoint))[0]
     written = {}
     if not args.no_export:

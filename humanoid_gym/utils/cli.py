@@ -85,7 +85,7 @@ def check_task(name: str, known: list[str] | None = None) -> None:
     known_tasks())."""
     known = known_tasks() if known is None else known
     if name not in known:
-        near = difflib.get_close_matches(name, known, n=3)
+        near = [name.lower()] if name.lower() in known else difflib.get_close_matches(name, known, n=3)
         hint = f"did you mean {', '.join(near)}? " if near else ""
         raise UserError(f"unknown task '{name}'; {hint}known tasks: {', '.join(known)}")
 
@@ -184,6 +184,9 @@ def get_args(description: str = "", extra: list[dict] | None = None, argv=None, 
     for name, spec in COMMON_FLAGS.items():  # scripts and library code read these whether or not a script takes them
         if not hasattr(args, spec.get("dest", name)):
             setattr(args, spec.get("dest", name), False if spec.get("action") == "store_true" else None)
+    if getattr(args, "headless", False):
+        print("note: --headless is accepted for legged_gym's scripts and changes nothing: rendering here is "
+              "always offscreen", flush=True)
     _check_positive(args, "num_envs")
     _check_positive(args, "max_iterations")
     _check_positive(args, "threads")
@@ -243,6 +246,8 @@ def run_main(main) -> None:
     # SIGINT ignored: a stop by `kill -INT` or `timeout --signal=INT` would then never reach
     # KeyboardInterrupt, and a run would neither stop nor save
     signal.signal(signal.SIGINT, signal.default_int_handler)
+    # a scheduler's kill (SIGTERM) stops a run as Ctrl-C does: it saves and records how it ended
+    signal.signal(signal.SIGTERM, signal.default_int_handler)
     try:
         main()
     except UserError as e:

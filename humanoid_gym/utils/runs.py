@@ -6,6 +6,7 @@ import difflib
 import os
 import re
 import shutil
+import sys
 from datetime import datetime
 
 import yaml
@@ -62,9 +63,15 @@ def _record(run_dir: str) -> dict | None:
     try:
         with open(os.path.join(run_dir, CONFIG_FILE)) as f:
             saved = yaml.safe_load(f)
-    except (OSError, yaml.YAMLError):
+    except (OSError, ValueError, yaml.YAMLError):  # ValueError: not UTF-8 (UnicodeDecodeError)
         return None
     return saved if isinstance(saved, dict) else {}
+
+
+def _readable(run_dir: str) -> bool:
+    """A run whose config.yaml reads as a run record (task, env, train): one -1 may choose."""
+    record = _record(run_dir)
+    return bool(record) and all(key in record for key in ("task", "env", "train"))
 
 
 def started_at(run_dir: str) -> float:
@@ -87,6 +94,9 @@ def find_run(experiment_name: str, load_run: str | int = -1) -> str:
     if str(load_run) not in ("-1", ""):
         # a name is a folder of logs/<experiment>/; a path (a committed chunk in runs/) is itself
         path = os.path.abspath(str(load_run)) if is_path(str(load_run)) else os.path.join(root, str(load_run))
+        if os.path.isfile(path) and _MODEL.match(os.path.basename(path)):  # a checkpoint, not its run
+            raise UserError(f"--load_run names a run folder, not a checkpoint: use --load_run={os.path.dirname(path)} "
+                            f"--checkpoint={_MODEL.match(os.path.basename(path)).group(1)}")
         if not os.path.isdir(path):
             known = [os.path.join(root, d) for d in os.listdir(root)] if os.path.isdir(root) else []
             recent = sorted((r for r in known if os.path.isdir(r)), key=started_at, reverse=True)[:5]
@@ -95,6 +105,13 @@ def find_run(experiment_name: str, load_run: str | int = -1) -> str:
         return path
     folders = [os.path.join(root, d) for d in os.listdir(root)] if os.path.isdir(root) else []
     runs = [r for r in folders if os.path.isdir(r) and checkpoints(r)]
+    unreadable = [r for r in runs if not _readable(r)]
+    if unreadable and len(unreadable) == len(runs):  # nothing else to choose: say what is wrong with it
+        load_config(max(unreadable, key=started_at))
+    if unreadable:  # one bad folder must not break the task's -1: it is skipped, and named
+        print(f"note: skipped run folder(s) whose {CONFIG_FILE} cannot be read as a run record: "
+              f"{', '.join(sorted(map(os.path.basename, unreadable)))} (--load_run=<name> still takes one)", flush=True)
+        runs = [r for r in runs if _readable(r)]
     if not runs:
         raise UserError(f"no run with a checkpoint found: looked in {root}")
     newest = max(runs, key=started_at)
@@ -105,7 +122,7 @@ def find_run(experiment_name: str, load_run: str | int = -1) -> str:
     # "the newest run" means to a user; it is still one --load_run=<name> away
     chosen = max(ended, key=started_at) if ended else newest
     also = f"; using {os.path.basename(chosen)}, the newest that did" if chosen is not newest else ""
-    why = "has a config.yaml that is not valid YAML" if _record(newest) is None else "did not end (killed?)"
+    why = "did not end (killed?)"
     print(f"note: the newest run {os.path.basename(newest)} {why}{also}; "
           f"--load_run={os.path.basename(newest)} takes it", flush=True)
     return chosen
@@ -142,6 +159,38 @@ def save_config(run_dir: str, task: str, env_cfg: dict, train_cfg: dict) -> None
         yaml.safe_dump(record, f, sort_keys=False)
 
 
+def output_dir(run_dir: str, kind: str, out: str | None = None) -> str:
+    """The folder a script writes what it makes of a run into (evaluate.py's tables, play.py's
+    exports), made now, before anything is computed: `out` if given; else the run's own `kind/`,
+    except for a committed chunk (the project's runs/, tracked: never written into) or a run folder
+    that cannot be written: then logs/<task>/<run>/<kind>. One UserError where it cannot be made."""
+    committed = os.path.commonpath([os.path.abspath(run_dir), os.path.join(ROOT_DIR, "runs")]) == os.path.join(ROOT_DIR, "runs")
+    if out:
+        target = os.path.abspath(out)
+    elif committed or not os.access(run_dir, os.W_OK):
+        target = os.path.join(logs_dir(), os.path.basename(os.path.dirname(os.path.abspath(run_dir))),
+                              os.path.basename(os.path.abspath(run_dir)), kind)
+    else:
+        target = os.path.join(run_dir, kind)
+    return writable_folder(target)
+
+
+def writable_folder(path: str) -> str:
+    """`path` made and written to once (a probe file), or one UserError saying why not."""
+    target = os.path.abspath(path)
+    if os.path.exists(target) and not os.path.isdir(target):
+        raise UserError(f"{target} is a file: --out names a folder to write into")
+    try:
+        os.makedirs(target, exist_ok=True)
+        probe = os.path.join(target, ".write_test")
+        with open(probe, "w"):
+            pass
+        os.remove(probe)
+    except OSError as e:
+        raise UserError(f"cannot write into {target} ({e.strerror}): give --out=<a writable folder>") from None
+    return target
+
+
 def mark_ended(run_dir: str, how: str, env_steps: int | None = None) -> None:
     """Record in config.yaml how a run ended ('completed', 'stopped: <the stop rule's reason>',
     'interrupted') and after how many env-steps (of this process), so -1 can tell a run that ended
@@ -171,6 +220,8 @@ def load_config(run_dir: str) -> dict:
     try:
         with open(path) as f:
             saved = yaml.safe_load(f)
+    except UnicodeDecodeError:
+        raise UserError(f"{path} is not UTF-8 text: fix or restore it") from None
     except yaml.YAMLError as e:
         where = getattr(e, "problem_mark", None)
         line = f" (line {where.line + 1})" if where is not None else ""
@@ -183,6 +234,45 @@ def load_config(run_dir: str) -> dict:
             hint = f"did you mean {near[0]}? " if near else ""
             raise UserError(f"{path}: unknown top-level key '{key}'; {hint}a run config holds {', '.join(RECORD_KEYS)}")
     return saved
+
+
+def save_checkpoint(state: dict, path: str) -> None:
+    """torch.save to `path` + ".tmp", then renamed: never a truncated file under a checkpoint's name.
+    A failed write (a full disk) is one UserError naming the folder and the space the file needs."""
+    import torch
+
+    tmp = path + ".tmp"
+    try:
+        torch.save(state, tmp)
+        os.replace(tmp, path)
+    except (OSError, RuntimeError) as e:
+        size = sum(v.numel() * v.element_size() for v in _tensors(state))
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        folder = os.path.dirname(os.path.abspath(path))
+        free = shutil.disk_usage(folder).free if os.path.isdir(folder) else 0
+        reason = str(e).splitlines()[0] if str(e) else type(e).__name__
+        raise UserError(f"could not write {os.path.basename(path)} in {folder} ({reason}): it needs about "
+                        f"{size / 1e6:.1f} MB, {free / 1e6:.1f} MB are free there") from None
+
+
+def _tensors(value):
+    import torch
+
+    if isinstance(value, torch.Tensor):
+        yield value
+    elif isinstance(value, dict):
+        for v in value.values():
+            yield from _tensors(v)
+    elif isinstance(value, (list, tuple)):
+        for v in value:
+            yield from _tensors(v)
+
+
+def drop_old_checkpoints(run_dir: str, keep: int) -> None:
+    """Delete all but the newest `keep` model_<it>.pt of a run (runner.keep_checkpoints)."""
+    for _, path in checkpoints(run_dir)[:-keep]:
+        os.remove(path)
 
 
 def load_checkpoint(path: str, map_location="cpu") -> dict:
@@ -236,7 +326,14 @@ class RunFolder:
                 path = os.path.join(self.path, f"model_{runner.current_learning_iteration}.pt")
                 runner.save(path)
                 self.end("interrupted", env_steps=runner.env_steps)
-                print(f"interrupted: saved {path}", flush=True)
+                line = f"interrupted: saved {path}"
+                print(line, flush=True)
+                if not sys.stdout.isatty():  # under `| tee` a Ctrl-C kills the reader first: stderr too
+                    print(line, file=sys.stderr, flush=True)
+            raise
+        except UserError as e:  # a checkpoint that could not be written (a full disk): how it ended
+            if checkpoints(self.path):
+                self.end(f"failed: {e}", env_steps=runner.env_steps)
             raise
         self.end(f"stopped: {runner.stop_reason}" if runner.stopped_at is not None else "completed",
                  env_steps=runner.env_steps)

@@ -312,6 +312,7 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
 
     def redraw_goals(self, mask: torch.Tensor) -> None:
         """New goals (or commands) for the masked envs now, as at a reset (viewers)."""
+        self.step_graph.drop()  # a captured step holds what it read when it was recorded
         self._reset_goals(mask)
         self.compute_observations()
 

@@ -205,10 +205,11 @@ class LeggedRobotCfg(BaseConfig):
         nconmax = 32  # expected contacts per world (pooled over worlds)
         njmax = 192  # hard per-world constraint rows: 4 per pyramidal contact + joint limits
         use_graphs = True
-        # On CUDA, record the whole policy step (torch + physics) as one CUDA graph. Off by default
-        # until tools/check_step_graph.py has confirmed it on a GPU (it has not yet been run on one);
-        # the physics itself is always a captured graph.
-        capture_env_step = False
+        # On CUDA, record the whole policy step (torch + physics) as one CUDA graph, replayed from
+        # the fourth step: 3-5x the eager env step on an H200 (docs/gpu.md), the same physics as
+        # eager within the GPU's own run-to-run drift (tools/check_step_graph.py). False: eager
+        # (benchmark.py --eager). Off the GPU only the physics is a captured graph.
+        capture_env_step = True
 
 
 class LeggedRobotCfgPPO(BaseConfig):
@@ -226,6 +227,9 @@ class LeggedRobotCfgPPO(BaseConfig):
         load_run = -1
         checkpoint = -1
         logger = "tensorboard"
+        # 0 keeps every model_<it>.pt (save_interval apart: walking's are 8 MB every 100 iterations,
+        # ~3 GB over its 37,503-iteration cap); N > 0 keeps the newest N
+        keep_checkpoints = 0
         full_log_interval = 50  # rsl_rl's full block every N iterations; one line per iteration between
         # PPO settings by where the run trains (rl/profiles.py): "auto" is "cpu" on a CPU device
         # (fewer, larger mini-batches for ~128 worlds), "reference" (these classes' values) elsewhere
