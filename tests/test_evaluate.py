@@ -108,11 +108,14 @@ def test_reaching_and_squatting_train_and_evaluate_in_one_table(logs_root, tmp_p
     args = get_args(argv=["--runs=h1_reaching:-1,h1_squatting", "--rollouts=4", *FAST, f"--out={out}"], extra=EXTRA)
     rows = evaluate(args)
     assert [label.split()[0] for label, _ in rows] == ["h1_reaching", "h1_squatting"]
-    for (label, summary), run in zip(rows, runs.values()):
+    for (label, summary), (task, run) in zip(rows, runs.items()):
         assert summary["rollouts"] == 4 and summary["steps"] > 0
-        files = set(os.listdir(os.path.join(run, "evaluation")))
+        # with --out, each run's tables go there (<task>_<run>/), not into the run folder
+        own = out / f"{task}_{os.path.basename(run)}"
+        assert not os.path.exists(os.path.join(run, "evaluation"))
+        files = set(os.listdir(own))
         assert files == {"model_1_paper.md", "model_1_paper.csv", "model_1_paper.tex", "model_1_paper_rollouts.csv"}
-        with open(os.path.join(run, "evaluation", "model_1_paper_rollouts.csv")) as f:
+        with open(own / "model_1_paper_rollouts.csv") as f:
             assert len(list(csv.DictReader(f))) == 4
     combined = (out / "evaluation_paper.md").read_text().splitlines()
     assert len(combined) == 4 and combined[2].startswith("| h1_reaching ") and combined[3].startswith("| h1_squatting")

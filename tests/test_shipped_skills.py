@@ -66,6 +66,39 @@ def test_walking_follows_a_forward_command_without_falling(robot):
     assert (env.root_pos[:, :2] - start).norm(dim=1).min() > 1.5
 
 
+COMMANDS = {"sideways": ((0.0, 0.5, 0.0), "v_y"), "turning": ((0.0, 0.0, 0.5), "yaw rate")}
+
+
+# measured, not hidden (strict: it turns red once the skill meets it, and the mark must go)
+SHORT_OF = {("h1", "sideways", "rough"): "the shipped H1 walking makes 0.23 m/s of a 0.5 m/s sideways command on "
+                                         "the rough tiles (flat and G1 pass): its next training stretch is due"}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("robot, command, terrain", [
+    pytest.param(r, c, t, id=f"{r}-{c}-{t}",
+                 marks=[pytest.mark.xfail(strict=True, reason=SHORT_OF[r, c, t])] if (r, c, t) in SHORT_OF else [])
+    for r in ROBOTS for c in sorted(COMMANDS) for t in ("flat", "rough")])
+def test_walking_goes_where_it_is_told(robot, command, terrain):
+    """Sideways at 0.5 m/s and turning at 0.5 rad/s, on flat ground and the evaluation's rough tiles:
+    the body-frame velocity (the free joint's state) follows the command after the first second."""
+    from humanoid_gym.registry import skill_file_in_its_env
+
+    path = default_skill_file(robot, "walking")
+    if not os.path.isfile(path):
+        pytest.skip(f"no shipped {robot} walking skill ({path})")
+    (vx, vy, yaw), what = COMMANDS[command]
+    _, env, _, skill = skill_file_in_its_env(path, SimpleNamespace(num_envs=NUM_ENVS, device="cpu", seed=1), "strict",
+                                             terrain, [vx, vy, yaw])
+    measured = []
+    fell = run(env, skill, each_step=lambda: measured.append(
+        env.base_lin_vel[:, 1].clone() if what == "v_y" else env.base_ang_vel[:, 2].clone()))
+    assert not fell.any()
+    mean = torch.stack(measured[len(measured) // 3:]).mean()
+    target = vy if what == "v_y" else yaw
+    assert 0.5 * target < mean < 1.5 * target, f"{robot} {command} on {terrain}: mean {what} {mean:.2f} at {target}"
+
+
 ERRORS = {"reaching": "wrist_error", "squatting": "height_error", "stepping": "foot_error"}
 
 
