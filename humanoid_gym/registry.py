@@ -371,7 +371,11 @@ def _for_training(args, method, skills, vision, layers) -> ResolvedRun:
     if run is not None:
         if args.num_envs is None:  # the CPU's small default is for new runs: a resumed run keeps its worlds
             args.num_envs = int(env_cfg.env.num_envs)
-            print(f"resuming with the run's own {args.num_envs} envs (--num_envs changes it)", flush=True)
+            # a GPU chunk's thousands of worlds on a CPU: ~1 min an iteration at 4,096 (CPU runs here use 128-512)
+            on_cpu = str(getattr(args, "device", None) or default_device()).startswith("cpu")
+            cpu_hint = ("; on the CPU that is about a minute an iteration: --num_envs=128 --profile=cpu"
+                        if on_cpu and args.num_envs > 512 else "")
+            print(f"resuming with the run's own {args.num_envs} envs (--num_envs changes it){cpu_hint}", flush=True)
         # make_alg_runner loads the checkpoint checked here, not one that -1 finds later
         train_cfg.runner.load_run = run if runs.is_path(str(load_run)) else os.path.basename(run)
         train_cfg.runner.checkpoint = next(it for it, path in runs.checkpoints(run) if path == resume_path)
@@ -430,7 +434,10 @@ def load_run(args, default_num_envs: int = 1, edit_env_cfg=None):
     run = resolve(args, "evaluation protocol", default_num_envs=default_num_envs, edit_env_cfg=edit_env_cfg)
     env, env_cfg = task_registry.make_env(args.task, args, run.env_cfg)
     runner = build_runner(env, run.train_cfg)
-    runner.load(run.checkpoint)
+    if isinstance(runner, Runner):
+        runner.load(str(run.checkpoint), for_training=False)
+    else:
+        runner.load(run.checkpoint)
     return env, env_cfg, runner, run.train_cfg, run.run_dir, run.checkpoint
 
 

@@ -80,7 +80,7 @@ def test_a_misspelt_task_gets_did_you_mean(logs_root, monkeypatch, capsys):
                      "unknown task 'h1_walkng'", "did you mean h1_walking")
     assert "h1_farreach" in line  # and the list of known tasks
     one_error(run_script("train", "--task=H1_WALKING", *CPU, monkeypatch=monkeypatch, capsys=capsys),
-              "unknown task 'H1_WALKING'; did you mean h1_walking?")
+              "unknown task 'H1_WALKING'; did you mean h1_walking?", "--import=")
 
 
 def test_load_run_naming_a_checkpoint_file_says_how_to_name_it(run_copy, monkeypatch, capsys):
@@ -571,3 +571,14 @@ def test_an_out_that_cannot_be_written_is_one_line_before_any_rollout(kind, run_
         line = one_error(run_script(script, "--task=h1_walking", f"--load_run={os.path.basename(run_copy)}",
                                     f"--out={target}", *CPU, monkeypatch=monkeypatch, capsys=capsys), str(target))
         assert ("is a file" in line) if kind == "a file" else ("cannot write into" in line)
+
+
+def test_a_gpu_chunk_resumed_on_the_cpu_gets_a_hint_of_num_envs(run_copy, monkeypatch, capsys):
+    path = os.path.join(run_copy, "config.yaml")
+    saved = yaml.safe_load(open(path))
+    saved["env"]["env"]["num_envs"] = 4096  # as a GPU chunk records it
+    yaml.safe_dump(saved, open(path, "w"), sort_keys=False)
+    code, out, err = run_script("train", "--task=h1_walking", "--resume", f"--load_run={os.path.basename(run_copy)}",
+                                "--device=cpu", "--print_config", monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 0, err
+    assert "resuming with the run's own 4096 envs" in out and "--num_envs=128 --profile=cpu" in out

@@ -76,3 +76,20 @@ def test_a_finished_run_says_how_long_it_took():
 
 def test_durations():
     assert [duration(s) for s in (0.4, 42, 185, 3725)] == ["0s", "42s", "3m05s", "1h02m"]
+
+
+def test_a_ctrl_c_in_the_rollouts_ends_the_progress_line():
+    import pytest
+
+    from humanoid_gym.evaluation.rollouts import _line_ended_on_interrupt
+
+    class Tty(io.StringIO):
+        def isatty(self):
+            return True
+
+    out = Tty()
+    progress = Progress(10, "rollouts", stream=out, clock=iter(range(100)).__next__)
+    progress.update(1)  # an in-place line, no newline yet
+    with pytest.raises(KeyboardInterrupt), _line_ended_on_interrupt(progress):
+        raise KeyboardInterrupt
+    assert out.getvalue().endswith("\n")

@@ -222,3 +222,22 @@ def test_keep_checkpoints_keeps_the_newest(tmp_path):
         (tmp_path / f"model_{it}.pt").write_bytes(b"x")
     runs.drop_old_checkpoints(str(tmp_path), 2)
     assert [it for it, _ in runs.checkpoints(str(tmp_path))] == [200, 300]
+
+
+def test_a_run_folder_removed_for_want_of_a_checkpoint_says_so(logs_root, capsys):
+    folder = runs.RunFolder("h1_reaching", "early")
+    folder.save_config("h1_reaching", {}, {})
+    folder.close()  # a Ctrl-C before the first iteration
+    assert not os.path.exists(folder.path)
+    assert f"no checkpoint was written: removed {folder.path}" in capsys.readouterr().out
+
+
+def test_a_run_path_not_found_lists_the_runs_beside_it(logs_root, tmp_path):
+    import pytest
+
+    from humanoid_gym.utils.errors import UserError
+
+    chunks = tmp_path / "runs" / "h1_reaching"
+    (chunks / "2026-01-01_00-00-00").mkdir(parents=True)
+    with pytest.raises(UserError, match=r"the newest runs there: 2026-01-01_00-00-00$"):
+        runs.find_run("h1_reaching", str(chunks / "2026-01-02_00-00-00"))

@@ -159,3 +159,9 @@ def test_a_chunk_without_optimiser_state_resumes(logs_root, capsys):
     resumed = run_train("--max_iterations=1", "--resume", f"--load_run={os.path.basename(run)}")
     assert "model_0.pt holds no optimiser state; the optimiser starts afresh" in capsys.readouterr().out
     assert torch.load(os.path.join(resumed, "model_1.pt"), weights_only=False)["iter"] == 1
+    # play and evaluate never use the optimiser: they say nothing of it
+    from humanoid_gym.scripts import evaluate
+
+    evaluate.evaluate_run(get_args(argv=["--task=h1_walking", f"--load_run={os.path.basename(run)}", "--device=cpu",
+                                         "--num_envs=2", "--rollouts=1"], extra=evaluate.EXTRA))
+    assert "optimiser state" not in capsys.readouterr().out

@@ -22,6 +22,7 @@ step; the tests feed it synthetic ones.
 from __future__ import annotations
 
 import math
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -130,7 +131,7 @@ def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_
     progress = Progress(rollouts, label, unit="rollouts", every_s=15.0, quiet_s=10.0) if label else None
     reset = getattr(policy, "reset", None)  # a recurrent policy (DreamerV3) starts the ended worlds' next episode
     # no_grad, not inference_mode: buffers the env re-creates here must stay usable outside
-    with torch.no_grad():
+    with torch.no_grad(), _line_ended_on_interrupt(progress):
         while len(collector.rollouts) < rollouts and collector.step < max_steps:
             obs, _, dones, extras = env.step(policy(obs))
             if reset is not None:
@@ -145,6 +146,17 @@ def run_rollouts(env, policy, rollouts: int, max_steps: int | None = None, skip_
     if progress is not None:
         progress.finish(min(len(collector.rollouts), rollouts))
     return collector.rollouts[:rollouts]
+
+
+@contextmanager
+def _line_ended_on_interrupt(progress):
+    """A Ctrl-C in the rollouts ends the in-place progress line, so the shell's prompt starts clean."""
+    try:
+        yield
+    except KeyboardInterrupt:
+        if progress is not None:
+            progress.end_line()
+        raise
 
 
 def summarize(rollouts: list[Rollout], success_threshold: float | None = None, falls_in_error: bool = False,

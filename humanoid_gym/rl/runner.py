@@ -216,7 +216,10 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
         if self.keep_checkpoints > 0:
             runs.drop_old_checkpoints(os.path.dirname(path), self.keep_checkpoints)
 
-    def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None) -> dict:
+    def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None,
+             for_training: bool = True) -> dict:
+        """rsl_rl's load, with the shapes checked first; `for_training=False` (play, evaluate) says
+        nothing of the optimiser, which they never use."""
         loaded = runs.load_checkpoint(path, map_location=map_location or self.device)
         if "actor_state_dict" not in loaded or "iter" not in loaded:
             raise UserError(f"checkpoint {path} is not a training checkpoint (model_<it>.pt of a run)")
@@ -227,7 +230,8 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
         if load_cfg is None and "optimizer_state_dict" not in loaded:
             # a committed chunk (tools/collect_chunks.sh) keeps the networks only: Adam starts afresh
             load_cfg = {"actor": True, "critic": True, "iteration": True, "rnd": True}
-            print(f"note: {os.path.basename(path)} holds no optimiser state; the optimiser starts afresh", flush=True)
+            if for_training:
+                print(f"note: {os.path.basename(path)} holds no optimiser state; the optimiser starts afresh", flush=True)
         self.alg.load(loaded, load_cfg, strict)
         # model_<it>.pt is written after iteration it: the next one is it + 1
         self.current_learning_iteration = int(loaded["iter"]) + 1

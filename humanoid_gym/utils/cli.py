@@ -87,7 +87,8 @@ def check_task(name: str, known: list[str] | None = None) -> None:
     if name not in known:
         near = [name.lower()] if name.lower() in known else difflib.get_close_matches(name, known, n=3)
         hint = f"did you mean {', '.join(near)}? " if near else ""
-        raise UserError(f"unknown task '{name}'; {hint}known tasks: {', '.join(known)}")
+        raise UserError(f"unknown task '{name}'; {hint}known tasks: {', '.join(known)} (a task of your own: "
+                        "--import=<the module that registers it>)")
 
 
 SEED_LIMIT = 2**32  # numpy's seeds are 0 .. 2**32 - 1

@@ -70,8 +70,8 @@ def _record(run_dir: str) -> dict | None:
 
 def _readable(run_dir: str) -> bool:
     """A run whose config.yaml reads as a run record (task, env, train): one -1 may choose."""
-    record = _record(run_dir)
-    return bool(record) and all(key in record for key in ("task", "env", "train"))
+    record = _record(run_dir) or {}
+    return all(key in record for key in ("task", "env", "train"))
 
 
 def started_at(run_dir: str) -> float:
@@ -94,11 +94,13 @@ def find_run(experiment_name: str, load_run: str | int = -1) -> str:
     if str(load_run) not in ("-1", ""):
         # a name is a folder of logs/<experiment>/; a path (a committed chunk in runs/) is itself
         path = os.path.abspath(str(load_run)) if is_path(str(load_run)) else os.path.join(root, str(load_run))
-        if os.path.isfile(path) and _MODEL.match(os.path.basename(path)):  # a checkpoint, not its run
+        model = _MODEL.match(os.path.basename(path))
+        if os.path.isfile(path) and model:  # a checkpoint, not its run
             raise UserError(f"--load_run names a run folder, not a checkpoint: use --load_run={os.path.dirname(path)} "
-                            f"--checkpoint={_MODEL.match(os.path.basename(path)).group(1)}")
+                            f"--checkpoint={model.group(1)}")
         if not os.path.isdir(path):
-            known = [os.path.join(root, d) for d in os.listdir(root)] if os.path.isdir(root) else []
+            where = os.path.dirname(path)  # the folder it was looked for in: logs/<task>/, or a path's own
+            known = [os.path.join(where, d) for d in os.listdir(where)] if os.path.isdir(where) else []
             recent = sorted((r for r in known if os.path.isdir(r)), key=started_at, reverse=True)[:5]
             raise UserError(f"run '{load_run}' not found: looked for {path}"
                             + (f"; the newest runs there: {', '.join(map(os.path.basename, recent))}" if recent else ""))
@@ -295,6 +297,7 @@ def remove_if_unfinished(run_dir: str) -> None:
     """A run that never wrote a checkpoint is not a run: leave nothing half-written behind."""
     if os.path.isdir(run_dir) and not checkpoints(run_dir):
         shutil.rmtree(run_dir, ignore_errors=True)
+        print(f"note: no checkpoint was written: removed {run_dir}", flush=True)
         parent = os.path.dirname(run_dir)
         if os.path.isdir(parent) and not os.listdir(parent):
             os.rmdir(parent)
