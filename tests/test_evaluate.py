@@ -92,6 +92,20 @@ def test_run_lists_name_several_runs():
     assert run_specs(args) == [("h1_stepping", "a", None), ("h1_stepping", "b", None)]
 
 
+def test_run_lists_take_run_folder_paths_with_their_own_task(tmp_path):
+    import yaml
+
+    from humanoid_gym.utils.errors import UserError
+
+    folder = tmp_path / "runs" / "h1_boxpush" / "2026-01-01_00-00-00_ppo"
+    folder.mkdir(parents=True)
+    (folder / "config.yaml").write_text(yaml.safe_dump({"task": "h1_boxpush", "env": {}, "train": {}}))
+    args = get_args(argv=[f"--runs={folder}:9,h1_reaching:-1"], extra=EXTRA)
+    assert run_specs(args) == [("h1_boxpush", str(folder), 9), ("h1_reaching", "-1", None)]
+    with pytest.raises(UserError, match="no run folder"):
+        run_specs(get_args(argv=[f"--runs={tmp_path}/runs/nothing_here"], extra=EXTRA))
+
+
 def _train(task):
     from humanoid_gym.scripts.train import train
 

@@ -37,7 +37,8 @@ from humanoid_gym.utils.errors import UserError
 EXTRA = [
     {"name": "--rollouts", "type": int, "default": 20, "min": 1, "help": "rollouts per run (default: 20, as the paper)"},
     {"name": "--runs", "type": str, "default": None,
-     "help": "several runs in one table: task:run[:checkpoint],... (run -1 = the latest)"},
+     "help": "several runs in one table: task:run[:checkpoint],... (run -1 = the latest), or run folders' "
+             "paths[:checkpoint] (runs/<task>/<run>: the task is the run's own)"},
     {"name": "--skill", "type": str, "default": None,
      "help": "a skill file (export_skill.py's, e.g. resources/checkpoints/h1/squatting.pt) instead of a run: "
              "evaluated in its skill's env as the task's config classes build it today"},
@@ -144,6 +145,11 @@ def run_specs(args) -> list[tuple[str, str, int | None]]:
         specs = []
         for item in filter(None, (s.strip() for s in args.runs.split(","))):
             parts = item.split(":")
+            if runs.is_path(parts[0]):  # a run folder's path (runs/<task>/<run>[:checkpoint]): its own task
+                folder = parts[0].rstrip("/")
+                if not os.path.isdir(folder):
+                    raise UserError(f"--runs entry '{item}': no run folder {folder}")
+                parts = [str(runs.load_config(folder).get("task")), folder, *parts[1:]]
             check_task(parts[0])
             run = parts[1] if len(parts) > 1 and parts[1] else "-1"
             if len(parts) > 2 and parts[2] and not parts[2].lstrip("-").isdigit():
