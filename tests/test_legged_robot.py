@@ -92,3 +92,26 @@ def test_physics_timestep_is_stable_under_random_actions_at_full_gains(h1_walkin
         bad += int(env.bad_world_count)
         assert torch.isfinite(env.sim.qpos).all()
     assert bad == 0
+
+
+def test_per_term_episode_sums_add_up_log_the_ended_and_reset(h1_walking_env):
+    """The (terms, envs) table: each row is its term's scaled sum, the step's reward the sum of the
+    rows' increments, the log the mean over the ended worlds, and a reset zeroes the ended worlds."""
+    env = h1_walking_env
+    env.reset_idx(torch.ones(env.num_envs, dtype=torch.bool))
+    before = env.episode_sum_table.clone()
+    _, rew, dones, _ = env.step(torch.zeros(env.num_envs, env.num_actions))
+    assert not dones.any()
+    step = env.episode_sum_table - before
+    torch.testing.assert_close(step.sum(dim=0), rew)
+    for i, (name, row) in enumerate(env.episode_sums.items()):
+        assert row.data_ptr() == env.episode_sum_table[i].data_ptr()  # a view: writes reach the table
+    ended = torch.tensor([True, False, True, False])
+    env.extras["log"] = {}
+    env._log_episode_sums(ended)
+    for i, name in enumerate(env.episode_sums):
+        expected = env.episode_sum_table[i][ended].mean() / env.cfg.env.episode_length_s
+        torch.testing.assert_close(env.extras["log"][f"Episode_Reward/{name}"], expected)
+    env.reset_idx(ended)
+    assert (env.episode_sum_table[:, ended] == 0).all() and torch.equal(env.episode_sum_table[:, ~ended],
+                                                                         (before + step)[:, ~ended])

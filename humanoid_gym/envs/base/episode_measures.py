@@ -15,23 +15,24 @@ class EpisodeMeasures:
         # sums are garbage (one such world once logged a walking Error of 43 m/s among ~1) and stay
         # out of the logged means; Sim/bad_world_resets counts it
         good = ~bad if bad is not None else torch.ones_like(mask)
-        for name, total in self.episode_sums.items():
-            self.extras["log"][f"Episode_Reward/{name}"] = self._mean_of_ended(
-                f"reward/{name}", total / self.cfg.env.episode_length_s, mask & good)
+        if self.episode_sums:  # every term's mean at once, over the (terms, envs) table
+            held = self._mean_of_ended("reward", self.episode_sum_table / self.cfg.env.episode_length_s, mask & good)
+            for i, name in enumerate(self.episode_sums):
+                self.extras["log"][f"Episode_Reward/{name}"] = held[i]
         if type(self).evaluation_error is not EpisodeMeasures.evaluation_error:
             # at each rollout's end, and where an episode ends early (a fall ends the rollout too)
             ended = (self.rollout_boundary() | mask) & good
             self.extras["log"]["Task/error"] = self._mean_of_ended("error", self.evaluation_error(), ended)
 
     def _mean_of_ended(self, key: str, values: torch.Tensor, ended: torch.Tensor) -> torch.Tensor:
-        """Mean of `values` over the envs where `ended`, held until more end: rsl_rl averages a log
-        value over every step, and a step where nothing ended would otherwise count as a zero. The
-        buffer is updated in place so a captured step graph keeps it current."""
+        """Mean of `values` (..., num_envs) over the envs where `ended`, held until more end: rsl_rl
+        averages a log value over every step, and a step where nothing ended would otherwise count as
+        a zero. The buffer is updated in place so a captured step graph keeps it current."""
         if key not in self._ended_means:
-            self._ended_means[key] = torch.zeros((), device=self.device)
+            self._ended_means[key] = torch.zeros(values.shape[:-1], device=self.device)
         held = self._ended_means[key]
         count = ended.sum()
-        held.copy_(torch.where(count > 0, (values * ended).sum() / count.clamp(min=1), held))
+        held.copy_(torch.where(count > 0, (values * ended).sum(dim=-1) / count.clamp(min=1), held))
         return held
 
     def evaluation_error(self) -> torch.Tensor:

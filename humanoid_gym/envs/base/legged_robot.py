@@ -299,8 +299,8 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         self.last_foot_pos[:] = torch.where(m[:, :, None], self.foot_pos, self.last_foot_pos)
         self.push_vel[:] = torch.where(m, zero, self.push_vel)
         self.episode_length_buf[:] = torch.where(mask, 0, self.episode_length_buf)
-        for buf in self.episode_sums.values() if hasattr(self, "episode_sums") else ():
-            buf[:] = torch.where(mask, zero, buf)
+        if hasattr(self, "episode_sum_table"):
+            self.episode_sum_table[:] = torch.where(mask, zero, self.episode_sum_table)
         self._reset_goals(mask)
         if self.critic_history is not None:
             self._critic_history_reset = mask.clone()

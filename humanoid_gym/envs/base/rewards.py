@@ -25,15 +25,22 @@ class RewardTerms:
             if fn is None:
                 raise AttributeError(f"{type(self).__name__} has a scale for '{name}' but no _reward_{name}()")
             self.reward_functions[name] = fn
-        self.episode_sums = {name: torch.zeros(self.num_envs, device=self.device) for name in self.reward_scales}
+        names = list(self.reward_functions)
+        self._reward_scale_column = torch.tensor([self.reward_scales[n] for n in names], device=self.device)[:, None]
+        # one (terms, envs) table: a step adds every term at once and a reset logs and zeroes them at
+        # once (a few kernels, not three per term); episode_sums[name] are its rows (views)
+        self.episode_sum_table = torch.zeros(len(names), self.num_envs, device=self.device)
+        self.episode_sums = {name: self.episode_sum_table[i] for i, name in enumerate(names)}
 
     def _compute_reward(self, bad: torch.Tensor) -> None:
         """Sum of scaled terms; worlds flagged bad (non-finite, overflowed) get zero."""
-        self.rew_buf = torch.zeros(self.num_envs, device=self.device)
-        for name, fn in self.reward_functions.items():
-            term = torch.where(bad, 0.0, fn() * self.reward_scales[name])
-            self.rew_buf += term
-            self.episode_sums[name] += term
+        if not self.reward_functions:
+            self.rew_buf = torch.zeros(self.num_envs, device=self.device)
+            return
+        terms = torch.stack([fn().float() for fn in self.reward_functions.values()]) * self._reward_scale_column
+        terms = torch.where(bad, 0.0, terms)
+        self.episode_sum_table += terms
+        self.rew_buf = terms.sum(dim=0)
         if self.cfg.rewards.only_positive_rewards:
             self.rew_buf = torch.clamp(self.rew_buf, min=0.0)
 
