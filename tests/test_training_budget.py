@@ -223,3 +223,28 @@ def test_every_task_has_an_idle_level_and_an_untouched_box_is_it():
     env, _ = task_registry.make_env("h1_boxpush", SimpleNamespace(num_envs=2, device="cpu", seed=1), cfg)
     idle = Evaluator(env, rollouts=2).idle_error()
     assert math.isfinite(idle) and idle > cfg.evaluation.success_threshold
+
+
+class KeepTheBestPPO(EvaluateEveryIterationPPO):
+    class runner(EvaluateEveryIterationPPO.runner):
+        save_interval = 1000  # rsl_rl itself saves only the first and the last
+        plateau_significance = 0.0  # every lower Error is an improvement
+        plateau_patience_env_steps = 10**9
+
+
+def test_each_improving_evaluation_keeps_its_checkpoint(tmp_path):
+    """A task's best evaluation falls between save_interval's checkpoints (H1 PackageLift's 0.069 m at
+    3,799 was lost between 3,500 and 4,000): every significant improvement saves its policy."""
+    from types import SimpleNamespace
+
+    task_registry.register("h1_squatting_keep_best", SquattingEnv, ShortSquattingCfg(), KeepTheBestPPO())
+    env, _ = task_registry.make_env("h1_squatting_keep_best", SimpleNamespace(num_envs=4, device="cpu", seed=3))
+    runner, _ = task_registry.make_alg_runner(env, "h1_squatting_keep_best", log_dir=str(tmp_path))
+    runner.learn(6)
+    best, improving = math.inf, set()
+    for it, summary in runner.evaluations:
+        if summary["error_mean"] < best:
+            best, improving = summary["error_mean"], improving | {it}
+    saved = {int(f[6:-3]) for f in os.listdir(tmp_path) if f.startswith("model_") and f.endswith(".pt")}
+    assert improving <= saved and len(improving) >= 1
+    assert saved - improving <= {0, 5}  # beside them only rsl_rl's first and last

@@ -55,6 +55,7 @@ class StopRule:
         self.lowest = math.inf  # the lowest Error seen, significant or not (the stop line names it)
         self.clock_from = 0  # [env-steps] where the patience's clock last started
         self.under_threshold = 0
+        self.improved = False  # the last evaluation was a significant improvement (its checkpoint is kept)
 
     def state_dict(self) -> dict:
         return {"best": self.best, "best_env_steps": self.best_env_steps, "lowest": self.lowest,
@@ -85,7 +86,8 @@ class StopRule:
         env_steps = int(env_steps)
         if math.isfinite(error):
             self.lowest = min(self.lowest, error)
-        if math.isfinite(error) and (math.isinf(self.best) or error < self.best - self.significance * sem):
+        self.improved = math.isfinite(error) and (math.isinf(self.best) or error < self.best - self.significance * sem)
+        if self.improved:
             self.best, self.best_env_steps, self.clock_from = error, env_steps, env_steps
         elif self.not_started(error, fall_fraction, sem) and env_steps < self.idle_floor_env_steps:
             self.clock_from = env_steps

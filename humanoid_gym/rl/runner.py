@@ -177,6 +177,10 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
                                              self._rank_zero_decides if self.is_distributed else None)
         if due:
             self.alg.train_mode()  # get_inference_policy switched the models to evaluation mode
+            rule = self.periodic.stop_rule
+            if rule is not None and rule.improved and self.logger.writer is not None and not stop:
+                # the best evaluation's policy is kept, whatever save_interval would have saved
+                self.save(os.path.join(self.logger.log_dir, f"model_{it}.pt"))
         if stop:
             raise StopTraining
 
