@@ -109,7 +109,7 @@ def main() -> None:
                         "(0: at once)")
     a = p.parse_args()
     args = get_args(argv=[f"--task={a.task}", f"--num_envs={a.worlds}", "--device=cpu", f"--load_run={a.load_run}",
-                          f"--checkpoint={a.checkpoint}", "--backend=mujoco", "--headless"])
+                          f"--checkpoint={a.checkpoint}", "--backend=mujoco"])
     env, _, runner, *_ = load_run(args, default_num_envs=a.worlds)
     policy = runner.get_inference_policy(device="cpu")
     clock = {"t": 0.0}

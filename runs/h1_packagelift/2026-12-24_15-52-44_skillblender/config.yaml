@@ -1,5 +1,5 @@
 task: h1_packagelift
-started: '2026-12-22T08:51:55.814100'
+started: '2026-12-24T15:52:46.355744'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -50,6 +50,11 @@ env:
     - left_wrist
     - right_wrist
   box:
+    contact_priority: 2
+    contact_solimp:
+    - 0.999
+    - 0.9999
+    - 0.001
     friction: 5.0
     mass: 1.0
     mass_range:
@@ -97,7 +102,7 @@ env:
     critic_frame_stack: 3
     episode_length_s: 8.0
     final_observations: false
-    num_envs: 4096
+    num_envs: 128
   evaluation:
     overrides: {}
     paper:
@@ -176,10 +181,11 @@ env:
     - waist
     - arms
   sim:
-    backend: warp
-    capture_env_step: false
+    backend: mujoco
+    capture_env_step: true
     cone: pyramidal
     dt: 0.005
+    impratio: 1.0
     integrator: implicitfast
     iterations: 10
     ls_iterations: 20
@@ -258,8 +264,8 @@ train:
     lam: 0.9
     learning_rate: 0.001
     max_grad_norm: 1.0
-    num_learning_epochs: 5
-    num_mini_batches: 4
+    num_learning_epochs: 2
+    num_mini_batches: 1
     optimizer: adam
     schedule: adaptive
     use_clipped_value_loss: true
@@ -339,20 +345,22 @@ train:
           activation: elu
           obs_normalization: true
   runner:
-    checkpoint: 1199
+    checkpoint: 4145
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_packagelift
     full_log_interval: 50
-    load_run: 2026-12-22_08-44-19_skillblender
+    idle_floor_env_steps: 100000000
+    keep_checkpoints: 0
+    load_run: 2026-12-24_15-07-14_skillblender
     logger: tensorboard
     max_iterations: 30001
     min_env_steps: 20000000
     num_steps_per_env: 24
-    plateau_min_improvement: 0.05
-    plateau_patience: 5
-    profile: reference
+    plateau_patience_env_steps: 50000000
+    plateau_significance: 2.0
+    profile: cpu
     resume: true
     run_name: ''
     save_interval: 500
@@ -363,7 +371,3 @@ train:
     mirror_loss_coeff: 0.0
     use_data_augmentation: false
     use_mirror_loss: false
-ended:
-  how: 'stopped: evaluation Error plateaued at 0.4627 (no 5% improvement in 5 evaluations)'
-  at: '2026-12-22T08:57:04'
-  env_steps: 176947200
