@@ -336,7 +336,10 @@ class RunFolder:
             raise
         except UserError as e:  # a checkpoint that could not be written (a full disk): how it ended
             if checkpoints(self.path):
-                self.end(f"failed: {e}", env_steps=runner.env_steps)
+                try:
+                    self.end(f"failed: {e}", env_steps=runner.env_steps)
+                except OSError:  # the disk that refused the checkpoint may refuse this too: the error stands
+                    pass
             raise
         self.end(f"stopped: {runner.stop_reason}" if runner.stopped_at is not None else "completed",
                  env_steps=runner.env_steps)
