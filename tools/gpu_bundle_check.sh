@@ -25,5 +25,5 @@ tree=$( (git ls-files -z -c -o --exclude-standard | xargs -0 du -cb 2>/dev/null 
 [ -d .gpuSrc ] && tree=$(( tree + $(du -sb .gpuSrc | cut -f1) ))
 biggest=0; for d in "${parts[@]}"; do s=$(du -sb "$d" | cut -f1); [ "$s" -gt "$biggest" ] && biggest=$s; done
 total=$(( (tree + biggest) / 1048576 ))
-[ "$total" -lt 62 ] || fail "a call would carry ${total} MiB (tree $((tree / 1048576)) MiB + part $((biggest / 1048576)) MiB): rebuild with more PARTS (up to 4) or commit less under runs/"
+[ "$total" -lt 62 ] || fail "a call would carry ${total} MiB (tree $((tree / 1048576)) MiB + part $((biggest / 1048576)) MiB): rebuild with more PARTS (up to 6) or commit less under runs/"
 echo "bundle ok: ${#parts[@]} parts, warp ${warp:-?}, $(ls "$last"/*.whl | wc -l) wheels, largest call ${total} MiB of 64"

@@ -1,5 +1,5 @@
 task: h1_boxpush
-started: '2026-12-22T11:22:03.184891'
+started: '2026-12-24T15:52:46.289273'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -49,6 +49,11 @@ env:
     - left_wrist
     - right_wrist
   box:
+    contact_priority: 2
+    contact_solimp:
+    - 0.999
+    - 0.9999
+    - 0.001
     friction: 1.0
     mass: 1.0
     mass_range: null
@@ -180,9 +185,10 @@ env:
     - arms
   sim:
     backend: mujoco
-    capture_env_step: false
+    capture_env_step: true
     cone: pyramidal
     dt: 0.005
+    impratio: 1.0
     integrator: implicitfast
     iterations: 10
     ls_iterations: 20
@@ -344,19 +350,21 @@ train:
           activation: elu
           obs_normalization: true
   runner:
-    checkpoint: 3399
+    checkpoint: 5419
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_boxpush
     full_log_interval: 50
-    load_run: 2026-12-22_11-02-17_skillblender
+    idle_floor_env_steps: 100000000
+    keep_checkpoints: 0
+    load_run: 2026-12-24_15-32-47_skillblender
     logger: tensorboard
     max_iterations: 30001
     min_env_steps: 20000000
     num_steps_per_env: 24
-    plateau_min_improvement: 0.05
-    plateau_patience: 5
+    plateau_patience_env_steps: 50000000
+    plateau_significance: 2.0
     profile: cpu
     resume: true
     run_name: ''
@@ -369,6 +377,6 @@ train:
     use_data_augmentation: false
     use_mirror_loss: false
 ended:
-  how: 'stopped: evaluation Error plateaued at 0.07485 (no 5% improvement in 5 evaluations)'
-  at: '2026-12-22T11:42:53'
-  env_steps: 28680192
+  how: interrupted
+  at: '2026-12-24T16:24:13'
+  env_steps: 35582976
