@@ -1,5 +1,5 @@
 task: h1_stepping
-started: '2026-12-24T14:35:50.886613'
+started: '2026-12-24T16:36:34.126757'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -74,7 +74,7 @@ env:
     critic_frame_stack: 3
     episode_length_s: 24.0
     final_observations: false
-    num_envs: 4096
+    num_envs: 128
   evaluation:
     overrides: {}
     paper:
@@ -155,10 +155,11 @@ env:
     - waist
     - arms
   sim:
-    backend: warp
-    capture_env_step: false
+    backend: mujoco
+    capture_env_step: true
     cone: pyramidal
     dt: 0.005
+    impratio: 1.0
     integrator: implicitfast
     iterations: 10
     ls_iterations: 20
@@ -231,8 +232,8 @@ train:
     lam: 0.9
     learning_rate: 0.001
     max_grad_norm: 1.0
-    num_learning_epochs: 5
-    num_mini_batches: 4
+    num_learning_epochs: 2
+    num_mini_batches: 1
     optimizer: adam
     schedule: adaptive
     use_clipped_value_loss: true
@@ -278,20 +279,22 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 100
+    checkpoint: 279
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
     experiment_name: h1_stepping
     full_log_interval: 50
-    load_run: 2026-12-24_14-23-40
+    idle_floor_env_steps: 100000000
+    keep_checkpoints: 0
+    load_run: runs/h1_stepping/2026-12-24_14-34-27
     logger: tensorboard
     max_iterations: 37503
     min_env_steps: 15000000
     num_steps_per_env: 24
-    plateau_min_improvement: 0.05
-    plateau_patience: 5
-    profile: reference
+    plateau_patience_env_steps: 50000000
+    plateau_significance: 2.0
+    profile: cpu
     resume: true
     run_name: ''
     save_interval: 100
@@ -304,5 +307,5 @@ train:
     use_mirror_loss: false
 ended:
   how: interrupted
-  at: '2026-12-24T14:44:22'
-  env_steps: 27525120
+  at: '2026-12-24T16:54:29'
+  env_steps: 30185472
