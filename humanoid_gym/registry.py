@@ -434,10 +434,7 @@ def load_run(args, default_num_envs: int = 1, edit_env_cfg=None):
     run = resolve(args, "evaluation protocol", default_num_envs=default_num_envs, edit_env_cfg=edit_env_cfg)
     env, env_cfg = task_registry.make_env(args.task, args, run.env_cfg)
     runner = build_runner(env, run.train_cfg)
-    if isinstance(runner, Runner):
-        runner.load(str(run.checkpoint), for_training=False)
-    else:
-        runner.load(run.checkpoint)
+    runner.load(str(run.checkpoint), for_training=False)
     return env, env_cfg, runner, run.train_cfg, run.run_dir, run.checkpoint
 
 

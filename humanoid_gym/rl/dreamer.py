@@ -447,7 +447,8 @@ class DreamerV3Runner(EvaluatedLearner):
         torch.save(state, tmp)
         os.replace(tmp, path)  # a run stopped mid-write leaves no half checkpoint under the real name
 
-    def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None) -> dict:
+    def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None,
+             for_training: bool = True) -> dict:  # (for_training: Runner.load's; nothing here depends on it)
         loaded = runs.load_checkpoint(path, map_location=map_location or self.device)
         if loaded.get("method") != "dreamerv3" or "iter" not in loaded:
             raise UserError(f"checkpoint {path} is not a DreamerV3 training checkpoint (model_<it>.pt of a "
