@@ -439,17 +439,20 @@ def load_run(args, default_num_envs: int = 1, edit_env_cfg=None):
 
 
 def skill_file_in_its_env(path: str, world, protocol: str = "paper", terrain: str | None = None,
-                          command=None) -> tuple:
+                          command=None, task: str | None = None) -> tuple:
     """(task, env, env_cfg, frozen skill) for a shipped skill file in its own env: the task its run
     trained (recorded in the file; older files: `<robot>_<skill>`), built from today's config
     classes with `protocol`'s settings; `world` carries num_envs, device, seed (and optionally
-    threads, backend) as make_env takes them. evaluate.py --skill, the shipped-skill tests and
-    tools/squeeze_probe.py share it."""
+    threads, backend) as make_env takes them; `task`, where the user named one, must be the file's.
+    evaluate.py --skill, the shipped-skill tests and tools/squeeze_probe.py share it."""
     record = runs.load_checkpoint(path, map_location="cpu")  # read once: its skill, robot and task
     if record.get("format") != SKILL_FORMAT:
         raise UserError(f"--skill={path} is not a skill file ({SKILL_FORMAT}): write one with export_skill.py")
     skill, robot = str(record["skill"]), str(record["robot"])
-    task = str(record.get("task") or f"{robot}_{skill}")
+    named, task = task, str(record.get("task") or f"{robot}_{skill}")
+    if named is not None and named != task:
+        raise UserError(f"--skill={path} is evaluated in the task its run trained, {task}, not --task={named}: "
+                        "drop --task (or give a skill file of that task)")
     if task not in task_registry.task_classes:
         raise UserError(f"--skill={path}: its run trained task '{task}', which is not registered here "
                         "(--import the module that registers it)")

@@ -582,3 +582,15 @@ def test_a_gpu_chunk_resumed_on_the_cpu_gets_a_hint_of_num_envs(run_copy, monkey
                                 "--device=cpu", "--print_config", monkeypatch=monkeypatch, capsys=capsys)
     assert code == 0, err
     assert "resuming with the run's own 4096 envs" in out and "--num_envs=128 --profile=cpu" in out
+
+
+def test_skill_file_with_another_task_is_refused_and_its_own_task_is_accepted(monkeypatch, capsys):
+    path = os.path.join(ROOT, "resources", "checkpoints", "h1", "walking.pt")
+    if not os.path.isfile(path):
+        pytest.skip(f"no shipped H1 walking skill ({path})")
+    one_error(run_script("evaluate", f"--skill={path}", "--task=h1_squatting", *CPU, monkeypatch=monkeypatch,
+                         capsys=capsys), "h1_walking", "--task=h1_squatting", "drop --task")
+    code, out, err = run_script("evaluate", f"--skill={path}", "--task=h1_walking", "--rollouts=1", *CPU,
+                                monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 0, err
+    assert "evaluated " + path in out

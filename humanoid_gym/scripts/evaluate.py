@@ -130,13 +130,19 @@ def evaluate_skill_file(args) -> tuple[str, dict]:
     world = SimpleNamespace(num_envs=args.num_envs or DEFAULT_NUM_ENVS, device=args.device, seed=args.seed,
                             threads=args.threads, backend=args.backend)
     task, env, env_cfg, skill = skill_file_in_its_env(args.skill, world, protocol, getattr(args, "terrain", None),
-                                                      parse_command(args.command))
+                                                      parse_command(args.command), task=given_task(args))
     _, summary = run_protocol(env, lambda obs: skill(obs["policy"]), args.rollouts, protocol)
     summary.update(task=task, method="skill file", run=os.path.basename(args.skill), terrain=terrain_label(env_cfg),
                    env_steps=None, idle_error=idle_error(env, args.rollouts))
     label = f"{task} {args.skill}" + (f" ({summary['terrain']})" if summary["terrain"] != "flat" else "")
     print(f"evaluated {args.skill} ({protocol} protocol): {summary['rollouts']} rollouts on {env.num_envs} envs")
     return label, summary
+
+
+def given_task(args) -> str | None:
+    """--task as the user gave it with --skill (None when not named): a skill file is evaluated in
+    the task its run trained, so another task is refused, not silently ignored."""
+    return args.task if "task" in getattr(args, "flags_given", ()) else None
 
 
 def run_specs(args) -> list[tuple[str, str, int | None]]:

@@ -182,6 +182,10 @@ def get_args(description: str = "", extra: list[dict] | None = None, argv=None, 
     want_help = argv is None and any(a in ("-h", "--help") for a in sys.argv[1:])
     parser = build_parser(description, flags, extra, example, defaults, task_list=want_help)
     args = parser.parse_args(argv)
+    # which flags the command line named (abbreviations are off, so each is its own token): a flag
+    # that a mode does not use is refused only when the user gave it, not for its default
+    args.flags_given = frozenset(a[2:].split("=")[0] for a in (sys.argv[1:] if argv is None else argv)
+                                 if a.startswith("--"))
     for name, spec in COMMON_FLAGS.items():  # scripts and library code read these whether or not a script takes them
         if not hasattr(args, spec.get("dest", name)):
             setattr(args, spec.get("dest", name), False if spec.get("action") == "store_true" else None)
