@@ -22,6 +22,7 @@ from humanoid_gym.rl.symmetry import symmetry_cfg
 from humanoid_gym.sim.memory import check_fits
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
+from humanoid_gym.utils.hardware import HardwareLedger
 
 
 def rsl_rl_config(train_cfg, env=None) -> dict:
@@ -147,6 +148,7 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
         self.keep_checkpoints = int(keep_checkpoints)
         # the evaluation and stop rule after each iteration: `stopped_at`, `stop_reason`, `evaluations`
         self.periodic = PeriodicEvaluation(evaluator, stop_rule, eval_interval)
+        self.hardware = HardwareLedger(device)  # which card trained how many env-steps, in how long
         # the run records this project's commit and diff (rsl_rl's git/ folder), as legged_gym's do
         self.add_git_repo_to_log(os.path.dirname(os.path.abspath(__file__)))
 
@@ -157,6 +159,7 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
         there, and the last checkpoint is saved and the log writer closed as rsl_rl does at its end.
         """
         self.periodic.start()
+        self.hardware.start()
         self.logger.after_iteration = self.after_iteration
         try:
             super().learn(num_learning_iterations, init_at_random_ep_len)
@@ -214,7 +217,8 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
         never leaves a truncated model_<it>.pt; `keep_checkpoints` > 0 keeps that many of the newest."""
         saved = self.alg.save()
         saved["iter"] = self.current_learning_iteration
-        saved["infos"] = {**(infos or {}), **self.periodic.checkpoint_infos(), "env_steps": self.env_steps}
+        saved["infos"] = {**(infos or {}), **self.periodic.checkpoint_infos(), "env_steps": self.env_steps,
+                          "hardware": self.hardware.entries(self.env_steps)}
         runs.save_checkpoint(saved, path)
         self.logger.save_model(path, self.current_learning_iteration)  # rsl_rl's upload (W&B, Neptune)
         if self.keep_checkpoints > 0:
@@ -247,4 +251,5 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
         # rsl_rl's "Total steps" counts on from there, as the checkpoints and config.yaml's `ended` do
         self.logger.tot_timesteps = self.env_steps_before
         self.periodic.resume_from(infos)
+        self.hardware.resume_from(infos, self.env_steps_before)
         return loaded.get("infos")
