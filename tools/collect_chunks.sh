@@ -52,6 +52,8 @@ for tgz in "$from"/*.tgz; do
     # started from scratch replaces the old chunk without them (its curve is its own)
     if [ "$(basename "$old")" = "$name" ] || grep -qE '^ +resume: true' "$tmp/$name/config.yaml"; then
       cp -n "$old"/events.out.tfevents.* "$tmp/$name/" 2>/dev/null || true
+      # where the chunks before checkpoints recorded their hardware trained (evaluation/skillbench.py)
+      cp -n "$old"/hardware.yaml "$tmp/$name/" 2>/dev/null || true
     fi
     [ "$(basename "$old")" != "$name" ] || continue
     git rm -rq --cached "$old" 2>/dev/null || true

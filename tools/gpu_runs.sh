@@ -61,7 +61,8 @@ case "$mode" in
     seconds=$1; wait_s=$2; shift 2; [ "$mode" = add ] || : > "$pids"
     for e in $TASKS; do
       resume=(); t=$(task_of "$e")
-      chunk=$(ls -d runs/"$t"/*/ 2>/dev/null | sort | tail -1)
+      # the newest folder with a checkpoint (a finished run keeps only its saved evaluation)
+      chunk=$(ls -d runs/"$t"/*/ 2>/dev/null | sort | while read -r d; do ls "$d"model_*.pt > /dev/null 2>&1 && echo "$d"; done | tail -1)
       if [ -n "$(method_of "$e")" ]; then
         chunk=""; resume=("--method=$(method_of "$e")")
       elif [ -n "$(run_of "$e")" ]; then

@@ -40,11 +40,9 @@ class HardwareLedger:
                                "seconds": round(seconds, 1)}]
 
 
-def summary(entries: list[dict]) -> tuple[str, float]:
-    """("NVIDIA H100 80GB HBM3 176.9M + CPU, 1 of 2 threads 8.0M", seconds of all chunks) of a ledger;
-    env-steps added up per card in the order the cards first trained."""
+def env_steps_per_card(entries: list[dict]) -> dict[str, int]:
+    """A ledger's env-steps added up per card, in the order the cards first trained."""
     per_card: dict[str, int] = {}
     for e in entries:
         per_card[e["card"]] = per_card.get(e["card"], 0) + int(e["env_steps"])
-    text = " + ".join(f"{card} {steps / 1e6:.1f}M" for card, steps in per_card.items())
-    return text, sum(float(e["seconds"]) for e in entries)
+    return per_card
