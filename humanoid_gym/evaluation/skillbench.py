@@ -41,11 +41,11 @@ def skillbench_tasks(robot: str) -> list[str]:
 
 
 def reference_env_steps(task: str) -> int:
-    """The reference's budget of `task` in env-steps: its iterations (the registered config's cap) x 60
+    """The reference's budget of `task` in env-steps: its iterations (the catalog config's cap) x 60
     steps x 4,096 worlds."""
-    from humanoid_gym.registry import task_registry
+    from humanoid_gym.envs.catalog import CATALOG
 
-    _, train_cfg = task_registry.get_cfgs(task)
+    train_cfg = next(e.train_cfg for e in CATALOG if e.name == task)
     return int(train_cfg.runner.max_iterations) * REFERENCE_STEPS_PER_ENV * REFERENCE_WORLDS
 
 
