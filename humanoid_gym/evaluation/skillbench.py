@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 
 import yaml
 
+from humanoid_gym.envs.catalog import CATALOG
 from humanoid_gym.evaluation.tables import env_steps_text, error_cell, falls_cell, markdown_grid
 from humanoid_gym.utils import hardware, runs
 
@@ -34,8 +35,6 @@ HEADER = ["task", "method", "iteration", "Error", "success", "falls", "Tilt [rad
 
 def skillbench_tasks(robot: str) -> list[str]:
     """The robot's SkillBench task names, in the catalog's (the paper's) order."""
-    from humanoid_gym.envs.catalog import CATALOG
-
     return [e.name for e in CATALOG if e.env_class.startswith("humanoid_gym.envs.tasks.")
             and e.robot is not None and e.robot.name == robot]
 
@@ -43,8 +42,6 @@ def skillbench_tasks(robot: str) -> list[str]:
 def reference_env_steps(task: str) -> int:
     """The reference's budget of `task` in env-steps: its iterations (the catalog config's cap) x 60
     steps x 4,096 worlds."""
-    from humanoid_gym.envs.catalog import CATALOG
-
     train_cfg = next(e.train_cfg for e in CATALOG if e.name == task)
     return int(train_cfg.runner.max_iterations) * REFERENCE_STEPS_PER_ENV * REFERENCE_WORLDS
 
