@@ -1,5 +1,5 @@
 task: h1_stepping
-started: '2026-12-24T16:36:34.126757'
+started: '2026-12-24T17:32:47.729581'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -279,7 +279,7 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 279
+    checkpoint: 1145
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
@@ -287,7 +287,7 @@ train:
     full_log_interval: 50
     idle_floor_env_steps: 100000000
     keep_checkpoints: 0
-    load_run: runs/h1_stepping/2026-12-24_14-34-27
+    load_run: runs/h1_stepping/2026-12-24_16-36-34
     logger: tensorboard
     max_iterations: 37503
     min_env_steps: 15000000
@@ -307,5 +307,5 @@ train:
     use_mirror_loss: false
 ended:
   how: interrupted
-  at: '2026-12-24T16:54:29'
-  env_steps: 30185472
+  at: '2026-12-24T17:52:25'
+  env_steps: 32765952
