@@ -29,7 +29,7 @@ from humanoid_gym.envs.base.config_layers import ConfigLayers, source_of
 from humanoid_gym.envs.base.legged_robot import LeggedRobot
 from humanoid_gym.envs.base.legged_robot_config import LeggedRobotCfg, LeggedRobotCfgPPO
 from humanoid_gym.evaluation.evaluator import STOP_RULES, Evaluator, StopRule
-from humanoid_gym.evaluation.protocol import apply_evaluation_overrides
+from humanoid_gym.evaluation.protocol import evaluation_config, training_randomisation_off
 from humanoid_gym.rl.distributed import local_device_and_seed
 from humanoid_gym.rl.methods import apply_method, method_label, run_tag, saved_method
 from humanoid_gym.rl.profiles import resolve_ppo_profile
@@ -271,8 +271,7 @@ def make_evaluator(env, train_cfg) -> tuple[Evaluator | None, StopRule | None]:
     if r.stop_rule == "none" or type(env).evaluation_error is LeggedRobot.evaluation_error:
         return None, None
     cfg = copy.deepcopy(env.cfg)
-    disable_training_randomisation(cfg)  # as evaluate.py: the tables' protocol, not training's noise
-    apply_evaluation_overrides(cfg, "paper")
+    evaluation_config(cfg, "paper")  # as evaluate.py: the tables' protocol, not training's noise
     cfg.env.num_envs = int(r.eval_worlds)
     threshold = cfg.evaluation.success_threshold
     print(building_line("the in-training evaluation", cfg, str(env.device)), flush=True)
@@ -403,13 +402,6 @@ def _for_training(args, method, skills, vision, layers) -> ResolvedRun:
 
 
 # ------------------------------------------------------------------------- rebuilding a trained run
-def disable_training_randomisation(env_cfg) -> None:
-    """The paper's evaluation protocol: observation noise, pushes and friction randomisation off."""
-    env_cfg.noise.add_noise = False
-    env_cfg.domain_rand.push_robots = False
-    env_cfg.domain_rand.randomize_friction = False
-
-
 def _rebuilt(args, protocol: str, default_num_envs: int, edit_env_cfg, layers) -> ResolvedRun:
     """A trained run's layers: the task's config classes, its saved config.yaml, the worlds, then
     (recorded as `protocol`) the training randomisation off and `edit_env_cfg`; make_env applies
@@ -419,7 +411,7 @@ def _rebuilt(args, protocol: str, default_num_envs: int, edit_env_cfg, layers) -
     env_cfg.env.num_envs = default_num_envs
     if layers is not None:
         layers.record("command line", env_cfg)
-    disable_training_randomisation(env_cfg)
+    training_randomisation_off(env_cfg)
     if edit_env_cfg is not None:
         edit_env_cfg(env_cfg)
     if layers is not None:
@@ -457,8 +449,7 @@ def skill_file_in_its_env(path: str, world, protocol: str = "paper", terrain: st
         raise UserError(f"--skill={path}: its run trained task '{task}', which is not registered here "
                         "(--import the module that registers it)")
     env_cfg, _ = task_registry.get_cfgs(task)
-    disable_training_randomisation(env_cfg)
-    apply_evaluation_overrides(env_cfg, protocol, terrain, command)
+    evaluation_config(env_cfg, protocol, terrain, command)
     env, env_cfg = task_registry.make_env(task, world, env_cfg)
     entry = resolve_skills({skill: {"file": path, "clamp": [-1.0, 1.0]}}, robot, env.num_actions)
     return task, env, env_cfg, load_skill(skill, entry[skill], robot, env.num_actions)

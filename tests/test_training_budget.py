@@ -211,14 +211,12 @@ def test_every_task_has_an_idle_level_and_an_untouched_box_is_it():
 
     from humanoid_gym.envs.tasks.task_env import TaskEnv
     from humanoid_gym.evaluation.evaluator import Evaluator
-    from humanoid_gym.evaluation.protocol import apply_evaluation_overrides
-    from humanoid_gym.registry import disable_training_randomisation
+    from humanoid_gym.evaluation.protocol import evaluation_config
 
     tasks = [n for n in task_registry.task_names() if issubclass(task_registry.get_task_class(n), TaskEnv)]
     assert len(tasks) >= 24 and all(task_registry.get_task_class(n).idle_by_doing_nothing for n in tasks)
     cfg, _ = task_registry.get_cfgs("h1_boxpush")
-    disable_training_randomisation(cfg)
-    apply_evaluation_overrides(cfg, "paper")
+    evaluation_config(cfg, "paper")
     cfg.sim.backend = "mujoco"
     env, _ = task_registry.make_env("h1_boxpush", SimpleNamespace(num_envs=2, device="cpu", seed=1), cfg)
     idle = Evaluator(env, rollouts=2).idle_error()

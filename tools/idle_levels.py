@@ -15,8 +15,7 @@ TASKS = ("farreach", "buttonpress", "cabinetclose", "footballshoot", "boxpush", 
 
 def main() -> None:
     from humanoid_gym.evaluation.evaluator import idle_error
-    from humanoid_gym.evaluation.protocol import apply_evaluation_overrides
-    from humanoid_gym.registry import disable_training_randomisation
+    from humanoid_gym.evaluation.protocol import evaluation_config
     from humanoid_gym.utils import task_registry
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -29,8 +28,7 @@ def main() -> None:
     for name in TASKS:
         task = f"{args.robot}_{name}"
         cfg, _ = task_registry.get_cfgs(task)
-        disable_training_randomisation(cfg)
-        apply_evaluation_overrides(cfg, "paper")
+        evaluation_config(cfg, "paper")
         cfg.sim.backend = args.backend
         env, _ = task_registry.make_env(task, SimpleNamespace(num_envs=args.num_envs, device="cpu", seed=1), cfg)
         print(f"| {task} | {idle_error(env, args.rollouts):.3f} | {cfg.evaluation.success_threshold:g} |", flush=True)

@@ -14,6 +14,23 @@ PROTOCOLS = ("paper", "strict")  # the config groups evaluation.paper / evaluati
 TERRAINS = ("rough", "flat")
 
 
+def training_randomisation_off(env_cfg) -> None:
+    """What no evaluation or replay of a trained policy keeps of training: observation noise, pushes
+    and friction randomisation."""
+    env_cfg.noise.add_noise = False
+    env_cfg.domain_rand.push_robots = False
+    env_cfg.domain_rand.randomize_friction = False
+
+
+def evaluation_config(env_cfg, protocol: str = "paper", terrain: str | None = None,
+                      command: list[float] | None = None) -> None:
+    """`env_cfg` as `protocol` evaluates it: training's randomisation off, then the task's and the
+    protocol's overrides, --terrain and --command (apply_evaluation_overrides). The one edit every
+    evaluation makes: evaluate.py's, training's periodic one, a shipped skill's, the idle levels."""
+    training_randomisation_off(env_cfg)
+    apply_evaluation_overrides(env_cfg, protocol, terrain, command)
+
+
 def apply_evaluation_overrides(env_cfg, protocol: str = "paper", terrain: str | None = None,
                                command: list[float] | None = None) -> None:
     """The task's evaluation overrides, then the protocol's (`evaluation.paper` / `.strict`), then
