@@ -25,9 +25,6 @@ class BoxPushCfg(BoxTaskCfg):
         dy = [-0.5, 0.5]
         max_abs_y = 0.7  # stay on the table (half width 0.75 − half the box)
 
-    class evaluation(BoxTaskCfg.evaluation):
-        success_threshold = 0.05
-
 
 class BoxPushCfgPPO(TaskCfgPPO):
     class runner(TaskCfgPPO.runner):

@@ -28,9 +28,6 @@ class BoxTransferCfg(BoxTaskCfg):
             box_pos = 5.0
             wrist_box_distance = 1.0
 
-    class evaluation(BoxTaskCfg.evaluation):
-        success_threshold = 0.05
-
 
 class BoxTransferCfgPPO(TaskCfgPPO):
     class runner(TaskCfgPPO.runner):

@@ -24,9 +24,6 @@ class ButtonPressCfg(TaskCfg):
             wrist_button_distance = 5.0
             right_arm_default = 0.5
 
-    class evaluation(TaskCfg.evaluation):
-        success_threshold = 0.05
-
 
 class ButtonPressCfgPPO(TaskCfgPPO):
     class policy(TaskCfgPPO.policy):

@@ -34,7 +34,6 @@ class FarReachCfg(TaskCfg):
             wrist_pos = 5.0
 
     class evaluation(TaskCfg.evaluation):
-        success_threshold = 0.05
         overrides = {"goals": {"resampling_time": 5.0}}
 
         class paper(TaskCfg.evaluation.paper):

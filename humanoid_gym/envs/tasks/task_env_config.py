@@ -17,7 +17,9 @@ class TaskCfg(LeggedRobotCfg):
             pass
 
     class evaluation(LeggedRobotCfg.evaluation):
-        success_threshold = 0.05  # a rollout succeeds when evaluation_error() is below this
+        # a rollout succeeds when evaluation_error() is below this: the paper's 0.05 m of FarReach,
+        # ButtonPress, BoxPush and BoxTransfer; the other tasks set their own
+        success_threshold = 0.05
 
         class paper(LeggedRobotCfg.evaluation.paper):
             # the reference evaluated every task but FarReach on 2.5 s episodes (trained on 8 s)
