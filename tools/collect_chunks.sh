@@ -37,6 +37,10 @@ PY
 fi
 # a run folder's name without its date stamp (YYYY-MM-DD_HH-MM-SS, perhaps -2, ...): the method and run name
 method_tag() { sed -E 's/^[0-9]{4}-[0-9]{2}-[0-9]{2}_[0-9]{2}-[0-9]{2}-[0-9]{2}(-[0-9]+)?//' <<< "$1"; }
+# a call of gpu_runs.sh brings its runs' archives back in bundle_<k>.tar files
+if ls "$from"/bundle_*.tar > /dev/null 2>&1; then
+  unpacked=$(mktemp -d); for b in "$from"/bundle_*.tar; do tar xf "$b" -C "$unpacked"; done; from=$unpacked
+fi
 for tgz in "$from"/*.tgz; do
   [ -e "$tgz" ] || continue
   task=$(basename "$tgz" .tgz); task=${task%%_[0-9][0-9][0-9][0-9]-*}; task=${task%%__*}  # <task>.tgz, <task>_<run>.tgz or <task>__<method>.tgz

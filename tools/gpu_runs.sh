@@ -39,7 +39,7 @@ tag_of() { local t="${1//:/_}"; echo "${t//+/__}"; }  # log and archive names of
 suffix_of() { [ -n "$(method_of "$1")" ] && { echo "_$(method_of "$1")"; return; }; run_of "$1" | sed -E 's/^[0-9_-]{19}(-[0-9]+)?//'; }
 
 pack() {
-  local out="$OUT/progress.txt"
+  local out="$OUT/progress.txt" packed; packed=$(mktemp -d)
   nvidia-smi --query-gpu=name,utilization.gpu,memory.used,memory.total --format=csv,noheader > "$out" 2>&1
   for e in $TASKS; do
     local run last t; t=$(task_of "$e")
@@ -50,9 +50,21 @@ pack() {
     [ -n "$run" ] || continue
     last=$(ls "$run" | grep -E '^model_[0-9]+\.pt$' | sort -t_ -k2 -n | tail -1)
     [ -n "$last" ] || continue
-    local name; name=$(basename "$run")
-    (cd "$run/.." && tar czf "$OUT/$(tag_of "$e").tgz" "$name/config.yaml" "$name/$last" $(ls -d "$name"/events.out.tfevents.* 2>/dev/null))
+    local name stage; name=$(basename "$run"); stage=$(mktemp -d)
+    # the networks only (tools/slim_chunk.py: what collect_chunks.sh commits anyway), so that a dozen
+    # runs fit the few files of 16 MiB a call brings back
+    mkdir "$stage/$name" && cp "$run/config.yaml" "$run/$last" "$stage/$name/" && cp "$run"/events.out.tfevents.* "$stage/$name/" 2>/dev/null
+    python3 tools/slim_chunk.py "$stage/$name/$last" > /dev/null 2>&1 || cp "$run/$last" "$stage/$name/"
+    (cd "$stage" && tar czf "$packed/$(tag_of "$e").tgz" "$name") && rm -rf "$stage"
   done
+  # $OUT takes 8 files: the runs' archives go in bundle_<k>.tar of at most ~14 MB each
+  local k=1 size=0 f
+  for f in "$packed"/*.tgz; do
+    [ -e "$f" ] || continue
+    if [ "$size" -gt 0 ] && [ $((size + $(stat -c %s "$f"))) -gt 14000000 ]; then k=$((k + 1)); size=0; fi
+    tar rf "$OUT/bundle_$k.tar" -C "$packed" "$(basename "$f")"; size=$((size + $(stat -c %s "$f")))
+  done
+  rm -rf "$packed"
   cat "$out"
 }
 
