@@ -13,7 +13,7 @@ import torch
 from tensordict import TensorDict
 
 from humanoid_gym.envs import observations as obs_fn
-from humanoid_gym.envs.skills.contract import CLOCK_GROUP
+from humanoid_gym.envs.base.clock import CLOCK_GROUP
 
 
 class ObservationGroups:

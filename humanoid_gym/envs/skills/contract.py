@@ -15,6 +15,8 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+from humanoid_gym.envs.base.clock import CLOCK_DIM, CLOCK_GROUP  # noqa: F401 (the contract's names too)
+
 
 class SkillGoal(NamedTuple):
     dim: int
@@ -22,9 +24,6 @@ class SkillGoal(NamedTuple):
     meaning: str
     clock: bool = False  # may its goal end with the gait clock
 
-
-CLOCK_GROUP = "gait_clock"  # the observation group every env hands out: (n, CLOCK_DIM)
-CLOCK_DIM = 2
 
 
 # Default clamps (§9.3), the reference's in every task. Walking's subgoal is in scaled command units
