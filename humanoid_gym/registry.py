@@ -436,7 +436,7 @@ def skill_file_in_its_env(path: str, world, protocol: str = "paper", terrain: st
     trained (recorded in the file; older files: `<robot>_<skill>`), built from today's config
     classes with `protocol`'s settings; `world` carries num_envs, device, seed (and optionally
     threads, backend) as make_env takes them; `task`, where the user named one, must be the file's.
-    evaluate.py --skill, the shipped-skill tests and tools/squeeze_probe.py share it."""
+    evaluate.py --skill, the shipped-skill tests and lab/squeeze_probe.py share it."""
     record = runs.load_checkpoint(path, map_location="cpu")  # read once: its skill, robot and task
     if record.get("format") != SKILL_FORMAT:
         raise UserError(f"--skill={path} is not a skill file ({SKILL_FORMAT}): write one with export_skill.py")

@@ -75,7 +75,7 @@ def test_ruff_finds_nothing():
     """ruff.toml's rules (pyflakes, pycodestyle at 140 columns, import order) over the package, tests and tools."""
     if importlib.util.find_spec("ruff") is None:
         pytest.skip("ruff is in the dev extra: pip install -e '.[dev]'")
-    out = subprocess.run([sys.executable, "-m", "ruff", "check", "--output-format=concise", "humanoid_gym", "tests", "tools"],
+    out = subprocess.run([sys.executable, "-m", "ruff", "check", "--output-format=concise", "humanoid_gym", "tests", "tools", "lab"],
                          capture_output=True, text=True, cwd=ROOT)
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-1000:]
 

@@ -1,5 +1,5 @@
 """The contact model of held objects: a package squeezed between two boxes stays where it is held,
-and one standing on the ground does not sink into it (tools/contact_squeeze.py prints the table of
+and one standing on the ground does not sink into it (lab/contact_squeeze.py prints the table of
 the models tried). The scene takes the config classes' cone, impratio and package friction."""
 
 import math
@@ -9,7 +9,7 @@ import pytest
 import torch
 
 from humanoid_gym.utils import task_registry
-from tools.contact_squeeze import project_model, squeeze, stand
+from lab.contact_squeeze import project_model, squeeze, stand
 
 
 @pytest.mark.parametrize("task", ["h1_packagelift", "h1_packagecarry", "h1_boxtransfer"])

@@ -103,9 +103,9 @@ def test_collect_chunks_keeps_one_chunk_per_task_and_method(tmp_path):
     import torch
 
     project = tmp_path / "project"
-    (project / "tools").mkdir(parents=True)
+    (project / "lab").mkdir(parents=True)
     for tool in ("collect_chunks.sh", "slim_chunk.py"):
-        shutil.copy(os.path.join(root, "tools", tool), project / "tools")
+        shutil.copy(os.path.join(root, "lab", tool), project / "lab")
 
     def run_folder(parent, name, iteration, resume=False):
         folder = parent / name
@@ -117,7 +117,7 @@ def test_collect_chunks_keeps_one_chunk_per_task_and_method(tmp_path):
         return folder
 
     def collect(folder):
-        subprocess.run(["bash", str(project / "tools" / "collect_chunks.sh"), str(folder)], check=True, capture_output=True)
+        subprocess.run(["bash", str(project / "lab" / "collect_chunks.sh"), str(folder)], check=True, capture_output=True)
         return sorted(p.name for p in (project / "runs" / "h1_packagelift").iterdir())
 
     logs = tmp_path / "logs" / "h1_packagelift"
@@ -137,10 +137,10 @@ def test_collect_chunks_keeps_one_chunk_per_task_and_method(tmp_path):
     # a chunk keeps its networks, iteration and env-steps, not the optimiser state
     chunk = torch.load(project / "runs" / "h1_packagelift" / "2026-01-02_00-00-00-2_skillblender" / "model_9.pt")
     assert chunk["iter"] == 9 and chunk["infos"]["env_steps"] == 10 and "optimizer_state_dict" not in chunk
-    # what tools/gpu_runs.sh packs for an entry `task+method` (a method from scratch): <task>__<method>.tgz
+    # what lab/gpu_runs.sh packs for an entry `task+method` (a method from scratch): <task>__<method>.tgz
     import tarfile
 
-    tags = subprocess.run(["bash", "-c", f"source <(sed -n '/^task_of()/,/^suffix_of()/p' {root}/tools/gpu_runs.sh); "
+    tags = subprocess.run(["bash", "-c", f"source <(sed -n '/^task_of()/,/^suffix_of()/p' {root}/lab/gpu_runs.sh); "
                            "e=h1_packagelift+ppo; echo $(task_of $e) $(tag_of $e) $(suffix_of $e)"],
                           check=True, capture_output=True, text=True).stdout.split()
     assert tags == ["h1_packagelift", "h1_packagelift__ppo", "_ppo"]
@@ -163,9 +163,9 @@ def test_collect_chunks_keeps_the_curve_of_a_run_resumed_here_several_times(tmp_
 
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     project = tmp_path / "project"
-    (project / "tools").mkdir(parents=True)
+    (project / "lab").mkdir(parents=True)
     for tool in ("collect_chunks.sh", "slim_chunk.py"):
-        shutil.copy(os.path.join(root, "tools", tool), project / "tools")
+        shutil.copy(os.path.join(root, "lab", tool), project / "lab")
     logs = tmp_path / "logs" / "h1_boxpush"
     unrelated = logs / "2025-12-31_00-00-00_ppo"  # an older run of the same method that no one resumed
     before = None
@@ -179,7 +179,7 @@ def test_collect_chunks_keeps_the_curve_of_a_run_resumed_here_several_times(tmp_
         torch.save({"actor_state_dict": {"w": torch.ones(3)}, "iter": 1, "infos": {"env_steps": 1}}, folder / "model_1.pt")
         # the second resume names its run by path, as --load_run=logs/<task>/<run> does
         before = str(folder) if name == "2026-01-01_00-00-00_ppo" else name
-    subprocess.run(["bash", str(project / "tools" / "collect_chunks.sh"), str(logs / "2026-01-01_02-00-00_ppo")],
+    subprocess.run(["bash", str(project / "lab" / "collect_chunks.sh"), str(logs / "2026-01-01_02-00-00_ppo")],
                    check=True, capture_output=True)
     chunk = project / "runs" / "h1_boxpush" / "2026-01-01_02-00-00_ppo"
     assert sorted(p.name for p in chunk.glob("events.out.tfevents.*")) == [

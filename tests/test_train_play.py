@@ -151,7 +151,7 @@ def test_two_iteration_training_on_the_other_robots(logs_root, task):
 
 
 def test_a_chunk_without_optimiser_state_resumes(logs_root, capsys):
-    from tools.slim_chunk import slim
+    from lab.slim_chunk import slim
 
     run = run_train("--max_iterations=1", "--run_name=first")
     before, after = slim(os.path.join(run, "model_0.pt"))

@@ -4,7 +4,7 @@ The config classes hold the reference's settings, made for thousands of GPU worl
 mini-batches of each 24-step rollout. On a CPU core with ~128 worlds a mini-batch is 768 samples,
 the adaptive learning rate falls to its 1e-5 floor within the first update and stays there (80-90 %
 of iterations in the committed CPU runs), and the update takes 70 % of an iteration. In the
-docs/cpu_training.md's table (tools/cpu_profiles.py) the profiles tried learn alike per minute of wall-clock; "cpu"
+docs/cpu_training.md's table (lab/cpu_profiles.py) the profiles tried learn alike per minute of wall-clock; "cpu"
 is chosen for its 1.75x env-steps per minute, with its learning rate never at the floor.
 
 A new run resolves "auto" (the default) to "cpu" on a CPU device and "reference" elsewhere; the

@@ -236,7 +236,7 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
             if diffs:
                 raise UserError(f"checkpoint {path} does not fit this env ({part}): " + "; ".join(diffs))
         if load_cfg is None and "optimizer_state_dict" not in loaded:
-            # a committed chunk (tools/collect_chunks.sh) keeps the networks only: Adam starts afresh
+            # a committed chunk (lab/collect_chunks.sh) keeps the networks only: Adam starts afresh
             load_cfg = {"actor": True, "critic": True, "iteration": True, "rnd": True}
             if for_training:
                 print(f"note: {os.path.basename(path)} holds no optimiser state; the optimiser starts afresh", flush=True)

@@ -207,7 +207,7 @@ class LeggedRobotCfg(BaseConfig):
         use_graphs = True
         # On CUDA, record the whole policy step (torch + physics) as one CUDA graph, replayed from
         # the fourth step: 3-5x the eager env step on an H200 (docs/gpu.md), the same physics as
-        # eager within the GPU's own run-to-run drift (tools/check_step_graph.py). False: eager
+        # eager within the GPU's own run-to-run drift (lab/check_step_graph.py). False: eager
         # (benchmark.py --eager). Off the GPU only the physics is a captured graph.
         capture_env_step = True
 

@@ -40,7 +40,7 @@ class ReachingCfgPPO(LeggedRobotCfgPPO):
 class ReachingWideCfg(ReachingCfg):
     """Reaching trained for grasping between the hands (PackageLift, PackageCarry): a departure.
     The reference's targets (0.25 m from home, each wrist kept 0.10 m outside its home) leave the
-    wrists short of a 0.1 m package's faces (tools/lift_reach_probe.py); here targets fill the shell
+    wrists short of a 0.1 m package's faces (lab/lift_reach_probe.py); here targets fill the shell
     from 0.05 to 0.30 m and reach 0.15 m inward (each wrist stays on its own side of the midline; a run
     with 0.18 m ended its episodes on the elbow meeting the torso, tools/termination_census.py).
     Down and forward stay the reference's 0.25 m: standing, the arm reaches no lower (the hanging

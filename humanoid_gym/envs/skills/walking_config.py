@@ -21,7 +21,7 @@ class WalkingCfg(LeggedRobotCfg):
         mesh_type = "heightfield"
 
     class sim(LeggedRobotCfg.sim):
-        # rough ground (tools/contact_budget.py, random full-clip actions, 32 worlds, 3 s): contacts
+        # rough ground (lab/contact_budget.py, random full-clip actions, 32 worlds, 3 s): contacts
         # per world p99 8 (H1) / 20 (G1) / 9 (H1-2), max 60, pooled over worlds; constraint rows p99
         # 33, max 59, so njmax stays 192 (the one world past it, at 256 too, was blowing up: a bad world)
         nconmax = 48

@@ -55,7 +55,7 @@ class BoxTaskCfg(TaskCfg):
         # its contacts' parameters are its own (priority above the robot's 0 and 1), and hard: with
         # MuJoCo's defaults averaged with the wrists' a package squeezed at 30 N crept out at 48 mm/s
         # with the wrists 50 mm inside it (friction 5), 6 mm/s at friction 1; with these 0.4 mm/s,
-        # 0.6 mm (tools/contact_squeeze.py, tests/test_contact_model.py)
+        # 0.6 mm (lab/contact_squeeze.py, tests/test_contact_model.py)
         contact_priority = 2
         contact_solimp = [0.999, 0.9999, 0.001]
         spawn_x = [0.55, 0.65]  # world position of the centre at reset

@@ -3,7 +3,7 @@ same task side by side, one core each, for the same minutes, then a table of the
 Error of training's own evaluations (Eval/error: 20 rollouts on 4 worlds, training randomisation
 off, as evaluate.py) against wall-clock and env-steps.
 
-    python tools/cpu_profiles.py --task=h1_reaching --profiles=reference,cpu --minutes=15
+    python lab/cpu_profiles.py --task=h1_reaching --profiles=reference,cpu --minutes=15
 
 Each run is train.py --profile=<name> --num_envs=128 --device=cpu (one thread, niced), stopped by
 SIGINT after --minutes; the profiles are rl/profiles.py's. Two runs at a time (the machine's two

@@ -1,6 +1,6 @@
 """GPU probe: which part of the env step breaks torch's RNG inside a whole-step CUDA graph.
 
-    python tools/graph_rng_probe.py      # on a CUDA machine; prints one line per case
+    python lab/graph_rng_probe.py      # on a CUDA machine; prints one line per case
 
 Cases: torch.rand alone in torch.cuda.graph on a side stream; the same after a warp kernel recorded
 with wp.ScopedCapture(external=True) on that stream; the env's CapturedStep with the traceback kept.

@@ -1,6 +1,6 @@
 """Shrink a committed chunk's TensorBoard events to the curves the README and the stop rule use
 (Eval/*, mean reward and episode length, learning rate, Task/error), wall-clock kept, so runs/
-stays small enough for a lent-GPU call:  python tools/slim_events.py runs/<task>/<run>"""
+stays small enough for a lent-GPU call:  python lab/slim_events.py runs/<task>/<run>"""
 
 from __future__ import annotations
 

@@ -1,8 +1,8 @@
 """Drop the optimiser state from a committed chunk's checkpoint (two thirds of a PPO checkpoint): the
 networks, iteration and env-steps stay, and a resume starts Adam afresh (rl/runner.Runner.load says so).
-tools/collect_chunks.sh runs it on every chunk it commits, so runs/ stays small enough for a lent-GPU call.
+lab/collect_chunks.sh runs it on every chunk it commits, so runs/ stays small enough for a lent-GPU call.
 
-    python tools/slim_chunk.py runs/<task>/<run>/model_<it>.pt [...]
+    python lab/slim_chunk.py runs/<task>/<run>/model_<it>.pt [...]
 """
 
 from __future__ import annotations

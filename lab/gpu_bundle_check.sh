@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Here, before a GPU machine is asked for: is the bundle (../shared/device/prepare.sh) whole, and does
 # every call that carries one part of it, plus the tracked tree, fit the 64 MiB a call may carry?
-#   bash tools/gpu_bundle_check.sh        exit 0 and one line "bundle ok ..." or the first problem
+#   bash lab/gpu_bundle_check.sh        exit 0 and one line "bundle ok ..." or the first problem
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fail() { echo "bundle: $*"; exit 1; }
@@ -20,7 +20,7 @@ for w in mujoco mujoco_core mujoco_warp rsl_rl_lib tensordict pyvers gitpython g
 done
 warp=$(cat $(pieces) | xz -d | tar xO ./warp/config.py 2>/dev/null | grep -oP '^version\s*(:\s*str)?\s*=\s*"\K[^"]+' || true)
 # what every call carries besides the bundle part: tracked and untracked (not ignored) files, and the
-# source snapshot .gpuSrc/ when one is made (tools/gpu_runs.sh's header)
+# source snapshot .gpuSrc/ when one is made (lab/gpu_runs.sh's header)
 tree=$( (git ls-files -z -c -o --exclude-standard | xargs -0 du -cb 2>/dev/null || true) | awk '$2 == "total" {s += $1} END {print s + 0}')
 [ -d .gpuSrc ] && tree=$(( tree + $(du -sb .gpuSrc | cut -f1) ))
 biggest=0; for d in "${parts[@]}"; do s=$(du -sb "$d" | cut -f1); [ "$s" -gt "$biggest" ] && biggest=$s; done

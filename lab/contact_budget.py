@@ -1,6 +1,6 @@
 """Contacts and constraint rows per world that a scene needs, under random actions.
 
-    python tools/contact_budget.py --task=h1_walking --num_envs=4096 --seconds=5
+    python lab/contact_budget.py --task=h1_walking --num_envs=4096 --seconds=5
 
 Steps the env with random joint targets (the whole action clip, the harshest case) and prints,
 over every step: contacts per world (mean, p99, max), constraint rows per world (nefc: mean,

@@ -1,7 +1,7 @@
 """Sanity check of a skill on the GPU: PPO for a time budget, then the evaluation protocol on the
 first and the last checkpoint.
 
-    python tools/skills_gpu_check.py h1_reaching 150 [out_dir] [device]
+    python lab/skills_gpu_check.py h1_reaching 150 [out_dir] [device]
 """
 
 import contextlib

@@ -5,7 +5,7 @@ SQUEEZE m from the robot's midline, FORWARD m ahead of and 0.1 m under their hom
 each wrist's final |y| from the midline. A 0.1 m package (PackageLift) is gripped when a forearm's
 box (±0.03 m) reaches its face, i.e. a wrist within 0.08 m of the midline.
 
-    python tools/squeeze_probe.py [--reaching=wide | --reaching=FILE] [--worlds=4]
+    python lab/squeeze_probe.py [--reaching=wide | --reaching=FILE] [--worlds=4]
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 item 1): env-steps/s of one h1_reaching run alone, of two runs side by side, and of one run beside
 the test suite, each with train.py's defaults (one thread, `sim.threads`).
 
-    python tools/cpu_threads.py [--seconds=150] [--backend=mujoco] [--tests="tests/test_skills.py"]
+    python lab/cpu_threads.py [--seconds=150] [--backend=mujoco] [--tests="tests/test_skills.py"]
 
 Each run is train.py --num_envs=128 --device=cpu for --seconds (SIGINT), started without
 OMP_NUM_THREADS in its environment, so the figure is what a user gets; the rate is the median of

@@ -3,10 +3,10 @@ heightfield, stepped by plain MuJoCo (mujoco.mj_step) and by MuJoCo Warp (CPU de
 same initial states, printing the worst contact depth per step in each and when the first bogus
 contact (deeper than --bogus) appears.
 
-    python tools/heightfield_contact_repro.py                  # 100 m from the centre: warp -10 to -20 m
-    python tools/heightfield_contact_repro.py --at=-30,-25     # 39 m: about -1 m
-    python tools/heightfield_contact_repro.py --at=0,0         # at the centre: as plain MuJoCo, ~1-2 cm
-    python tools/heightfield_contact_repro.py --hfield_half=8 --at=4,4   # one 16 m terrain piece
+    python lab/heightfield_contact_repro.py                  # 100 m from the centre: warp -10 to -20 m
+    python lab/heightfield_contact_repro.py --at=-30,-25     # 39 m: about -1 m
+    python lab/heightfield_contact_repro.py --at=0,0         # at the centre: as plain MuJoCo, ~1-2 cm
+    python lab/heightfield_contact_repro.py --hfield_half=8 --at=4,4   # one 16 m terrain piece
 
 The heightfield is like the project's (0.1 m cells, 0.5 m base, 210 m across as the 20 x 20
 walking grid with its border), flat or with the rough tiles' uniform noise (--noise). MuJoCo Warp

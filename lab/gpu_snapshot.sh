@@ -2,7 +2,7 @@
 # Here: a snapshot of one commit (default HEAD) in .gpuSrc/ (git-ignored), for GPU calls made while the
 # working tree is mid-change: the carried tree is the working tree, so a half-edited file would
 # otherwise reach the machine. runs/ stays out (the carried tree has it already: link it on the machine).
-#   bash tools/gpu_snapshot.sh [COMMIT]        then on the machine: cd .gpuSrc && ln -sfn ../runs runs && ...
+#   bash lab/gpu_snapshot.sh [COMMIT]        then on the machine: cd .gpuSrc && ln -sfn ../runs runs && ...
 set -euo pipefail
 cd "$(dirname "$0")/.."
 commit=${1:-HEAD}

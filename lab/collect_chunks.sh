@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Makes a run the committed chunk that the next GPU machine (or the CPU) continues; then commit runs/.
-#   bash tools/collect_chunks.sh FILES_AT            the <task>.tgz that a call of tools/gpu_runs.sh returned
-#   bash tools/collect_chunks.sh logs/<task>/<run>   a run trained here (e.g. on the CPU)
+#   bash lab/collect_chunks.sh FILES_AT            the <task>.tgz that a call of lab/gpu_runs.sh returned
+#   bash lab/collect_chunks.sh logs/<task>/<run>   a run trained here (e.g. on the CPU)
 # runs/<task>/<run>/ keeps one run per task and method (the run folder's name after its date stamp:
 # '' for a skill, _skillblender, _ppo, _skillblender_wo_walking, ...): the newest checkpoint
 # (networks, iteration, env-steps; its optimiser state dropped), its config.yaml, and the TensorBoard
@@ -64,8 +64,8 @@ for tgz in "$from"/*.tgz; do
     rm -rf "$old"
   done
   rm -rf "runs/$task/$name" && mkdir -p "runs/$task" && mv "$tmp/$name" "runs/$task/" && rm -rf "$tmp"
-  # the networks only (tools/slim_chunk.py): a resume starts the optimiser afresh, and runs/ fits a GPU call
-  python3 tools/slim_chunk.py runs/"$task"/"$name"/model_*.pt > /dev/null \
-    || echo "$task: could not drop the optimiser state (no torch here?): run tools/slim_chunk.py before committing"
+  # the networks only (lab/slim_chunk.py): a resume starts the optimiser afresh, and runs/ fits a GPU call
+  python3 lab/slim_chunk.py runs/"$task"/"$name"/model_*.pt > /dev/null \
+    || echo "$task: could not drop the optimiser state (no torch here?): run lab/slim_chunk.py before committing"
   echo "$task: runs/$task/$name/$(ls "runs/$task/$name" | grep -E '^model_' | sort -t_ -k2 -n | tail -1)"
 done

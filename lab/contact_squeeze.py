@@ -1,6 +1,6 @@
 """How hard the contacts of a held object are (MuJoCo's C engine, the scene's 5 ms step and solver):
 
-    python tools/contact_squeeze.py      # prints a table, one row per contact model
+    python lab/contact_squeeze.py      # prints a table, one row per contact model
 
 Squeeze: a 2 kg package 0.1 m thick held in the air between two boxes pressed together at 30 N each
 (slide joints, motors), 2 s: the boxes' deepest penetration into the package and the package's creep

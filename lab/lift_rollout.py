@@ -9,7 +9,7 @@ higher (and --squeeze m further inward), over --ramp s; with --track they hold t
 were across the package instead (closed loop); with --arms_to_reaching the reaching skill also gets
 every arm and torso joint: can the policy's own grip lift the package if it stands up?
 
-    python tools/lift_rollout.py --load_run=<run> [--task=h1_packagelift] [--checkpoint=-1] [--worlds=8]
+    python lab/lift_rollout.py --load_run=<run> [--task=h1_packagelift] [--checkpoint=-1] [--worlds=8]
         [--stand_at=2.0 --stand_z=0.95 --raise=0.3 --squeeze=0.0 --ramp=0.0 --arms_to_reaching --track] [--partners]
 """
 

@@ -10,7 +10,7 @@ close the wrists came to their targets and to the package, and how far the packa
                  1-2 s hands close (±SQUEEZE, inside the faces, so the PD squeezes);
                  2-4 s hands rise by LIFT, standing up
 
-    python tools/lift_reach_probe.py [--reaching=wide | --reaching=FILE | --reaching_run=h1_reaching_wide/<run>]
+    python lab/lift_reach_probe.py [--reaching=wide | --reaching=FILE | --reaching_run=h1_reaching_wide/<run>]
 """
 
 from __future__ import annotations

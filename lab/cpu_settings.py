@@ -1,7 +1,7 @@
 """Which env count trains a skill fastest on this machine's CPU: the same wall-clock budget for each,
 then evaluate.py's paper protocol on the result, as one table (issue 20's CPU-settings table).
 
-    python tools/cpu_settings.py --task=h1_reaching --num_envs_list=32,64,128,256 --minutes=7
+    python lab/cpu_settings.py --task=h1_reaching --num_envs_list=32,64,128,256 --minutes=7
 
 Each run is train.py with the task's defaults and --num_envs, stopped by SIGINT after --minutes (it
 saves its last iteration), then evaluate.py (20 rollouts on 4 worlds, as every table in the README).
