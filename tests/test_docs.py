@@ -62,4 +62,4 @@ def test_the_readme_and_docs_links_lead_somewhere():
             elif anchor and target.endswith(".md") and anchor not in _anchors(target):
                 broken.append(f"{os.path.relpath(page, ROOT_DIR)}: {link} (no such heading)")
     assert not broken, "\n".join(broken)
-    assert len(open(pages[0]).read()) < 50_000  # the README: install, train, play, evaluate, test, results
+    assert len(open(pages[0]).read()) < 30_000  # the README: install, train, play, evaluate, test, results; the rest in docs/
