@@ -41,6 +41,14 @@ class SkillBlenderCfg(BaseConfig):
     class options:  # keyword arguments of the actor's pipeline (rl/baselines.py)
         pass
 
+    # A method's own rules, called by apply_method (a subclass overrides them, as HBCfg does)
+    def check_task(self, task: str) -> None:
+        """A UserError where the method is not defined for `task`."""
+
+    def frozen_skills(self, task: str, task_skills: dict) -> dict:
+        """The `policy.skills` the method's actor loads, from the task's (as --skills left them)."""
+        return {} if self.from_scratch else task_skills
+
 
 class PPOCfg(SkillBlenderCfg):
     """PPO from scratch: rsl_rl's MLPModel on the task observation, joint targets out (policy's
@@ -66,7 +74,23 @@ class HBCfg(SkillBlenderCfg):
     # fallback the run's folder name says (_hb_reaching_fallback). {"run": "h1_farreach/<run>"} or
     # {"file": PATH} choose one; their clamp, if not given, is the task's reaching clamp.
     low_level = {}
-    low_level_source = ""  # what apply_method chose: "farreach_ppo", "reaching_fallback" or "configured"
+    low_level_source = ""  # what frozen_skills chose: "farreach_ppo", "reaching_fallback" or "configured"
+
+    def check_task(self, task: str) -> None:
+        if task.endswith("_farreach"):
+            raise UserError("hb is not defined for farreach: its frozen low level is the FarReach policy itself")
+
+    def frozen_skills(self, task: str, task_skills: dict) -> dict:
+        spec, self.low_level_source = copy.deepcopy(dict(self.low_level or {})), "configured"
+        if not spec:
+            farreach = newest_farreach_ppo_run(task.rsplit("_", 1)[0])
+            if farreach is not None:
+                clamp = farreach_goal_clamp(runs.load_config(os.path.join(logs_dir(), farreach)))
+                spec, self.low_level_source = {"run": farreach, "clamp": clamp}, "farreach_ppo"
+            else:
+                self.low_level_source = "reaching_fallback"
+        spec.setdefault("clamp", list(task_skills.get("reaching", {}).get("clamp", SKILL_GOALS["reaching"].clamp)))
+        return {"reaching": spec}
 
 
 class SequentialCfg(SkillBlenderCfg):
@@ -201,8 +225,7 @@ def apply_method(train_cfg, task: str, method: str | None = None, skills: list[s
         scratch = [n for n, c in METHODS.items() if c.from_scratch]
         raise UserError(f"task '{task}' is a skill, trained from scratch: it takes --method={' or '.join(scratch)} "
                         f"('{method}' composes the skills of a SkillBench task)")
-    if method == "hb" and task.endswith("_farreach"):
-        raise UserError("hb is not defined for farreach: its frozen low level is the FarReach policy itself")
+    cfg.check_task(task)
     if skills is not None or without:
         if not cfg.composes_skills:
             composers = [n for n, c in METHODS.items() if c.composes_skills]
@@ -215,19 +238,8 @@ def apply_method(train_cfg, task: str, method: str | None = None, skills: list[s
             raise UserError(f"--skills leaves no skill for '{task}'; its skills: {', '.join(task_skills)}")
         cfg.without = [s for s in task_skills if s not in kept]
         policy.skills = {s: task_skills[s] for s in kept}
-    if cfg.from_scratch and hasattr(policy, "skills"):
-        policy.skills = {}
-    elif method == "hb":
-        spec, cfg.low_level_source = copy.deepcopy(dict(cfg.low_level or {})), "configured"
-        if not spec:
-            farreach = newest_farreach_ppo_run(task.rsplit("_", 1)[0])
-            if farreach is not None:
-                clamp = farreach_goal_clamp(runs.load_config(os.path.join(logs_dir(), farreach)))
-                spec, cfg.low_level_source = {"run": farreach, "clamp": clamp}, "farreach_ppo"
-            else:
-                cfg.low_level_source = "reaching_fallback"
-        spec.setdefault("clamp", list(task_skills.get("reaching", {}).get("clamp", SKILL_GOALS["reaching"].clamp)))
-        policy.skills = {"reaching": spec}
+    if hasattr(policy, "skills"):
+        policy.skills = cfg.frozen_skills(task, dict(policy.skills))
     if cfg.actor_class_name:
         policy.actor_class_name = cfg.actor_class_name
     train_cfg.method = cfg
