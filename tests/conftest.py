@@ -49,3 +49,28 @@ def skill_env():
         return cache[task]
 
     return get
+
+
+@pytest.fixture(scope="session")
+def trained(tmp_path_factory):
+    """A logs folder holding one 1-iteration h1_walking run (2 CPU worlds); tests copy it (run_copy)
+    before breaking it."""
+    from humanoid_gym.scripts.train import train
+    from humanoid_gym.utils.cli import get_args
+
+    logs = tmp_path_factory.mktemp("trained") / "logs"
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setenv("HUMANOID_GYM_LOGS", str(logs))
+        run = train(get_args(argv=["--task=h1_walking", "--max_iterations=1", "--device=cpu", "--num_envs=2"]))
+    return logs, run
+
+
+@pytest.fixture()
+def run_copy(trained, tmp_path, monkeypatch):
+    """A private copy of the trained logs folder, as HUMANOID_GYM_LOGS; returns the run folder."""
+    import shutil
+
+    logs, run = trained
+    shutil.copytree(logs, tmp_path / "logs")
+    monkeypatch.setenv("HUMANOID_GYM_LOGS", str(tmp_path / "logs"))
+    return str(tmp_path / "logs" / "h1_walking" / os.path.basename(run))

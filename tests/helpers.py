@@ -48,3 +48,28 @@ def interrupt_after(argv: list[str], prefix: str, timeout: float, sig=None, **po
         if proc.poll() is None:
             proc.kill()
     return proc.returncode, out
+
+
+def one_error(result, *expected):
+    """A run_script result that is one `error:` line with exit status 2, containing each of `expected`."""
+    code, _, err = result
+    assert code == 2, err
+    assert len(err) == 1 and err[0].startswith("error: "), err
+    for text in expected:
+        assert text in err[0], err[0]
+    return err[0]
+
+
+def edit_saved(run, path, value):
+    """Set the dotted `path` of a run folder's config.yaml to `value` (a hand edit)."""
+    import os
+
+    import yaml
+
+    config = os.path.join(run, "config.yaml")
+    saved = yaml.safe_load(open(config))
+    group = saved
+    for key in path.split(".")[:-1]:
+        group = group[key]
+    group[path.split(".")[-1]] = value
+    yaml.safe_dump(saved, open(config, "w"), sort_keys=False)

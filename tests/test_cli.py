@@ -3,52 +3,20 @@ per-script help, quiet output, runs that can be moved, and -1 as the newest run.
 
 import os
 import re
-import shutil
 import subprocess
 import sys
 
 import pytest
 import torch
-import yaml
-from helpers import interrupt_after, run_script
+from helpers import one_error, run_script
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCRIPTS = os.path.join(ROOT, "humanoid_gym", "scripts")
 CPU = ["--device=cpu", "--num_envs=2"]
 
 
-def one_error(result, *expected):
-    code, _, err = result
-    assert code == 2, err
-    assert len(err) == 1 and err[0].startswith("error: "), err
-    for text in expected:
-        assert text in err[0], err[0]
-    return err[0]
 
 
-@pytest.fixture(scope="module")
-def trained(tmp_path_factory):
-    """A logs folder holding one 1-iteration h1_walking run; tests copy it before breaking it."""
-    from humanoid_gym.scripts.train import train
-    from humanoid_gym.utils.cli import get_args
-
-    logs = tmp_path_factory.mktemp("trained") / "logs"
-    with pytest.MonkeyPatch.context() as patch:
-        patch.setenv("HUMANOID_GYM_LOGS", str(logs))
-        run = train(get_args(argv=["--task=h1_walking", "--max_iterations=1", *CPU]))
-    return logs, run
-
-
-@pytest.fixture()
-def run_copy(trained, tmp_path, monkeypatch):
-    """A private copy of the trained logs folder, as HUMANOID_GYM_LOGS; returns the run folder."""
-    logs, run = trained
-    shutil.copytree(logs, tmp_path / "logs")
-    monkeypatch.setenv("HUMANOID_GYM_LOGS", str(tmp_path / "logs"))
-    return str(tmp_path / "logs" / "h1_walking" / os.path.basename(run))
-
-
-# ---------------------------------------------------------------------------------- bad flags
 @pytest.mark.parametrize("script", ["train", "play", "evaluate", "benchmark"])
 @pytest.mark.parametrize("value", ["0", "-5"])
 def test_non_positive_num_envs_is_one_line(script, value, logs_root, monkeypatch, capsys):
@@ -83,13 +51,6 @@ def test_a_misspelt_task_gets_did_you_mean(logs_root, monkeypatch, capsys):
               "unknown task 'H1_WALKING'; did you mean h1_walking?", "--import=")
 
 
-def test_load_run_naming_a_checkpoint_file_says_how_to_name_it(run_copy, monkeypatch, capsys):
-    checkpoint = sorted(f for f in os.listdir(run_copy) if f.startswith("model_"))[-1]
-    one_error(run_script("play", "--task=h1_walking", f"--load_run={os.path.join(run_copy, checkpoint)}", *CPU,
-                         monkeypatch=monkeypatch, capsys=capsys),
-              "names a run folder, not a checkpoint", f"--load_run={run_copy}", "--checkpoint=")
-
-
 def test_an_unwritable_log_folder_is_one_line_and_leaves_nothing(monkeypatch, capsys):
     # root may write anywhere on a normal disk; /proc takes no new folders, like a read-only mount
     monkeypatch.setenv("HUMANOID_GYM_LOGS", "/proc/humanoid_gym_logs")
@@ -98,76 +59,6 @@ def test_an_unwritable_log_folder_is_one_line_and_leaves_nothing(monkeypatch, ca
 
 
 # --------------------------------------------------------------------------- broken run files
-def _truncate(path):
-    with open(path, "rb") as f:
-        data = f.read()
-    with open(path, "wb") as f:
-        f.write(data[: len(data) // 3])
-
-
-@pytest.mark.parametrize("script, argv", [
-    ("play", ["--no_video", "--no_export", "--steps=1"]),
-    ("evaluate", ["--rollouts=1"]),
-    ("export_skill", []),
-    ("train", ["--resume", "--max_iterations=1"]),
-])
-def test_a_truncated_checkpoint_is_one_line(script, argv, run_copy, monkeypatch, capsys, tmp_path):
-    _truncate(os.path.join(run_copy, "model_0.pt"))
-    before = sorted(os.listdir(os.path.dirname(run_copy)))
-    # export_skill writes elsewhere: the shipped walking.pt it would refuse to replace is not the point here
-    flags = [f"--out={tmp_path / 'walking.pt'}"] if script == "export_skill" else CPU
-    one_error(run_script(script, "--task=h1_walking", *flags, *argv, monkeypatch=monkeypatch, capsys=capsys),
-              "model_0.pt cannot be read", "truncated")
-    assert sorted(os.listdir(os.path.dirname(run_copy))) == before  # no new run folder left behind
-
-
-def test_a_wrong_typed_config_value_names_the_key(run_copy, monkeypatch, capsys):
-    path = os.path.join(run_copy, "config.yaml")
-    saved = yaml.safe_load(open(path))
-    saved["env"]["control"]["decimation"] = "two"
-    yaml.safe_dump(saved, open(path, "w"), sort_keys=False)
-    one_error(run_script("play", "--task=h1_walking", "--no_video", *CPU, monkeypatch=monkeypatch, capsys=capsys),
-              "env.control.decimation", "'two'", "int")
-
-
-def test_a_wrong_typed_value_inside_a_mapping_names_the_key(run_copy, monkeypatch, capsys):
-    path = os.path.join(run_copy, "config.yaml")
-    saved = yaml.safe_load(open(path))
-    saved["env"]["init_state"]["default_joint_angles"]["hip_pitch"] = "minus"
-    yaml.safe_dump(saved, open(path, "w"), sort_keys=False)
-    one_error(run_script("play", "--task=h1_walking", "--no_video", *CPU, monkeypatch=monkeypatch, capsys=capsys),
-              "env.init_state.default_joint_angles.hip_pitch", "'minus'", "a number")
-
-
-def test_invalid_yaml_is_one_line(run_copy, monkeypatch, capsys):
-    with open(os.path.join(run_copy, "config.yaml"), "a") as f:
-        f.write("env: [unclosed\n")
-    one_error(run_script("evaluate", "--task=h1_walking", "--rollouts=1", *CPU, monkeypatch=monkeypatch, capsys=capsys),
-              "config.yaml is not valid YAML")
-
-
-def test_runs_store_project_paths_relative_and_old_absolute_paths_still_load(run_copy, monkeypatch, capsys):
-    path = os.path.join(run_copy, "config.yaml")
-    saved = yaml.safe_load(open(path))
-    assert saved["env"]["asset"]["file"] == os.path.join("resources", "robots", "h1", "h1.xml")
-    saved["env"]["asset"]["file"] = "/home/someone/old_checkout/resources/robots/h1/h1.xml"  # a moved repo
-    yaml.safe_dump(saved, open(path, "w"), sort_keys=False)
-    code, out, err = run_script("play", "--task=h1_walking", "--no_video", "--no_export", "--steps=2", *CPU,
-                                monkeypatch=monkeypatch, capsys=capsys)
-    assert code == 0, err
-    assert "played 2 steps" in out
-
-
-def test_newest_run_is_chosen_by_start_time_not_by_name(run_copy, monkeypatch):
-    from humanoid_gym.utils import runs
-
-    older = os.path.join(os.path.dirname(run_copy), "zz_copied_old_run")
-    shutil.copytree(run_copy, older)
-    saved = yaml.safe_load(open(os.path.join(older, "config.yaml")))
-    saved["started"] = "2020-01-01T00:00:00.000000"
-    yaml.safe_dump(saved, open(os.path.join(older, "config.yaml"), "w"), sort_keys=False)
-    assert runs.find_run("h1_walking", -1) == run_copy
-    assert runs.find_run("h1_walking", "-1") == run_copy
 
 
 def test_missing_skills_are_named_together_with_the_commands_that_make_them(logs_root, monkeypatch, capsys):
@@ -309,33 +200,6 @@ def test_train_flags_are_refused_before_torch_warp_or_mujoco_load(argv, expected
     assert loaded == "[]"
 
 
-def test_a_missing_run_lists_the_newest_runs_there(run_copy, monkeypatch, capsys):
-    root = os.path.dirname(run_copy)
-    for i, name in enumerate(["a_old", "b_old", "c_old", "d_old", "e_old", "f_old"]):
-        shutil.copytree(run_copy, os.path.join(root, name))
-        saved = yaml.safe_load(open(os.path.join(root, name, "config.yaml")))
-        saved["started"] = f"2020-01-0{i + 1}T00:00:00.000000"
-        yaml.safe_dump(saved, open(os.path.join(root, name, "config.yaml"), "w"), sort_keys=False)
-    code, _, err = run_script("play", "--task=h1_walking", "--load_run=nope", *CPU, monkeypatch=monkeypatch,
-                              capsys=capsys)
-    assert code == 2 and len(err) == 1
-    listed = err[0].split("the newest runs there: ")[1].split(", ")
-    assert listed == [os.path.basename(run_copy), "f_old", "e_old", "d_old", "c_old"]
-
-
-def test_a_newest_run_with_broken_yaml_is_called_so(run_copy, capsys):
-    from humanoid_gym.utils import runs
-
-    broken = os.path.join(os.path.dirname(run_copy), "broken")
-    shutil.copytree(run_copy, broken)
-    with open(os.path.join(broken, "config.yaml"), "a") as f:
-        f.write("env: [unclosed\n")
-    os.utime(os.path.join(broken, "config.yaml"))  # newest by its file time: its record cannot be read
-    assert runs.find_run("h1_walking", -1) == run_copy
-    out = capsys.readouterr().out
-    assert "config.yaml cannot be read as a run record: broken" in out and "killed" not in out
-
-
 def test_print_config_names_the_cpu_default_not_the_command_line(monkeypatch, capsys):
     code, out, err = run_script("train", "--task=h1_walking", "--device=cpu", "--print_config",
                                 monkeypatch=monkeypatch, capsys=capsys)
@@ -376,157 +240,6 @@ def test_view_without_the_viewer_extra_says_how_to_install_it(monkeypatch, capsy
               'pip install -e ".[viewer]"')
 
 
-def test_ctrl_c_saves_exits_130_and_a_drawn_seed_is_recorded(logs_root, monkeypatch, capsys):
-    from humanoid_gym.rl.logger import CompactLogger
-
-    log = CompactLogger.log
-
-    def ctrl_c_after_the_first_iteration(self, *args, **kwargs):
-        log(self, *args, **kwargs)
-        raise KeyboardInterrupt
-
-    monkeypatch.setattr(CompactLogger, "log", ctrl_c_after_the_first_iteration)
-    code, out, err = run_script("train", "--seed=-1", "--max_iterations=5", *CPU, monkeypatch=monkeypatch,
-                                capsys=capsys)
-    assert code == 130, err
-    assert not any("Traceback" in line for line in err), err
-    (run,) = (logs_root / "h1_walking").iterdir()
-    assert "model_0.pt" in os.listdir(run) and f"interrupted: saved {run / 'model_0.pt'}" in out
-    drawn = [line for line in out.splitlines() if line.startswith("seed: ")]
-    assert drawn == [f"seed: {drawn[0].split()[1]} (drawn for --seed=-1)"]
-    assert yaml.safe_load(open(run / "config.yaml"))["train"]["seed"] == int(drawn[0].split()[1])
-
-
-# ------------------------------------------------------------------------------- no NaN gets in
-@pytest.mark.parametrize("group, key, value, expected", [
-    ("rewards", "tracking_sigma", float("nan"), "'env.rewards.tracking_sigma' is nan"),
-    ("rewards.scales", "base_height", float("inf"), "'env.rewards.scales.base_height' is inf"),
-    ("sim", "dt", float("nan"), "'env.sim.dt' is nan"),
-    ("sim", "dt", 0.0, "'env.sim.dt' must be positive"),
-    ("control", "decimation", 0, "'env.control.decimation' must be positive"),
-    ("env", "num_envs", -4, "'env.env.num_envs' must be positive"),
-])
-def test_a_bad_number_in_the_config_classes_is_one_line(group, key, value, expected, logs_root, monkeypatch,
-                                                       capsys):
-    from humanoid_gym.utils import task_registry
-
-    cfg = task_registry.env_cfgs["h1_walking"]
-    for name in group.split("."):
-        cfg = getattr(cfg, name)
-    monkeypatch.setattr(cfg, key, value)
-    one_error(run_script("train", "--max_iterations=1", "--device=cpu", monkeypatch=monkeypatch, capsys=capsys),
-              "the config of h1_walking", expected)
-    assert not logs_root.exists()
-
-
-def test_a_bad_number_in_the_ppo_config_is_one_line(logs_root, monkeypatch, capsys):
-    from humanoid_gym.utils import task_registry
-
-    monkeypatch.setattr(task_registry.train_cfgs["h1_walking"].algorithm, "learning_rate", float("nan"))
-    one_error(run_script("train", "--max_iterations=1", *CPU, monkeypatch=monkeypatch, capsys=capsys),
-              "'train.algorithm.learning_rate' is nan")
-    assert not logs_root.exists()
-
-
-def _edit_saved(run, path, value):
-    config = os.path.join(run, "config.yaml")
-    saved = yaml.safe_load(open(config))
-    group = saved
-    for key in path.split(".")[:-1]:
-        group = group[key]
-    group[path.split(".")[-1]] = value
-    yaml.safe_dump(saved, open(config, "w"), sort_keys=False)
-
-
-@pytest.mark.parametrize("script, argv, key, value, expected", [
-    ("play", ["--no_video", "--no_export", "--steps=1"], "env.rewards.tracking_sigma", float("nan"), "is nan"),
-    ("play", ["--no_video", "--no_export", "--steps=1"], "env.sim.dt", float("nan"), "is nan"),
-    ("evaluate", ["--rollouts=1"], "env.control.decimation", 0, "must be positive"),
-    ("train", ["--resume", "--max_iterations=1"], "env.rewards.scales.base_height", float("nan"), "is nan"),
-])
-def test_a_bad_number_in_a_saved_config_names_the_file_and_key(script, argv, key, value, expected, run_copy,
-                                                               monkeypatch, capsys):
-    _edit_saved(run_copy, key, value)
-    before = sorted(os.listdir(os.path.dirname(run_copy)))
-    one_error(run_script(script, "--task=h1_walking", *CPU, *argv, monkeypatch=monkeypatch, capsys=capsys),
-              os.path.join(run_copy, "config.yaml"), f"'{key}' {expected}")
-    assert sorted(os.listdir(os.path.dirname(run_copy))) == before
-
-
-def test_a_resumed_run_continues_with_its_saved_config_edits_included(run_copy, monkeypatch, capsys):
-    """As play.py and evaluate.py rebuild a run: its config.yaml wins over the task's config
-    classes, and the flags given win over both."""
-    _edit_saved(run_copy, "env.rewards.tracking_sigma", 3.5)  # the task's config says 5.0
-    _edit_saved(run_copy, "train.runner.max_iterations", 7)
-    code, out, err = run_script("train", "--task=h1_walking", "--resume", "--max_iterations=1", *CPU,
-                                monkeypatch=monkeypatch, capsys=capsys)
-    assert code == 0, err
-    resumed = out.splitlines()[-1].removeprefix("done: ")
-    assert resumed != run_copy
-    saved = yaml.safe_load(open(os.path.join(resumed, "config.yaml")))
-    assert saved["env"]["rewards"]["tracking_sigma"] == 3.5
-    assert saved["train"]["runner"]["max_iterations"] == 1
-    assert "model_1.pt" in os.listdir(resumed)
-
-
-def test_a_committed_chunk_resumes_from_its_path_without_copying_it_into_logs(run_copy, tmp_path, monkeypatch, capsys):
-    """`--load_run=runs/<task>/<run>` (a chunk committed outside logs/): the new run goes to logs/,
-    the chunk stays as it was."""
-    chunk = tmp_path / "runs" / "h1_walking" / os.path.basename(run_copy)
-    shutil.move(run_copy, chunk)
-    before = sorted(os.listdir(chunk))
-    monkeypatch.chdir(tmp_path)
-    code, out, err = run_script("train", "--task=h1_walking", "--resume", "--max_iterations=1", *CPU,
-                                f"--load_run=runs/h1_walking/{chunk.name}", monkeypatch=monkeypatch, capsys=capsys)
-    assert code == 0, err
-    resumed = out.splitlines()[-1].removeprefix("done: ")
-    assert os.path.dirname(resumed) == str(tmp_path / "logs" / "h1_walking")
-    assert "model_1.pt" in os.listdir(resumed)
-    assert sorted(os.listdir(chunk)) == before
-    one_error(run_script("train", "--task=h1_walking", "--resume", *CPU, "--load_run=runs/h1_walking/nothing",
-                         monkeypatch=monkeypatch, capsys=capsys), "not found", str(tmp_path / "runs" / "h1_walking" / "nothing"))
-
-
-# ------------------------------------------------------------------------ memory that cannot fit
-def test_a_world_count_that_cannot_fit_is_one_line_before_anything_is_allocated(logs_root, monkeypatch, capsys):
-    line = one_error(run_script("train", "--num_envs=100000000", "--max_iterations=1", "--device=cpu",
-                                monkeypatch=monkeypatch, capsys=capsys),
-                     "the simulation of 100,000,000 worlds", "of cpu memory, but", "is free", "--num_envs")
-    assert " TB " in line  # ~66 kB a world
-    assert not (logs_root / "h1_walking").exists()
-
-
-@pytest.mark.slow
-def test_sigint_stops_and_saves_a_run_started_with_sigint_ignored(tmp_path):
-    """A background run (`cmd &` in a script, nohup, setsid) inherits SIGINT ignored; `kill -INT` and
-    `timeout --signal=INT` must still stop it with its checkpoint saved."""
-    import signal
-
-    logs = tmp_path / "logs"
-    env = dict(os.environ, HUMANOID_GYM_LOGS=str(logs), PYTHONUNBUFFERED="1")
-    # after the first compact line: an iteration is done
-    code, out = interrupt_after([sys.executable, os.path.join(SCRIPTS, "train.py"), "--task=h1_reaching", *CPU], "it ",
-                                120, env=env, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
-    assert code == 130, out[-2000:]
-    assert "interrupted: saved" in out
-    run = next((logs / "h1_reaching").iterdir())
-    assert any(f.name.startswith("model_") for f in run.iterdir())
-
-
-@pytest.mark.slow
-def test_sigterm_stops_a_run_as_ctrl_c_does(tmp_path):
-    """A scheduler's kill saves the iterations since the last checkpoint and records the ending."""
-    import signal
-
-    import yaml
-
-    logs = tmp_path / "logs"
-    env = dict(os.environ, HUMANOID_GYM_LOGS=str(logs), PYTHONUNBUFFERED="1")
-    code, out = interrupt_after([sys.executable, os.path.join(SCRIPTS, "train.py"), "--task=h1_reaching", *CPU], "it ",
-                                120, sig=signal.SIGTERM, env=env)
-    assert code == 130 and "interrupted: saved" in out, out[-2000:]
-    run = next((logs / "h1_reaching").iterdir())
-    assert yaml.safe_load((run / "config.yaml").read_text())["ended"]["how"] == "interrupted"
 
 
 def test_abbreviated_flags_are_refused(logs_root, monkeypatch, capsys):
@@ -540,48 +253,6 @@ def test_run_and_experiment_names_with_a_path_are_refused(flag, logs_root, monke
     code, _, err = run_script("train", "--task=h1_walking", flag, "--device=cpu", monkeypatch=monkeypatch, capsys=capsys)
     assert code == 2 and len(err) == 1 and "without '/'" in err[0]
     assert not logs_root.exists() or not any(logs_root.rglob("config.yaml"))
-
-
-def test_evaluate_and_play_never_write_into_a_committed_chunk(run_copy, tmp_path, monkeypatch, capsys):
-    """A chunk under the project's runs/ is tracked: its tables and exports go under logs/ instead."""
-    from humanoid_gym.utils import runs
-
-    project = tmp_path / "project"
-    chunk = project / "runs" / "h1_walking" / os.path.basename(run_copy)
-    shutil.copytree(run_copy, chunk)
-    monkeypatch.setattr(runs, "ROOT_DIR", str(project))
-    before = sorted(os.listdir(chunk))
-    code, out, err = run_script("evaluate", "--task=h1_walking", f"--load_run={chunk}", "--rollouts=1", *CPU,
-                                monkeypatch=monkeypatch, capsys=capsys)
-    assert code == 0, err
-    code, _, err = run_script("play", "--task=h1_walking", f"--load_run={chunk}", "--steps=2", "--no_video", *CPU,
-                              monkeypatch=monkeypatch, capsys=capsys)
-    assert code == 0, err
-    assert sorted(os.listdir(chunk)) == before
-    elsewhere = os.path.join(os.environ["HUMANOID_GYM_LOGS"], "h1_walking", os.path.basename(run_copy))
-    assert os.listdir(os.path.join(elsewhere, "evaluation")) and os.listdir(os.path.join(elsewhere, "exported"))
-
-
-@pytest.mark.parametrize("kind", ["a file", "read-only"])
-def test_an_out_that_cannot_be_written_is_one_line_before_any_rollout(kind, run_copy, tmp_path, monkeypatch, capsys):
-    target = tmp_path / "table.md" if kind == "a file" else "/proc/humanoid_gym_out"
-    if kind == "a file":
-        target.write_text("x")
-    for script in ("evaluate", "play"):
-        line = one_error(run_script(script, "--task=h1_walking", f"--load_run={os.path.basename(run_copy)}",
-                                    f"--out={target}", *CPU, monkeypatch=monkeypatch, capsys=capsys), str(target))
-        assert ("is a file" in line) if kind == "a file" else ("cannot write into" in line)
-
-
-def test_a_gpu_chunk_resumed_on_the_cpu_gets_a_hint_of_num_envs(run_copy, monkeypatch, capsys):
-    path = os.path.join(run_copy, "config.yaml")
-    saved = yaml.safe_load(open(path))
-    saved["env"]["env"]["num_envs"] = 4096  # as a GPU chunk records it
-    yaml.safe_dump(saved, open(path, "w"), sort_keys=False)
-    code, out, err = run_script("train", "--task=h1_walking", "--resume", f"--load_run={os.path.basename(run_copy)}",
-                                "--device=cpu", "--print_config", monkeypatch=monkeypatch, capsys=capsys)
-    assert code == 0, err
-    assert "resuming with the run's own 4096 envs" in out and "--num_envs=128 --profile=cpu" in out
 
 
 def test_skill_file_with_another_task_is_refused_and_its_own_task_is_accepted(monkeypatch, capsys):
