@@ -73,3 +73,23 @@ def edit_saved(run, path, value):
         group = group[key]
     group[path.split(".")[-1]] = value
     yaml.safe_dump(saved, open(config, "w"), sort_keys=False)
+
+
+def assert_gradients_skip_the_frozen_skills(actor, obs, batch: int, num_actions: int) -> set[str]:
+    """Backpropagate a loss through the actor's sampled output (PPO's train mode): every parameter of
+    a frozen skill (`.skills.` in its name) gets no gradient and needs none, every other one a nonzero
+    gradient. Returns the trainable parts' names (the first name under `mlp.`, else the name)."""
+    import torch
+
+    actor.train()  # PPO's train mode must not unfreeze the skills
+    assert all(not s.training for s in actor.mlp.skills)
+    actor(obs, stochastic_output=True)
+    (-actor.get_output_log_prob(torch.zeros(batch, num_actions)).mean() + actor.output_mean.pow(2).sum()).backward()
+    learned = set()
+    for name, p in actor.named_parameters():
+        if ".skills." in name:
+            assert not p.requires_grad and p.grad is None, name
+        else:
+            assert p.grad is not None and p.grad.abs().sum() > 0, name
+            learned.add(name.split(".")[1] if name.startswith("mlp.") else name)
+    return learned

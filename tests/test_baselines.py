@@ -4,6 +4,7 @@ formula, gradients reach only the trainable parts, and every one exports."""
 import numpy as np
 import pytest
 import torch
+from helpers import assert_gradients_skip_the_frozen_skills
 from tensordict import TensorDict
 from test_blend import DIST, GOAL, D, random_skill
 from torch.distributions import Normal
@@ -209,16 +210,7 @@ CASES = [(baselines.NoSoftmaxActorCritic, ("walking", "reaching"), {}),
 def test_gradients_reach_only_the_trainable_parts(stand_ins, cls, names, options):
     files, _, _ = stand_ins
     actor, obs = make(cls, files, names, **options)
-    actor.train()
-    assert all(not s.training for s in actor.mlp.skills)
-    actor(obs, stochastic_output=True)
-    (-actor.get_output_log_prob(torch.zeros(N, D)).mean() + actor.output_mean.pow(2).sum()).backward()
-    for name, p in actor.named_parameters():
-        if ".skills." in name:
-            assert not p.requires_grad and p.grad is None, name
-        else:
-            assert p.grad is not None and p.grad.abs().sum() > 0, name
-    assert any(n.startswith("mlp.high_level.") for n, _ in actor.named_parameters())
+    assert "high_level" in assert_gradients_skip_the_frozen_skills(actor, obs, N, D)
 
 
 @pytest.mark.parametrize("cls,names,options", CASES, ids=[c[0].__name__ for c in CASES])

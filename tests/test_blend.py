@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import torch
 import yaml
+from helpers import assert_gradients_skip_the_frozen_skills
 from tensordict import TensorDict
 
 from humanoid_gym.rl.blend import BlendActorCritic
@@ -96,16 +97,7 @@ def test_subgoals_are_clamped_to_each_skill_range(skill_files):
 def test_gradients_reach_only_the_high_level_net(skill_files):
     files, _ = skill_files
     actor, obs = make_actor(files)
-    actor.train()  # PPO's train mode must not unfreeze the skills
-    assert all(not s.training for s in actor.mlp.skills)
-    actor(obs, stochastic_output=True)
-    loss = -actor.get_output_log_prob(torch.zeros(8, D)).mean() + actor.output_mean.pow(2).sum()
-    loss.backward()
-    for name, p in actor.named_parameters():
-        if ".skills." in name:
-            assert not p.requires_grad and p.grad is None, name
-        else:
-            assert p.grad is not None and p.grad.abs().sum() > 0, name
+    assert "high_level" in assert_gradients_skip_the_frozen_skills(actor, obs, 8, D)
     # normaliser statistics: the high-level branch learns them, the skills' stay frozen
     before = [s.normalizer._mean.clone() for s in actor.mlp.skills]
     actor.update_normalization(TensorDict({"policy": 3 + torch.randn(64, obs["policy"].shape[1])}, batch_size=[64]))

@@ -9,6 +9,7 @@ import mujoco
 import numpy as np
 import pytest
 import torch
+from helpers import assert_gradients_skip_the_frozen_skills
 from tensordict import TensorDict
 from test_blend import DIST, GOAL, D, random_skill
 from test_task_train_play import stand_in_skill
@@ -71,18 +72,7 @@ def test_blended_action_with_images_is_the_formula_on_the_encoders_features(visi
 
 def test_gradients_reach_the_encoders_and_high_level_net_only(vision_actor):
     actor, obs, _ = vision_actor
-    actor.train()
-    actor(obs, stochastic_output=True)
-    loss = -actor.get_output_log_prob(torch.zeros(obs.batch_size[0], D)).mean() + actor.output_mean.pow(2).sum()
-    loss.backward()
-    learned = set()
-    for name, p in actor.named_parameters():
-        if ".skills." in name:
-            assert not p.requires_grad and p.grad is None, name
-        else:
-            assert p.grad is not None and p.grad.abs().sum() > 0, name
-            learned.add(name.split(".")[1] if name.startswith("mlp.") else name)
-    assert {"encoders", "high_level"} <= learned
+    assert {"encoders", "high_level"} <= assert_gradients_skip_the_frozen_skills(actor, obs, obs.batch_size[0], D)
     # the normaliser sees the flat groups only
     actor.update_normalization(TensorDict({"policy": 3 + torch.randn(64, obs["policy"].shape[1]),
                                            "points": 3 + torch.randn(64, POINTS)}, batch_size=[64]))
