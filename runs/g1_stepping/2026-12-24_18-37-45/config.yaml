@@ -1,17 +1,17 @@
-task: h1_packagelift
-started: '2026-12-22T08:57:47.066441'
+task: g1_stepping
+started: '2026-12-24T18:39:12.763871'
 env:
   asset:
-    file: resources/robots/h1/h1.xml
+    file: resources/robots/g1/g1.xml
     foot_sites:
     - left_foot
     - right_foot
     head_camera:
-      body: torso_link
+      body: waist_yaw_link
       pos:
-      - 0.125
-      - 0.0
-      - 0.68
+      - 0.05366
+      - 0.01753
+      - 0.47387
       quat:
       - 0.91496
       - 0.0
@@ -20,7 +20,7 @@ env:
       fovy: 58.0
     joint_groups:
       waist:
-      - torso
+      - waist
       arms:
       - shoulder
       - elbow
@@ -28,20 +28,17 @@ env:
       - hip_yaw
       - hip_roll
     knee_body_substring: knee
-    name: h1
+    name: g1
     penalize_contacts_on:
     - hip
     - knee
-    reference_foot_box:
-    - 0.15
-    - 0.015
-    - 0.01
-    - 0.05
-    - 0.0
-    - -0.06
+    reference_foot_box: null
     terminate_after_contacts_on:
     - pelvis
     - torso
+    - waist
+    - shoulder
+    - elbow
     - hip
     - knee
     torso_site: torso
@@ -49,31 +46,6 @@ env:
     wrist_sites:
     - left_wrist
     - right_wrist
-  box:
-    friction: 5.0
-    mass: 1.0
-    mass_range:
-    - 0.1
-    - 2.0
-    rgba:
-    - 0.6
-    - 0.45
-    - 0.3
-    - 1.0
-    size:
-    - 0.5
-    - 0.1
-    - 1.0
-    spawn_x:
-    - 0.5
-    - 0.7
-    spawn_y:
-    - -0.05
-    - 0.05
-    spawn_yaw:
-    - 0.0
-    - 0.0
-    spawn_z: 0.5
   control:
     action_scale: 0.25
     decimation: 2
@@ -95,17 +67,17 @@ env:
     randomize_friction: true
   env:
     critic_frame_stack: 3
-    episode_length_s: 8.0
+    episode_length_s: 24.0
     final_observations: false
     num_envs: 4096
   evaluation:
     overrides: {}
     paper:
-      falls_in_error: true
+      falls_in_error: false
       overrides:
         env:
-          episode_length_s: 2.5
-      skip_first_rollouts: 1
+          episode_length_s: 8.0
+      skip_first_rollouts: 0
       skip_first_steps: 0
     rough_terrain:
       mesh_type: heightfield
@@ -119,21 +91,21 @@ env:
       overrides: {}
       skip_first_rollouts: 0
       skip_first_steps: 0
-    success_threshold: 0.1
-  goal:
-    dz:
-    - 0.3
-    - 0.6
+    success_threshold: 0.05
+  goals:
+    feet_max_radius: 0.15
+    home_joint_noise: 0.1
+    resampling_time: 1.0
   init_state:
     default_joint_angles:
       hip_pitch: -0.4
       knee: 0.8
-      ankle: -0.4
+      ankle_pitch: -0.4
     joint_pos_noise: 0.1
     pos:
     - 0.0
     - 0.0
-    - 0.99
+    - 0.75
     random_yaw: false
     rot:
     - 1.0
@@ -159,16 +131,18 @@ env:
       lin_vel: 2.0
   rewards:
     base_height_target: 0.89
-    box_axes:
-    - 2
     cycle_time: 0.64
     max_contact_force: 700.0
     max_feet_dist: 0.5
     min_feet_dist: 0.2
     only_positive_rewards: true
     scales:
-      box_pos: 5.0
-      wrist_box_distance: 5.0
+      dof_acc: -1.0e-07
+      dof_vel: -5.0e-05
+      feet_pos: 5.0
+      orientation: 1.0
+      torques: -1.0e-05
+      upper_body_pos: 1.0
     target_feet_height: 0.06
     target_joint_pos_scale: 0.17
     tracking_sigma: 5.0
@@ -177,22 +151,17 @@ env:
     - arms
   sim:
     backend: warp
-    capture_env_step: false
+    capture_env_step: true
     cone: pyramidal
     dt: 0.005
+    impratio: 1.0
     integrator: implicitfast
     iterations: 10
     ls_iterations: 20
-    nconmax: 64
-    njmax: 320
+    nconmax: 32
+    njmax: 192
     threads: 1
     use_graphs: true
-  tables:
-    centres: []
-    size:
-    - 0.9
-    - 1.5
-    - 0.05
   terrain:
     border_size: 25.0
     boxes_cell: 0.2
@@ -304,33 +273,30 @@ train:
     critic_obs_normalization: true
     critic_vision: true
     init_noise_std: 1.0
-    skills: {}
   runner:
-    checkpoint: -1
+    checkpoint: 274
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
-    experiment_name: h1_packagelift
+    experiment_name: g1_stepping
     full_log_interval: 50
-    load_run: -1
+    idle_floor_env_steps: 100000000
+    keep_checkpoints: 0
+    load_run: 2026-12-24_14-34-27
     logger: tensorboard
-    max_iterations: 30001
-    min_env_steps: 20000000
+    max_iterations: 37503
+    min_env_steps: 15000000
     num_steps_per_env: 24
-    plateau_min_improvement: 0.05
-    plateau_patience: 5
+    plateau_patience_env_steps: 50000000
+    plateau_significance: 2.0
     profile: reference
-    resume: false
+    resume: true
     run_name: ''
-    save_interval: 500
+    save_interval: 100
     stop_rule: evaluation
-    threshold_evaluations: 3
+    threshold_evaluations: null
   seed: 5
   symmetry:
     mirror_loss_coeff: 0.0
-    use_data_augmentation: false
+    use_data_augmentation: true
     use_mirror_loss: false
-ended:
-  how: 'stopped: evaluation Error plateaued at 0.4723 (no 5% improvement in 5 evaluations)'
-  at: '2026-12-22T09:01:57'
-  env_steps: 58982400

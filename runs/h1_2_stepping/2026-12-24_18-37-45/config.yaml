@@ -1,5 +1,5 @@
-task: h1_2_walking
-started: '2026-12-24T14:35:50.943522'
+task: h1_2_stepping
+started: '2026-12-24T18:39:12.929427'
 env:
   asset:
     file: resources/robots/h1_2/h1_2.xml
@@ -47,30 +47,6 @@ env:
     wrist_sites:
     - left_wrist
     - right_wrist
-  commands:
-    curriculum: true
-    curriculum_clips: false
-    curriculum_step: 0.5
-    curriculum_threshold: 0.8
-    fixed: null
-    heading_command: true
-    heading_yaw_clip: null
-    max_curriculum: 1.0
-    min_norm_xy: 0.2
-    ranges:
-      ang_vel_yaw:
-      - -1.0
-      - 1.0
-      heading:
-      - -3.141592653589793
-      - 3.141592653589793
-      lin_vel_x:
-      - -1.0
-      - 2.0
-      lin_vel_y:
-      - -1.0
-      - 1.0
-    resampling_time: 8.0
   control:
     action_scale: 0.25
     decimation: 2
@@ -94,27 +70,14 @@ env:
     critic_frame_stack: 3
     episode_length_s: 24.0
     final_observations: false
-    gait_clock: true
     num_envs: 4096
   evaluation:
-    overrides:
-      terrain:
-        mesh_type: heightfield
-        num_rows: 5
-        num_cols: 5
-        curriculum: false
-        random_difficulty: uniform
-        respawn: same_tile
+    overrides: {}
     paper:
-      falls_in_error: true
+      falls_in_error: false
       overrides:
-        commands:
-          fixed:
-          - 1.0
-          - 0.0
-          - 0.0
-          - 0.0
-          heading_command: true
+        env:
+          episode_length_s: 8.0
       skip_first_rollouts: 0
       skip_first_steps: 0
     rough_terrain:
@@ -126,16 +89,14 @@ env:
       respawn: same_tile
     strict:
       falls_in_error: false
-      overrides:
-        commands:
-          fixed:
-          - 1.0
-          - 0.0
-          - 0.0
-          heading_command: false
+      overrides: {}
       skip_first_rollouts: 0
       skip_first_steps: 0
-    success_threshold: 0.2
+    success_threshold: 0.05
+  goals:
+    feet_max_radius: 0.25
+    home_joint_noise: 0.1
+    resampling_time: 1.0
   init_state:
     default_joint_angles:
       hip_pitch: -0.4
@@ -170,37 +131,19 @@ env:
       gravity: 1.0
       lin_vel: 2.0
   rewards:
-    base_height_target: 1.0
+    base_height_target: 0.89
     cycle_time: 0.64
     max_contact_force: 700.0
     max_feet_dist: 0.5
-    max_knee_dist: 0.5
     min_feet_dist: 0.2
     only_positive_rewards: true
     scales:
-      action_smoothness: -0.002
-      base_acc: 0.2
-      base_height: 0.2
-      collision: -1.0
-      default_joint_pos: 0.5
       dof_acc: -1.0e-07
       dof_vel: -0.0005
-      feet_air_time: 1.0
-      feet_clearance: 2.0
-      feet_contact_forces: -0.01
-      feet_contact_number: 2.4
-      feet_distance: 0.2
-      foot_slip: -0.05
-      joint_pos: 1.6
-      knee_distance: 0.2
-      low_speed: 0.2
+      feet_pos: 5.0
       orientation: 1.0
       torques: -1.0e-05
-      track_vel_hard: 1.0
-      tracking_ang_vel: 2.2
-      tracking_lin_vel: 2.4
       upper_body_pos: 0.5
-      vel_mismatch_exp: 0.5
     target_feet_height: 0.06
     target_joint_pos_scale: 0.17
     tracking_sigma: 5.0
@@ -209,13 +152,14 @@ env:
     - arms
   sim:
     backend: warp
-    capture_env_step: false
+    capture_env_step: true
     cone: pyramidal
     dt: 0.005
+    impratio: 1.0
     integrator: implicitfast
     iterations: 10
     ls_iterations: 20
-    nconmax: 48
+    nconmax: 32
     njmax: 192
     threads: 1
     use_graphs: true
@@ -230,7 +174,7 @@ env:
     max_obstacle_height: 0.04
     max_slope: 0.15
     max_stair_height: 0.15
-    mesh_type: heightfield
+    mesh_type: plane
     min_stair_height: 0.05
     noise_cell: 0.2
     num_cols: 20
@@ -331,19 +275,21 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 400
+    checkpoint: 274
     eval_interval: 100
     eval_rollouts: 20
-    eval_worlds: 20
-    experiment_name: h1_2_walking
+    eval_worlds: 4
+    experiment_name: h1_2_stepping
     full_log_interval: 50
-    load_run: 2026-12-24_14-21-00
+    idle_floor_env_steps: 100000000
+    keep_checkpoints: 0
+    load_run: 2026-12-24_14-34-27
     logger: tensorboard
     max_iterations: 37503
-    min_env_steps: 20000000
+    min_env_steps: 15000000
     num_steps_per_env: 24
-    plateau_min_improvement: 0.05
-    plateau_patience: 5
+    plateau_patience_env_steps: 50000000
+    plateau_significance: 2.0
     profile: reference
     resume: true
     run_name: ''
@@ -353,9 +299,5 @@ train:
   seed: 5
   symmetry:
     mirror_loss_coeff: 0.0
-    use_data_augmentation: false
+    use_data_augmentation: true
     use_mirror_loss: false
-ended:
-  how: interrupted
-  at: '2026-12-24T14:44:22'
-  env_steps: 57212928

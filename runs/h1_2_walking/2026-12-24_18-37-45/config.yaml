@@ -1,17 +1,17 @@
-task: g1_stepping
-started: '2026-12-24T14:35:50.746716'
+task: h1_2_walking
+started: '2026-12-24T18:40:03.065641'
 env:
   asset:
-    file: resources/robots/g1/g1.xml
+    file: resources/robots/h1_2/h1_2.xml
     foot_sites:
     - left_foot
     - right_foot
     head_camera:
-      body: waist_yaw_link
+      body: torso_link
       pos:
-      - 0.05366
-      - 0.01753
-      - 0.47387
+      - 0.125
+      - 0.0
+      - 0.68
       quat:
       - 0.91496
       - 0.0
@@ -20,7 +20,7 @@ env:
       fovy: 58.0
     joint_groups:
       waist:
-      - waist
+      - torso
       arms:
       - shoulder
       - elbow
@@ -28,24 +28,49 @@ env:
       - hip_yaw
       - hip_roll
     knee_body_substring: knee
-    name: g1
+    name: h1_2
     penalize_contacts_on:
     - hip
     - knee
+    - pelvis
+    - torso
+    - shoulder
+    - elbow
     reference_foot_box: null
     terminate_after_contacts_on:
     - pelvis
     - torso
-    - waist
     - shoulder
     - elbow
-    - hip
-    - knee
     torso_site: torso
     variant: project
     wrist_sites:
     - left_wrist
     - right_wrist
+  commands:
+    curriculum: true
+    curriculum_clips: false
+    curriculum_step: 0.5
+    curriculum_threshold: 0.8
+    fixed: null
+    heading_command: true
+    heading_yaw_clip: null
+    max_curriculum: 1.0
+    min_norm_xy: 0.2
+    ranges:
+      ang_vel_yaw:
+      - -1.0
+      - 1.0
+      heading:
+      - -3.141592653589793
+      - 3.141592653589793
+      lin_vel_x:
+      - -1.0
+      - 2.0
+      lin_vel_y:
+      - -1.0
+      - 1.0
+    resampling_time: 8.0
   control:
     action_scale: 0.25
     decimation: 2
@@ -69,14 +94,27 @@ env:
     critic_frame_stack: 3
     episode_length_s: 24.0
     final_observations: false
+    gait_clock: true
     num_envs: 4096
   evaluation:
-    overrides: {}
+    overrides:
+      terrain:
+        mesh_type: heightfield
+        num_rows: 5
+        num_cols: 5
+        curriculum: false
+        random_difficulty: uniform
+        respawn: same_tile
     paper:
-      falls_in_error: false
+      falls_in_error: true
       overrides:
-        env:
-          episode_length_s: 8.0
+        commands:
+          fixed:
+          - 1.0
+          - 0.0
+          - 0.0
+          - 0.0
+          heading_command: true
       skip_first_rollouts: 0
       skip_first_steps: 0
     rough_terrain:
@@ -88,14 +126,16 @@ env:
       respawn: same_tile
     strict:
       falls_in_error: false
-      overrides: {}
+      overrides:
+        commands:
+          fixed:
+          - 1.0
+          - 0.0
+          - 0.0
+          heading_command: false
       skip_first_rollouts: 0
       skip_first_steps: 0
-    success_threshold: 0.05
-  goals:
-    feet_max_radius: 0.15
-    home_joint_noise: 0.1
-    resampling_time: 1.0
+    success_threshold: 0.2
   init_state:
     default_joint_angles:
       hip_pitch: -0.4
@@ -105,7 +145,7 @@ env:
     pos:
     - 0.0
     - 0.0
-    - 0.75
+    - 0.975
     random_yaw: false
     rot:
     - 1.0
@@ -130,19 +170,37 @@ env:
       gravity: 1.0
       lin_vel: 2.0
   rewards:
-    base_height_target: 0.89
+    base_height_target: 1.0
     cycle_time: 0.64
     max_contact_force: 700.0
     max_feet_dist: 0.5
+    max_knee_dist: 0.5
     min_feet_dist: 0.2
     only_positive_rewards: true
     scales:
+      action_smoothness: -0.002
+      base_acc: 0.2
+      base_height: 0.2
+      collision: -1.0
+      default_joint_pos: 0.5
       dof_acc: -1.0e-07
-      dof_vel: -5.0e-05
-      feet_pos: 5.0
+      dof_vel: -0.0005
+      feet_air_time: 1.0
+      feet_clearance: 2.0
+      feet_contact_forces: -0.01
+      feet_contact_number: 2.4
+      feet_distance: 0.2
+      foot_slip: -0.05
+      joint_pos: 1.6
+      knee_distance: 0.2
+      low_speed: 0.2
       orientation: 1.0
       torques: -1.0e-05
-      upper_body_pos: 1.0
+      track_vel_hard: 1.0
+      tracking_ang_vel: 2.2
+      tracking_lin_vel: 2.4
+      upper_body_pos: 0.5
+      vel_mismatch_exp: 0.5
     target_feet_height: 0.06
     target_joint_pos_scale: 0.17
     tracking_sigma: 5.0
@@ -151,13 +209,14 @@ env:
     - arms
   sim:
     backend: warp
-    capture_env_step: false
+    capture_env_step: true
     cone: pyramidal
     dt: 0.005
+    impratio: 1.0
     integrator: implicitfast
     iterations: 10
     ls_iterations: 20
-    nconmax: 32
+    nconmax: 48
     njmax: 192
     threads: 1
     use_graphs: true
@@ -172,7 +231,7 @@ env:
     max_obstacle_height: 0.04
     max_slope: 0.15
     max_stair_height: 0.15
-    mesh_type: plane
+    mesh_type: heightfield
     min_stair_height: 0.05
     noise_cell: 0.2
     num_cols: 20
@@ -273,19 +332,21 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 100
+    checkpoint: 581
     eval_interval: 100
     eval_rollouts: 20
-    eval_worlds: 4
-    experiment_name: g1_stepping
+    eval_worlds: 20
+    experiment_name: h1_2_walking
     full_log_interval: 50
-    load_run: 2026-12-24_14-21-00
+    idle_floor_env_steps: 100000000
+    keep_checkpoints: 0
+    load_run: 2026-12-24_14-34-27
     logger: tensorboard
     max_iterations: 37503
-    min_env_steps: 15000000
+    min_env_steps: 20000000
     num_steps_per_env: 24
-    plateau_min_improvement: 0.05
-    plateau_patience: 5
+    plateau_patience_env_steps: 50000000
+    plateau_significance: 2.0
     profile: reference
     resume: true
     run_name: ''
@@ -295,9 +356,5 @@ train:
   seed: 5
   symmetry:
     mirror_loss_coeff: 0.0
-    use_data_augmentation: true
+    use_data_augmentation: false
     use_mirror_loss: false
-ended:
-  how: interrupted
-  at: '2026-12-24T14:44:22'
-  env_steps: 27033600
