@@ -4,5 +4,5 @@ trained_on:
 - card: NVIDIA H100 80GB HBM3
   env_steps: 15300000
 - card: CPU, 1 of 2 threads
-  env_steps: 20282976
-seconds: 8768.5
+  env_steps: 31173216
+seconds: 13261.4

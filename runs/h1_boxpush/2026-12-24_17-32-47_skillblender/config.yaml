@@ -1,5 +1,5 @@
 task: h1_boxpush
-started: '2026-12-24T15:52:46.289273'
+started: '2026-12-24T17:32:49.278440'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -350,7 +350,7 @@ train:
           activation: elu
           obs_normalization: true
   runner:
-    checkpoint: 5419
+    checkpoint: 6746
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
@@ -358,7 +358,7 @@ train:
     full_log_interval: 50
     idle_floor_env_steps: 100000000
     keep_checkpoints: 0
-    load_run: 2026-12-24_15-32-47_skillblender
+    load_run: runs/h1_boxpush/2026-12-24_15-52-44_skillblender
     logger: tensorboard
     max_iterations: 30001
     min_env_steps: 20000000
@@ -378,5 +378,5 @@ train:
     use_mirror_loss: false
 ended:
   how: interrupted
-  at: '2026-12-24T16:24:13'
-  env_steps: 35582976
+  at: '2026-12-24T18:47:43'
+  env_steps: 46473216
