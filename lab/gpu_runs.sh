@@ -8,7 +8,7 @@
 #   TASKS="h1_buttonpress+ppo" ...   (task+method starts that task from scratch with --method=method)
 #   TASKS="h1_packagelift+skillblender" bash lab/gpu_runs.sh add SECONDS WAIT ...   (start more runs
 #     beside those already training: poll and stop then take the union of both TASKS lists)
-#   TASKS="..." bash lab/gpu_runs.sh poll WAIT    # wait until WAIT s into this call, then pack
+#   TASKS="..." bash lab/gpu_runs.sh poll WAIT    # wait until WAIT s into this call (each run saves 25 s before), then pack
 #   TASKS="..." bash lab/gpu_runs.sh stop         # SIGINT: every run saves its last iteration, then pack
 #
 # start: each task trains in its own process, detached (setsid), so it goes on between calls for as
@@ -95,8 +95,15 @@ case "$mode" in
     wait_s=0; for _ in $(seq 60); do running || break; sleep 2; done ;;
   *) echo "usage: gpu_runs.sh start|add SECONDS WAIT [train.py flags] | poll WAIT | stop"; exit 2 ;;
 esac
+# 25 s before packing, every run saves a checkpoint after its iteration under way (SIGUSR1,
+# rl/runner.py) and trains on: a call brings back minutes-old checkpoints of tasks too, whose
+# save_interval (500 iterations) a short hold never reaches
+asked=0
 while [ $(( $(date +%s) - t0 )) -lt "$wait_s" ]; do
-  sleep 10
+  if [ "$asked" = 0 ] && [ $(( wait_s - ($(date +%s) - t0) )) -le 25 ]; then
+    pkill -USR1 -f "$trainer" 2>/dev/null; asked=1
+  fi
+  sleep 5
   running || { echo "no run is training any more"; break; }
 done
 pack

@@ -68,3 +68,23 @@ def test_sigterm_stops_a_run_as_ctrl_c_does(tmp_path):
     assert code == 130 and "interrupted: saved" in out, out[-2000:]
     run = next((logs / "h1_reaching").iterdir())
     assert yaml.safe_load((run / "config.yaml").read_text())["ended"]["how"] == "interrupted"
+
+
+@pytest.mark.slow
+def test_sigusr1_saves_a_checkpoint_and_training_goes_on(tmp_path):
+    """`kill -USR1` (what lab/gpu_runs.sh sends before it packs) writes model_<it>.pt after the
+    iteration under way, between save_interval's, and the run goes on to its end."""
+    import signal
+
+    import yaml
+
+    logs = tmp_path / "logs"
+    env = dict(os.environ, HUMANOID_GYM_LOGS=str(logs), PYTHONUNBUFFERED="1")
+    code, out = interrupt_after([sys.executable, os.path.join(SCRIPTS, "train.py"), "--task=h1_reaching",
+                                 "--max_iterations=8", *CPU], "it 2/8", 180, sig=signal.SIGUSR1, env=env)
+    assert code == 0, out[-2000:]
+    saved = [line.split("model_")[1].split(".pt")[0] for line in out.splitlines() if line.startswith("saved on request: ")]
+    assert len(saved) == 1 and 1 <= int(saved[0]) < 7, out[-2000:]  # not save_interval's 0 or the last
+    run = next((logs / "h1_reaching").iterdir())
+    assert (run / f"model_{saved[0]}.pt").is_file() and (run / "model_7.pt").is_file()
+    assert yaml.safe_load((run / "config.yaml").read_text())["ended"]["how"] == "completed"

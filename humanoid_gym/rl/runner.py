@@ -6,6 +6,7 @@ from __future__ import annotations
 import contextlib
 import io
 import os
+import signal
 
 import torch
 from rsl_rl.algorithms import PPO as RslPPO
@@ -161,6 +162,7 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
         self.periodic.start()
         self.hardware.start()
         self.logger.after_iteration = self.after_iteration
+        previous = self._save_on_request()
         try:
             super().learn(num_learning_iterations, init_at_random_ep_len)
         except StopTraining:
@@ -170,6 +172,24 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
             print(self.periodic.stopped_line(self.env_steps), flush=True)
         finally:
             self.logger.after_iteration = None
+            if previous is not None:
+                signal.signal(signal.SIGUSR1, previous)
+
+    def _save_on_request(self):
+        """SIGUSR1 (`kill -USR1 <pid>`) saves model_<it>.pt after the iteration under way and training goes
+        on: a checkpoint on demand, for a machine that may be taken back between save_interval's.
+        Returns the handler it replaced (None where signals cannot be set: not the main thread)."""
+        self._save_requested = False
+        if not hasattr(signal, "SIGUSR1"):
+            return None
+
+        def request(*_) -> None:
+            self._save_requested = True
+
+        try:
+            return signal.signal(signal.SIGUSR1, request)
+        except ValueError:  # not the main thread
+            return None
 
     def after_iteration(self, it: int) -> None:
         """The periodic evaluation and stop rule (PeriodicEvaluation); StopTraining when the rule
@@ -184,6 +204,10 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
             if rule is not None and rule.improved and self.logger.writer is not None and not stop:
                 # the best evaluation's policy is kept, whatever save_interval would have saved
                 self.save(os.path.join(self.logger.log_dir, f"model_{it}.pt"))
+        if getattr(self, "_save_requested", False) and self.logger.writer is not None and not stop:
+            self._save_requested = False
+            self.save(os.path.join(self.logger.log_dir, f"model_{it}.pt"))
+            print(f"saved on request: model_{it}.pt", flush=True)
         if stop:
             raise StopTraining
 
