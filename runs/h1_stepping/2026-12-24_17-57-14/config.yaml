@@ -1,5 +1,5 @@
 task: h1_stepping
-started: '2026-12-24T17:32:47.729581'
+started: '2026-12-24T17:57:14.972400'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -279,7 +279,7 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 1145
+    checkpoint: 1985
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
@@ -287,7 +287,7 @@ train:
     full_log_interval: 50
     idle_floor_env_steps: 100000000
     keep_checkpoints: 0
-    load_run: runs/h1_stepping/2026-12-24_16-36-34
+    load_run: runs/h1_stepping/2026-12-24_17-32-47
     logger: tensorboard
     max_iterations: 37503
     min_env_steps: 15000000
@@ -307,5 +307,5 @@ train:
     use_mirror_loss: false
 ended:
   how: interrupted
-  at: '2026-12-24T17:52:25'
-  env_steps: 32765952
+  at: '2026-12-24T19:12:04'
+  env_steps: 43198464
