@@ -46,7 +46,10 @@ pack() {
     run=$(newest_run "$t" "$(suffix_of "$e")")
     echo "== $e ${run:+$(basename "$run")}" >> "$out"
     # the compact per-iteration lines carry the iteration, env-steps/s, reward and Error
-    grep -aE '^it [0-9]|^error:|^stopped|interrupt|Traceback|Killed' "/tmp/train_$(tag_of "$e").log" 2>/dev/null | tail -n 3 | cut -c1-220 >> "$out"
+    local log; log="/tmp/train_$(tag_of "$e").log"
+    grep -aE '^it [0-9]|^error:|^stopped|interrupt|Traceback|Killed' "$log" 2>/dev/null | tail -n 3 | cut -c1-220 >> "$out"
+    # a run that died: its traceback's last lines, so the call that returns says why
+    grep -aq Traceback "$log" 2>/dev/null && grep -av '^\s*[~^]*$' "$log" | tail -n 8 | cut -c1-300 | sed 's/^/    /' >> "$out"
     [ -n "$run" ] || continue
     last=$(ls "$run" | grep -E '^model_[0-9]+\.pt$' | sort -t_ -k2 -n | tail -1)
     [ -n "$last" ] || continue
