@@ -169,3 +169,14 @@ def test_an_unknown_protocol_is_one_clear_error():
     with pytest.raises(UserError, match="--protocol"):
         get_args(argv=["--task=h1_walking", "--protocol=loose"], extra=EXTRA)
     assert get_args(argv=["--task=h1_walking"], extra=EXTRA).protocol == "paper"
+
+
+def test_evaluation_config_switches_training_randomisation_off_before_the_protocol():
+    from humanoid_gym.evaluation.protocol import evaluation_config
+    from humanoid_gym.utils import task_registry
+
+    env_cfg, _ = task_registry.get_cfgs("h1_buttonpress")
+    assert env_cfg.noise.add_noise and env_cfg.domain_rand.push_robots and env_cfg.domain_rand.randomize_friction
+    evaluation_config(env_cfg, "paper")
+    assert not (env_cfg.noise.add_noise or env_cfg.domain_rand.push_robots or env_cfg.domain_rand.randomize_friction)
+    assert env_cfg.env.episode_length_s == 2.5  # the paper protocol's task episodes
