@@ -38,6 +38,7 @@ def test_committed_finished_runs_give_their_saved_rows(tmp_path, monkeypatch, ca
         assert share == pytest.approx(saved["env_steps"] / reference_env_steps(record.task), abs=5e-4)
         assert 0 < share < 1 and "unrecorded" not in cells["trained on"], cells  # each has its hardware.yaml
         assert os.path.isfile(os.path.join(ROOT, cells["row from"]))
+        assert cells["ended"] != "training", cells  # a finished run's config.yaml says how it ended
     assert "| task | method |" in out
 
 
@@ -60,7 +61,7 @@ def test_a_run_still_training_is_evaluated_now_with_its_hardware(tmp_path, monke
                                 f"--out={tmp_path / 'out'}", monkeypatch=monkeypatch, capsys=capsys)
     assert code == 0, err
     [cells] = table_rows(tmp_path / "out")
-    assert cells["row from"] == "evaluated now" and cells["iteration"] == "3"
+    assert cells["row from"] == "evaluated now" and cells["iteration"] == "3" and cells["ended"] == "completed"
     # both processes on this machine's CPU: 4 iterations x 2 worlds x 24 steps, nothing unrecorded
     assert re.fullmatch(r"CPU, 1 of \d+ threads 192", cells["trained on"]), cells["trained on"]
     assert cells["falls"].endswith("/2")

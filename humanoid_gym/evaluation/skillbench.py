@@ -30,7 +30,7 @@ REFERENCE_WORLDS, REFERENCE_STEPS_PER_ENV = 4096, 60
 SAVED_EVALUATION = re.compile(r"^model_(\d+)_paper\.csv$")
 HARDWARE_FILE = "hardware.yaml"
 HEADER = ["task", "method", "iteration", "Error", "success", "falls", "Tilt [rad]", "h [m]", "τ [N·m]", "P paper / true [W]",
-          "env-steps", "of the reference's", "wall-clock", "trained on", "row from"]
+          "env-steps", "of the reference's", "wall-clock", "trained on", "ended", "row from"]
 
 
 def skillbench_tasks(robot: str) -> list[str]:
@@ -60,6 +60,16 @@ class RunRecord:
         cfg = (self.config.get("train") or {}).get("method") or {}
         without = cfg.get("without") or []
         return str(cfg.get("name", "?")) + (" w/o " + ", ".join(without) if without else "")
+
+    @property
+    def ended(self) -> str:
+        """How its newest chunk ended, in a word: threshold, plateau, interrupted, completed, failed,
+        or "training" where it has not (config.yaml's `ended`)."""
+        how = str(((self.config.get("ended") or {}).get("how")) or "training")
+        for word in ("threshold", "plateau"):
+            if how.startswith("stopped") and word in how:
+                return word
+        return how.split(":")[0]
 
     @property
     def skills(self) -> list[str]:
@@ -192,7 +202,7 @@ def row(record: RunRecord, iteration: int, summary: dict, source: str) -> list[s
     return [record.task, record.method + (f" ({skills})" if skills else ""), str(iteration), error, success,
             falls_cell(summary), f"{summary['tilt']:.3f}", f"{summary['height']:.3f}", f"{summary['torque']:.2f}",
             power, env_steps_text(env_steps), share, duration_text(training_seconds(record)),
-            trained_on(ledger(record), env_steps), source]
+            trained_on(ledger(record), env_steps), record.ended, source]
 
 
 def markdown(rows: list[list[str]]) -> str:

@@ -371,3 +371,7 @@ train:
     mirror_loss_coeff: 0.0
     use_data_augmentation: false
     use_mirror_loss: false
+ended:
+  how: 'stopped: evaluation Error under the threshold 0.1 for 3 evaluations in a row'
+  at: '2026-12-24T16:09:43'
+  env_steps: 186470400
