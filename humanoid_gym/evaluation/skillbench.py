@@ -1,7 +1,7 @@
 """The SkillBench table of one robot from what the tree holds: every run folder under runs/<robot>_<task>/
 is a row. A finished run keeps its saved evaluation (evaluation/model_<it>_paper.csv, written by
 evaluate.py when it finished) and is read; a run still training keeps its newest checkpoint and is
-evaluated now, by the paper protocol on the C engine's CPU worlds. Each row also says how much of the
+evaluated now, by the paper protocol on 4 CPU worlds of its own simulator. Each row also says how much of the
 reference's budget the run used, how long it trained and on which cards.
 
 Where a run trained comes from its checkpoint's `hardware` entries (one per training process, see
