@@ -5,13 +5,12 @@ import torch
 
 from humanoid_gym.evaluation.protocol import PROTOCOLS, apply_evaluation_overrides
 from humanoid_gym.evaluation.rollouts import RolloutCollector, step_quantities, summarize
+from humanoid_gym.evaluation.skillbench import skillbench_tasks
 from humanoid_gym.evaluation.tables import markdown_table
 from humanoid_gym.scripts.evaluate import EXTRA
 from humanoid_gym.utils.cli import get_args
 from humanoid_gym.utils.errors import UserError
 from tests.helpers import ROBOTS
-
-SHORT_TASKS = ("boxpush", "boxtransfer", "buttonpress", "packagelift", "footballshoot", "packagecarry", "cabinetclose")
 
 
 def _cfg(task, protocol):
@@ -25,9 +24,11 @@ def _cfg(task, protocol):
 
 @pytest.mark.parametrize("robot", ROBOTS)
 def test_paper_cuts_task_rollouts_to_2_5_s_strict_keeps_the_training_episode(robot):
-    for task in SHORT_TASKS:
-        assert _cfg(f"{robot}_{task}", "paper").env.episode_length_s == 2.5
-        assert _cfg(f"{robot}_{task}", "strict").env.episode_length_s == 8.0
+    for task in skillbench_tasks(robot):  # every task but FarReach, a new one included
+        if task.endswith("_farreach"):
+            continue
+        assert _cfg(task, "paper").env.episode_length_s == 2.5
+        assert _cfg(task, "strict").env.episode_length_s == 8.0
     # FarReach: one long episode, a goal every 5 s, under both
     paper, strict = _cfg(f"{robot}_farreach", "paper"), _cfg(f"{robot}_farreach", "strict")
     assert paper.env.episode_length_s == 2000.0 and strict.env.episode_length_s == 24.0

@@ -7,6 +7,7 @@ import pytest
 import torch
 
 import humanoid_gym.envs  # noqa: F401
+from humanoid_gym.envs.skills.contract import SKILL_GOALS
 from humanoid_gym.envs.skills.reaching import ReachingEnv, sample_sphere_in_box
 from humanoid_gym.envs.skills.squatting import SquattingEnv
 from humanoid_gym.envs.skills.stepping import SteppingEnv
@@ -15,7 +16,6 @@ from humanoid_gym.utils.math import yaw_quat
 from tests.helpers import ROBOTS
 
 SKILLS = {"reaching": ReachingEnv, "squatting": SquattingEnv, "stepping": SteppingEnv}
-GOAL_DIMS = {"reaching": 6, "squatting": 1, "stepping": 4}
 SKILL_TASKS = [f"{robot}_{skill}" for skill in SKILLS for robot in ROBOTS]
 
 # reference §7.4: bodies whose contact ends an episode
@@ -75,8 +75,8 @@ def test_every_skill_env_puts_its_goal_first_in_the_observation(skill_env, task)
     env.reset_idx(torch.ones(env.num_envs, dtype=torch.bool))
     env.step(torch.zeros(env.num_envs, env.num_actions))
     obs = env.get_observations()["policy"]
-    assert env.goal_dim == GOAL_DIMS[skill]
-    assert obs.shape == (env.num_envs, GOAL_DIMS[skill] + 3 * env.num_actions + 6)
+    assert env.goal_dim == SKILL_GOALS[skill].dim  # the skill contract's, which the blended tasks feed
+    assert obs.shape == (env.num_envs, env.goal_dim + 3 * env.num_actions + 6)
     error = {"reaching": lambda: env.wrist_error(), "squatting": lambda: env.height_error(),
              "stepping": lambda: env.foot_error()}[skill]()
     assert torch.allclose(obs[:, : env.goal_dim], error.reshape(env.num_envs, -1).clamp(-18, 18), atol=1e-6)

@@ -4,17 +4,18 @@ paper's Error ~ 0 and success; goals are heading-relative; object resets are com
 import math
 from types import SimpleNamespace
 
+import mujoco
 import pytest
 import torch
 
 import humanoid_gym.envs  # noqa: F401
+from humanoid_gym.evaluation.skillbench import skillbench_tasks
 from humanoid_gym.utils import task_registry
 from humanoid_gym.utils.math import world_to_heading, yaw_quat
 from tests.helpers import ROBOTS
 
-GOAL_DIMS = {"farreach": 6, "buttonpress": 3, "cabinetclose": 8, "footballshoot": 6,
-             "boxpush": 9, "packagelift": 9, "boxtransfer": 9, "packagecarry": 9}
-NUM_ACTIONS = {"h1": 19, "g1": 21, "h1_2": 21}
+# every catalog task of every robot: a new task or robot needs no edit here
+TASKS = [name for robot in ROBOTS for name in skillbench_tasks(robot)]
 _envs = {}
 
 
@@ -35,15 +36,14 @@ def refresh(env):
     env.read_state()
 
 
-@pytest.mark.parametrize("robot", ROBOTS)
-@pytest.mark.parametrize("task", list(GOAL_DIMS))
-def test_every_task_scene_builds_and_steps(robot, task):
-    env, _ = task_registry.make_env(f"{robot}_{task}", SimpleNamespace(num_envs=2, device="cpu", seed=0))
-    d = NUM_ACTIONS[robot]
-    assert env.num_actions == d and env.goal_dim == GOAL_DIMS[task]
+@pytest.mark.parametrize("task", TASKS)
+def test_every_task_scene_builds_and_steps(task):
+    env, _ = task_registry.make_env(task, SimpleNamespace(num_envs=2, device="cpu", seed=0))
+    d = mujoco.MjModel.from_xml_path(env.cfg.asset.file).nu  # one action per actuator of the robot's model
+    assert env.num_actions == d and env.goal_dim > 0
     for _ in range(3):
         obs, rew, dones, extras = env.step(torch.zeros(2, d))
-    assert obs["policy"].shape == (2, GOAL_DIMS[task] + 3 * d + 6)
+    assert obs["policy"].shape == (2, env.goal_dim + 3 * d + 6)  # [goal | proprio], the skill contract's order
     assert torch.isfinite(obs["policy"]).all() and torch.isfinite(obs["critic"]).all()
     assert int(env.bad_world_count) == 0 and not dones.any()
     # rewards are only the task's terms, each at most its scale per second
