@@ -12,7 +12,7 @@ The heightfield is like the project's (0.1 m cells, 0.5 m base, 210 m across as 
 walking grid with its border), flat or with the rough tiles' uniform noise (--noise). MuJoCo Warp
 collides in float32 in the heightfield's frame, centred on it, and its contact point correction
 for prism side faces loses precision with the cube of the distance from that centre; plain MuJoCo
-never shows it. See docs/architecture.md, "The heightfield blow-up".
+never shows it. See docs/notes/heightfield_blowup.md.
 """
 
 from __future__ import annotations

@@ -7,8 +7,8 @@ boxes are the height map at `boxes_cell` resolution, so the two can be timed aga
 
 The heightfield is many MuJoCo heightfields, pieces of at most HEIGHTFIELD_PIECE on a side cut
 along tile edges, not one for the whole grid: MuJoCo Warp collides in float32 in a heightfield's
-own frame, centred on it, and its contacts come out metres deep 50-100 m from that centre (docs/architecture.md,
-"The heightfield blow-up"; lab/heightfield_contact_repro.py).
+own frame, centred on it, and its contacts come out metres deep 50-100 m from that centre (docs/notes/heightfield_blowup.md;
+lab/heightfield_contact_repro.py).
 """
 
 from __future__ import annotations
