@@ -17,6 +17,7 @@ import math
 import os
 import re
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import yaml
 
@@ -75,6 +76,24 @@ class RunRecord:
     def skills(self) -> list[str]:
         return list(((self.config.get("train") or {}).get("policy") or {}).get("skills") or {})
 
+    @cached_property
+    def earlier_chunks(self) -> dict:
+        """hardware.yaml: `trained_on` (card, env-steps) and `seconds` of the chunks trained before
+        checkpoints recorded their hardware, written from the run's notes; {} where there is none."""
+        path = os.path.join(self.folder, HARDWARE_FILE)
+        if not os.path.isfile(path):
+            return {}
+        with open(path) as f:
+            return yaml.safe_load(f) or {}
+
+    @cached_property
+    def recorded_hardware(self) -> list[dict]:
+        """The `hardware` entries of its newest checkpoint (read once); [] without one."""
+        if self.checkpoint is None:
+            return []
+        infos = runs.load_checkpoint(self.checkpoint, map_location="cpu").get("infos") or {}
+        return list(infos.get("hardware") or [])
+
     def needs_evaluation(self) -> bool:
         """Its newest checkpoint has no saved evaluation."""
         return self.checkpoint is not None and checkpoint_iteration(self.checkpoint) not in self.saved
@@ -125,23 +144,9 @@ def read_saved(path: str) -> dict:
     return summary
 
 
-def earlier_chunks(record: RunRecord) -> dict:
-    """hardware.yaml: `trained_on` (card, env-steps) and `seconds` of the chunks trained before
-    checkpoints recorded their hardware, written from the run's notes; {} where there is none."""
-    path = os.path.join(record.folder, HARDWARE_FILE)
-    if not os.path.isfile(path):
-        return {}
-    with open(path) as f:
-        return yaml.safe_load(f) or {}
-
-
 def ledger(record: RunRecord) -> list[dict]:
     """Where the run trained: hardware.yaml's chunks, then those its checkpoint records."""
-    entries = list(earlier_chunks(record).get("trained_on") or [])
-    if record.checkpoint is not None:
-        infos = runs.load_checkpoint(record.checkpoint, map_location="cpu").get("infos") or {}
-        entries += list(infos.get("hardware") or [])
-    return entries
+    return list(record.earlier_chunks.get("trained_on") or []) + record.recorded_hardware
 
 
 def events_seconds(folder: str) -> float | None:
@@ -162,12 +167,9 @@ def events_seconds(folder: str) -> float | None:
 def training_seconds(record: RunRecord) -> float | None:
     """The run's wall-clock of training (collection, update and its evaluations): hardware.yaml's
     seconds plus those its checkpoint records; without hardware.yaml, its events' spans."""
-    earlier = earlier_chunks(record)
-    if "seconds" not in earlier:
+    if "seconds" not in record.earlier_chunks:
         return events_seconds(record.folder)
-    recorded = [] if record.checkpoint is None else \
-        (runs.load_checkpoint(record.checkpoint, map_location="cpu").get("infos") or {}).get("hardware") or []
-    return float(earlier["seconds"]) + sum(float(e["seconds"]) for e in recorded)
+    return float(record.earlier_chunks["seconds"]) + sum(float(e["seconds"]) for e in record.recorded_hardware)
 
 
 def duration_text(seconds: float | None) -> str:

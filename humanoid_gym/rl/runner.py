@@ -150,6 +150,7 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
         # the evaluation and stop rule after each iteration: `stopped_at`, `stop_reason`, `evaluations`
         self.periodic = PeriodicEvaluation(evaluator, stop_rule, eval_interval)
         self.hardware = HardwareLedger(device)  # which card trained how many env-steps, in how long
+        self._save_requested = False  # SIGUSR1 during learn(): save after the iteration under way
         # the run records this project's commit and diff (rsl_rl's git/ folder), as legged_gym's do
         self.add_git_repo_to_log(os.path.dirname(os.path.abspath(__file__)))
 
@@ -179,7 +180,6 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
         """SIGUSR1 (`kill -USR1 <pid>`) saves model_<it>.pt after the iteration under way and training goes
         on: a checkpoint on demand, for a machine that may be taken back between save_interval's.
         Returns the handler it replaced (None where signals cannot be set: not the main thread)."""
-        self._save_requested = False
         if not hasattr(signal, "SIGUSR1"):
             return None
 
@@ -204,7 +204,7 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
             if rule is not None and rule.improved and self.logger.writer is not None and not stop:
                 # the best evaluation's policy is kept, whatever save_interval would have saved
                 self.save(os.path.join(self.logger.log_dir, f"model_{it}.pt"))
-        if getattr(self, "_save_requested", False) and self.logger.writer is not None and not stop:
+        if self._save_requested and self.logger.writer is not None and not stop:
             self._save_requested = False
             self.save(os.path.join(self.logger.log_dir, f"model_{it}.pt"))
             print(f"saved on request: model_{it}.pt", flush=True)

@@ -38,14 +38,13 @@ def check(args) -> None:
         raise UserError(f"--runs_root={args.runs_root}: no such folder")
 
 
-def evaluate_now(record, rollouts: int, out: str) -> dict:
-    """evaluate.py's paper-protocol evaluation of the record's newest checkpoint (tables under `out`)."""
-    from humanoid_gym.evaluation.skillbench import checkpoint_iteration
+def evaluate_now(record, iteration: int, rollouts: int, out: str) -> dict:
+    """evaluate.py's paper-protocol evaluation of the record's checkpoint `iteration` (tables under `out`)."""
     from humanoid_gym.scripts import evaluate
     from humanoid_gym.utils.cli import RUN_FLAGS
 
     args = get_args(extra=evaluate.EXTRA, flags=RUN_FLAGS, argv=[
-        f"--task={record.task}", f"--load_run={record.folder}", f"--checkpoint={checkpoint_iteration(record.checkpoint)}",
+        f"--task={record.task}", f"--load_run={record.folder}", f"--checkpoint={iteration}",
         f"--rollouts={rollouts}", "--device=cpu", "--num_envs=4", f"--out={out}"])
     _, summary = evaluate.evaluate_run(args)
     return summary
@@ -61,8 +60,8 @@ def skillbench(args) -> str:
     rows = []
     for record in records:
         if record.needs_evaluation() and not args.saved_only:
-            rows.append(row(record, checkpoint_iteration(record.checkpoint), evaluate_now(record, args.rollouts, out),
-                            "evaluated now"))
+            iteration = checkpoint_iteration(record.checkpoint)
+            rows.append(row(record, iteration, evaluate_now(record, iteration, args.rollouts, out), "evaluated now"))
         elif record.saved:
             newest = max(record.saved)
             rows.append(row(record, newest, read_saved(record.saved[newest]),
