@@ -273,6 +273,9 @@ def make_evaluator(env, train_cfg) -> tuple[Evaluator | None, StopRule | None]:
     cfg = copy.deepcopy(env.cfg)
     evaluation_config(cfg, "paper")  # as evaluate.py: the tables' protocol, not training's noise
     cfg.env.num_envs = int(r.eval_worlds)
+    # eager: a few worlds gain nothing from a graph, and its replay in beside the training env's
+    # graph ended in an illegal memory access on the GPU (docs/gpu.md)
+    cfg.sim.capture_env_step = False
     threshold = cfg.evaluation.success_threshold
     print(building_line("the in-training evaluation", cfg, str(env.device)), flush=True)
     evaluator = Evaluator(type(env)(cfg=cfg, device=str(env.device)), int(r.eval_rollouts))

@@ -60,12 +60,13 @@ pack() {
     python3 lab/slim_chunk.py "$stage/$name/$last" > /dev/null 2>&1 || cp "$run/$last" "$stage/$name/"
     (cd "$stage" && tar czf "$packed/$(tag_of "$e").tgz" "$name") && rm -rf "$stage"
   done
-  # $OUT takes 8 files: the runs' archives go in bundle_<k>.tar of at most ~14 MB each
-  local k=1 size=0 f
+  # $OUT takes 8 files: the runs' archives go in bundle_<k>.tar of at most ~12 MB each
+  # and at most three archives each (one over 16 MiB came back as nothing at all)
+  local k=1 size=0 n=0 f
   for f in "$packed"/*.tgz; do
     [ -e "$f" ] || continue
-    if [ "$size" -gt 0 ] && [ $((size + $(stat -c %s "$f"))) -gt 14000000 ]; then k=$((k + 1)); size=0; fi
-    tar rf "$OUT/bundle_$k.tar" -C "$packed" "$(basename "$f")"; size=$((size + $(stat -c %s "$f")))
+    if [ "$n" -gt 0 ] && { [ $((size + $(stat -c %s "$f"))) -gt 12000000 ] || [ "$n" -ge 3 ]; }; then k=$((k + 1)); size=0; n=0; fi
+    tar rf "$OUT/bundle_$k.tar" -C "$packed" "$(basename "$f")"; size=$((size + $(stat -c %s "$f"))); n=$((n + 1))
   done
   rm -rf "$packed"
   cat "$out"
@@ -104,7 +105,9 @@ esac
 asked=0
 while [ $(( $(date +%s) - t0 )) -lt "$wait_s" ]; do
   if [ "$asked" = 0 ] && [ $(( wait_s - ($(date +%s) - t0) )) -le 25 ]; then
-    pkill -USR1 -f "$trainer" 2>/dev/null; asked=1
+    # the python processes only: a timeout wrapper has no handler, dies of it and leaves its run
+    # without the SECONDS limit (and this loop then thinks nothing trains)
+    pkill -USR1 -f "^python3 $trainer" 2>/dev/null; asked=1
   fi
   sleep 5
   running || { echo "no run is training any more"; break; }

@@ -246,3 +246,17 @@ def test_each_improving_evaluation_keeps_its_checkpoint(tmp_path):
     saved = {int(f[6:-3]) for f in os.listdir(tmp_path) if f.startswith("model_") and f.endswith(".pt")}
     assert improving <= saved and len(improving) >= 1
     assert saved - improving <= {0, 5}  # beside them only rsl_rl's first and last
+
+
+def test_the_in_training_evaluation_env_steps_eagerly_beside_a_captured_training_env():
+    # a second captured step graph in the process faulted on the GPU (docs/gpu.md, illegal memory access
+    # at the first evaluation); the training env keeps its graph
+    from types import SimpleNamespace
+
+    task_registry.register("h1_squatting_eval_eager", SquattingEnv, ShortSquattingCfg(), EvaluateEveryIterationPPO())
+    env, _ = task_registry.make_env("h1_squatting_eval_eager", SimpleNamespace(num_envs=2, device="cpu", seed=0))
+    from humanoid_gym.registry import make_evaluator
+
+    evaluator, _ = make_evaluator(env, task_registry.get_cfgs("h1_squatting_eval_eager")[1])
+    assert env.cfg.sim.capture_env_step is True
+    assert evaluator.env.cfg.sim.capture_env_step is False and evaluator.env.num_envs == 2
