@@ -65,6 +65,24 @@ def test_nan_in_one_world_resets_that_world_only(h1_walking_env):
     assert torch.isfinite(rew).all()
 
 
+def test_a_nan_observation_of_a_finite_world_reads_zero_and_resets_that_world_next_step(h1_walking_env):
+    """rsl_rl stops the whole run at a NaN observation; one world's must not end 4,096 worlds' training."""
+    env = h1_walking_env
+    env.reset_idx(torch.ones(env.num_envs, dtype=torch.bool))
+    for _ in range(3):
+        env.step(torch.zeros(env.num_envs, env.num_actions))
+    env.commands[1, 0] = float("nan")  # a goal the observation reads, not the simulated state
+    obs, _, dones, extras = env.step(torch.zeros(env.num_envs, env.num_actions))
+    assert torch.isfinite(obs["policy"]).all() and torch.isfinite(obs["critic"]).all()
+    assert extras["log"]["Sim/nonfinite_observation_worlds"].item() == 1 and not dones.any()
+    steps_before = env.episode_length_buf.clone()
+    obs, _, dones, extras = env.step(torch.zeros(env.num_envs, env.num_actions))
+    assert dones.tolist() == [0, 1, 0, 0] and extras["log"]["Sim/bad_world_resets"].item() == 1
+    assert env.episode_length_buf[1] == 0 and torch.isfinite(env.commands).all()  # the reset drew a new goal
+    assert torch.equal(env.episode_length_buf[[0, 2, 3]], steps_before[[0, 2, 3]] + 1)
+    assert extras["log"]["Sim/nonfinite_observation_worlds"].item() == 0
+
+
 def test_a_world_reset_as_bad_stays_out_of_the_logged_error_and_rewards(h1_walking_env):
     """A blown-up world runs up absurd sums before it is caught: they must not reach the log."""
     env = h1_walking_env

@@ -113,6 +113,7 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         self.added_mass = torch.zeros(n, 1, device=dev)
         self.bad_world_count = torch.zeros((), device=dev)
         self.bad_world_buf = torch.zeros(n, dtype=torch.bool, device=dev)  # reset as bad in the last step
+        self.obs_fault_buf = torch.zeros(n, dtype=torch.bool, device=dev)  # a non-finite observation in the last step
         self._curricula_on = False
         self.spawn_pos = torch.zeros(n, 3, device=dev)
         # made here, not in reset_idx: a tensor built from a list inside a captured CUDA step is a host copy
@@ -169,6 +170,15 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         self.sim.ctrl[:] = self.default_dof_pos + self.cfg.control.action_scale * actions
         self.sim.step()
         self._post_physics_step()
+        # a world whose observation is not finite although its state passed bad_worlds() (once on the
+        # GPU: BoxTransfer at iteration 15, source not found) must not end the run of every world in
+        # rsl_rl's NaN check: its entries read 0 and it is reset as bad at the next step
+        torch.logical_and(torch.isfinite(self.policy_obs).all(1), torch.isfinite(self.critic_obs).all(1),
+                          out=self.obs_fault_buf)
+        self.obs_fault_buf.logical_not_()
+        self.extras["log"]["Sim/nonfinite_observation_worlds"] = self.obs_fault_buf.sum().float()
+        self.policy_obs.nan_to_num_(nan=0.0)
+        self.critic_obs.nan_to_num_(nan=0.0)
         clip_obs = self.cfg.normalization.clip_observations
         self.policy_obs.clamp_(-clip_obs, clip_obs)
         self.critic_obs.clamp_(-clip_obs, clip_obs)
@@ -191,7 +201,7 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
     def _post_physics_step(self) -> None:
         self.episode_length_buf += 1
         self.read_state()
-        bad = self.sim.bad_worlds()
+        bad = self.sim.bad_worlds() | self.obs_fault_buf
         self._post_physics_step_callback()
         self._check_termination()
         self._compute_reward(bad)
