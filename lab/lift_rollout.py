@@ -19,8 +19,8 @@ import argparse
 
 import torch
 
-from humanoid_gym.registry import load_run
 from humanoid_gym.rl.blend import SkillBlend
+from humanoid_gym.run import load_run
 from humanoid_gym.utils.cli import get_args
 
 
@@ -110,7 +110,7 @@ def main() -> None:
     a = p.parse_args()
     args = get_args(argv=[f"--task={a.task}", f"--num_envs={a.worlds}", "--device=cpu", f"--load_run={a.load_run}",
                           f"--checkpoint={a.checkpoint}", "--backend=mujoco"])
-    env, _, runner, *_ = load_run(args, default_num_envs=a.worlds)
+    _, env, runner = load_run(args, default_num_envs=a.worlds)
     policy = runner.get_inference_policy(device="cpu")
     clock = {"t": 0.0}
     if a.stand_at is not None:

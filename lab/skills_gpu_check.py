@@ -13,7 +13,8 @@ from humanoid_gym.utils.cli import get_args
 
 
 def main(task: str, seconds: float, out: str, device: str) -> None:
-    from humanoid_gym.registry import config_dicts, task_registry
+    from humanoid_gym.registry import task_registry
+    from humanoid_gym.run import config_dicts
     from humanoid_gym.scripts.evaluate import EXTRA, evaluate
     from humanoid_gym.utils import runs
 

@@ -15,8 +15,8 @@ from types import SimpleNamespace
 
 import torch
 
-from humanoid_gym.registry import skill_file_in_its_env
 from humanoid_gym.rl.skills import default_skill_file
+from humanoid_gym.run import skill_file_in_its_env
 
 
 def main() -> None:

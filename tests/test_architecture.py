@@ -44,10 +44,11 @@ def _imports_in_functions(path: str):
 def test_imports_of_the_package_inside_functions_only_defer_torch_in_the_scripts():
     """A script imports what loads torch, warp and mujoco after its flags are parsed; utils/__init__.py
     reaches the registry as legged_gym's address; utils/cli.py reads the task names from the catalog
-    (torch-free, one layer up: .importlinter's one declared up-import of a module). Anywhere else such
-    an import belongs at the top."""
+    (torch-free, one layer up: .importlinter's one declared up-import of a module); legged_gym's
+    task_registry.make_env / make_alg_runner reach run.py, the layer above them. Anywhere else such an
+    import belongs at the top."""
     allowed = (os.path.join(PACKAGE, "scripts"), os.path.join(PACKAGE, "utils", "__init__.py"))
-    allowed_imports = {("humanoid_gym/utils/cli.py", "humanoid_gym.envs.catalog")}
+    allowed_imports = {("humanoid_gym/utils/cli.py", "humanoid_gym.envs.catalog"), ("humanoid_gym/registry.py", "humanoid_gym")}
     elsewhere = []
     for folder, _, files in os.walk(PACKAGE):
         for name in sorted(files):

@@ -64,7 +64,7 @@ def test_profile_resolution_by_device_and_bad_names():
 
 
 def test_training_on_the_c_engine_records_its_backend_and_rebuilds_with_it(logs_root):
-    from humanoid_gym.registry import resolve
+    from humanoid_gym.run import resolve
 
     run = train("--backend=mujoco")
     assert saved(run)["env"]["sim"]["backend"] == "mujoco"

@@ -53,11 +53,12 @@ def dreamer_run(request, tmp_path_factory):
     """(task, run folder, runner, the actions the env got) of a short DreamerV3 run."""
     import humanoid_gym.envs  # noqa: F401
     from humanoid_gym import registry
+    from humanoid_gym import run as run_module
     from humanoid_gym.scripts.train import EXTRA, train
 
     task, vision = request.param
     made = {}
-    build = registry.build_runner
+    build = run_module.build_runner
 
     def keep(env, train_cfg, *args, **kwargs):
         made["runner"], made["log"] = build(env, train_cfg, *args, **kwargs), ActionLog(env)
@@ -70,7 +71,7 @@ def dreamer_run(request, tmp_path_factory):
         patch.setenv("HUMANOID_GYM_LOGS", logs)
         patch.setitem(methods.METHODS, "dreamerv3", SmallDreamerV3Cfg)
         patch.setattr(registry.task_registry.train_cfgs[task].runner, "num_steps_per_env", STEPS)
-        patch.setattr(registry, "build_runner", keep)
+        patch.setattr(run_module, "build_runner", keep)
         run = train(get_args(argv=argv, extra=EXTRA))
     yield task, run, made["runner"], made["log"].actions
 
@@ -152,7 +153,8 @@ def test_the_exported_onnx_step_matches_the_torch_policy(dreamer_run):
 
 
 def test_dreamer_trains_skills_too_and_other_methods_still_refuse_them():
-    from humanoid_gym.registry import run_folder_name, task_registry
+    from humanoid_gym.registry import task_registry
+    from humanoid_gym.run import run_folder_name
     from humanoid_gym.utils.errors import UserError
 
     env_cfg, train_cfg = task_registry.get_cfgs("h1_reaching", method="dreamerv3")

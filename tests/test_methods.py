@@ -47,7 +47,7 @@ def method_runs(tmp_path_factory):
 
 @pytest.mark.parametrize("tag", list(RUNS))
 def test_each_method_trains_records_itself_reloads_plays_and_exports(method_runs, tag):
-    from humanoid_gym.registry import load_run
+    from humanoid_gym.run import load_run
     from humanoid_gym.scripts.play import EXTRA, play
 
     run = method_runs[tag]
@@ -70,9 +70,8 @@ def test_each_method_trains_records_itself_reloads_plays_and_exports(method_runs
     args = FAST + [f"--load_run={os.path.basename(run)}", "--steps=2", "--no_video", "--num_envs=1"]
     written = play(get_args(argv=args, extra=EXTRA))
     assert os.path.isfile(written["onnx"])
-    env, _, runner, train_cfg, _, _ = load_run(get_args(argv=FAST + [f"--load_run={os.path.basename(run)}"]),
-                                               default_num_envs=2)
-    assert train_cfg.method.name == method["name"]
+    rebuilt, env, runner = load_run(get_args(argv=FAST + [f"--load_run={os.path.basename(run)}"]), default_num_envs=2)
+    assert rebuilt.train_cfg.method.name == method["name"]
     obs = env.get_observations()
     with torch.no_grad():
         # the export is the deterministic policy: compare with the actor in eval mode (in training

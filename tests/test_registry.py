@@ -112,7 +112,7 @@ def test_a_subclass_changing_one_number_registers_a_task_that_builds():
 def test_command_line_values_enter_a_config_in_one_place():
     """--num_envs wins; without it the CPU gets CPU_NUM_ENVS worlds instead of a GPU-sized config's
     thousands; the run flags and --seed go into the PPO config."""
-    from humanoid_gym.registry import update_cfg_from_args
+    from humanoid_gym.run import update_cfg_from_args
     from humanoid_gym.utils import task_registry
     from humanoid_gym.utils.cli import CPU_NUM_ENVS, get_args
 
@@ -220,7 +220,7 @@ def test_a_legged_gym_user_s_train_and_play_scripts_run(legged_gym_run):
 
 def test_play_and_evaluate_print_config_marks_the_saved_run_and_the_protocol(legged_gym_run, monkeypatch, capsys):
     from humanoid_gym.envs.base.base_config import to_dict
-    from humanoid_gym.registry import resolve
+    from humanoid_gym.run import resolve
     from humanoid_gym.utils.cli import get_args
 
     logs, run, _ = legged_gym_run
@@ -249,8 +249,8 @@ def test_play_and_evaluate_print_config_marks_the_saved_run_and_the_protocol(leg
 # --------------------------------------------------------------------------------- --print_config
 def test_print_config_round_trips_and_names_the_robot_and_method_layers(monkeypatch, capsys):
     from humanoid_gym.envs.base.base_config import to_dict
-    from humanoid_gym.registry import update_cfg_from_args
     from humanoid_gym.rl.profiles import resolve_ppo_profile
+    from humanoid_gym.run import update_cfg_from_args
     from humanoid_gym.utils import task_registry
     from humanoid_gym.utils.cli import get_args
 
@@ -275,11 +275,13 @@ def test_print_config_round_trips_and_names_the_robot_and_method_layers(monkeypa
 
 def test_print_config_builds_nothing(logs_root, monkeypatch, capsys):
     from humanoid_gym.registry import TaskRegistry
+    from humanoid_gym.run import Run
 
     def no_env(*args, **kwargs):
         raise AssertionError("--print_config built an env")
 
     monkeypatch.setattr(TaskRegistry, "make_env", no_env)
+    monkeypatch.setattr(Run, "make_env", no_env)
     code, out, err = run_script("train", "--task=h1_walking", "--device=cpu", "--print_config",
                                 monkeypatch=monkeypatch, capsys=capsys)
     assert code == 0, err
@@ -323,7 +325,7 @@ def test_a_misspelt_method_option_is_refused():
 
 
 def test_a_saved_config_rebuilds_and_a_typo_in_it_is_refused(tmp_path):
-    from humanoid_gym.registry import config_dicts
+    from humanoid_gym.run import config_dicts
     from humanoid_gym.utils import runs, task_registry
 
     env, train = config_dicts(*task_registry.get_cfgs("g1_reaching"))

@@ -48,16 +48,16 @@ def test_the_run_holds_the_shipped_skills_frozen_with_their_normalisers(lift_run
 
 
 def test_the_blended_action_is_finite_and_within_the_clip(lift_run):
-    from humanoid_gym.registry import load_run
+    from humanoid_gym.run import load_run
 
-    env, env_cfg, runner, _, _, _ = load_run(get_args(argv=FAST + ["--load_run=-1"]), default_num_envs=4)
+    run, env, runner = load_run(get_args(argv=FAST + ["--load_run=-1"]), default_num_envs=4)
     policy = runner.get_inference_policy(device="cpu")
     obs = env.get_observations()
     for _ in range(20):
         with torch.no_grad():
             actions = policy(obs)
         assert actions.shape == (4, 19) and torch.isfinite(actions).all()
-        assert actions.abs().max() <= env_cfg.normalization.clip_actions
+        assert actions.abs().max() <= run.env_cfg.normalization.clip_actions
         obs, _, _, _ = env.step(actions)
 
 

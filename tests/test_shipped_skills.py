@@ -34,7 +34,7 @@ def skill_env(skill: str, variant: str | None = None, robot: str = "h1"):
     if not os.path.isfile(path):
         pytest.skip(f"no shipped {skill_key(skill, variant)} skill ({path}): train it with "
                     f"`train.py --task={task}` and write it with `export_skill.py --task={task}`")
-    from humanoid_gym.registry import skill_file_in_its_env
+    from humanoid_gym.run import skill_file_in_its_env
 
     built, env, _, frozen = skill_file_in_its_env(path, SimpleNamespace(num_envs=NUM_ENVS, device="cpu", seed=1), "strict")
     assert built == task  # the file names the task that trained it (older files: <robot>_<skill>)
@@ -86,7 +86,7 @@ COMMANDS = {"sideways": ((0.0, 0.5, 0.0), "v_y"), "turning": ((0.0, 0.0, 0.5), "
 def test_walking_goes_where_it_is_told(robot, command, terrain):
     """Sideways at 0.5 m/s and turning at 0.5 rad/s, on flat ground and the evaluation's rough tiles:
     the body-frame velocity (the free joint's state) follows the command after the first second."""
-    from humanoid_gym.registry import skill_file_in_its_env
+    from humanoid_gym.run import skill_file_in_its_env
 
     path = default_skill_file(robot, "walking")
     if not os.path.isfile(path):

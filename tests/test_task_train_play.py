@@ -66,13 +66,13 @@ def test_training_learns_the_high_level_net_and_stores_the_frozen_skills(farreac
 
 
 def test_a_task_run_plays_and_exports_without_its_skill_files(farreach_run):
-    from humanoid_gym.registry import load_run
+    from humanoid_gym.run import load_run
     from humanoid_gym.scripts.play import EXTRA, play
 
     written = play(get_args(argv=FAST + ["--load_run=-1", "--steps=20", "--no_video", "--num_envs=1"], extra=EXTRA))
     assert os.path.getsize(written["blend_weights"]) > 10_000  # the PNG of the per-joint weights
     jit = torch.jit.load(written["jit"])
-    env, _, runner, _, _, _ = load_run(get_args(argv=FAST + ["--load_run=-1"]), default_num_envs=2)
+    _, env, runner = load_run(get_args(argv=FAST + ["--load_run=-1"]), default_num_envs=2)
     actor = runner.alg.get_policy()
     obs = env.get_observations()
     assert runner.actor_groups() == ["policy", "gait_clock"]  # the clocked walking skill's clock

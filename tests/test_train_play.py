@@ -64,9 +64,9 @@ def test_exported_policies_match_the_torch_policy(logs_root):
         {"name": "--steps", "type": int}, {"name": "--no_video", "action": "store_true"},
         {"name": "--no_export", "action": "store_true"}])
     written = play(args)
-    from humanoid_gym.registry import load_run
+    from humanoid_gym.run import load_run
 
-    env, _, runner, _, _, _ = load_run(get_args(argv=FAST + ["--load_run=-1"]), default_num_envs=4)
+    _, env, runner = load_run(get_args(argv=FAST + ["--load_run=-1"]), default_num_envs=4)
     actor = runner.alg.get_policy()
     obs = torch.randn(16, env.get_observations()["policy"].shape[1])
     with torch.no_grad():

@@ -255,7 +255,7 @@ def test_the_in_training_evaluation_env_steps_eagerly_beside_a_captured_training
 
     task_registry.register("h1_squatting_eval_eager", SquattingEnv, ShortSquattingCfg(), EvaluateEveryIterationPPO())
     env, _ = task_registry.make_env("h1_squatting_eval_eager", SimpleNamespace(num_envs=2, device="cpu", seed=0))
-    from humanoid_gym.registry import make_evaluator
+    from humanoid_gym.run import make_evaluator
 
     evaluator, _ = make_evaluator(env, task_registry.get_cfgs("h1_squatting_eval_eager")[1])
     assert env.cfg.sim.capture_env_step is True

@@ -175,7 +175,7 @@ def test_the_video_shows_the_camera_view_beside_the_scene(groups):
 def test_two_iterations_of_a_blended_task_with_rgb_train_play_and_export(tmp_path, logs_root, monkeypatch):
     import onnxruntime
 
-    from humanoid_gym.registry import load_run
+    from humanoid_gym.run import load_run
     from humanoid_gym.scripts.play import EXTRA as PLAY_EXTRA
     from humanoid_gym.scripts.play import play
     from humanoid_gym.scripts.train import EXTRA, train
@@ -206,7 +206,7 @@ def test_two_iterations_of_a_blended_task_with_rgb_train_play_and_export(tmp_pat
     session = onnxruntime.InferenceSession(written["onnx"])
     inputs = {i.name: i.shape for i in session.get_inputs()}
     assert set(inputs) == {"obs", "rgb"} and list(inputs["rgb"][1:]) == [3, 12, 16]
-    env, _, runner, _, _, _ = load_run(get_args(argv=fast + ["--load_run=-1"]), default_num_envs=2)
+    _, env, runner = load_run(get_args(argv=fast + ["--load_run=-1"]), default_num_envs=2)
     obs = env.get_observations()
     with torch.no_grad():
         expected = runner.alg.get_policy()(obs)

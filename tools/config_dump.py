@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import copy
 import io
 import json
 import os
@@ -74,7 +73,7 @@ def scenarios() -> list[tuple[str, list[str], str | None]]:
 def resolved(argv: list[str], protocol: str | None) -> dict:
     """What the env and the runner are built from for this command line: configs, device, seed, the
     run and checkpoint resumed or rebuilt."""
-    from humanoid_gym import registry
+    from humanoid_gym import run as run_module
     from humanoid_gym.rl.train_flags import EXTRA, check_command_line, check_flags
     from humanoid_gym.utils.cli import TRAIN_FLAGS, get_args
 
@@ -83,15 +82,11 @@ def resolved(argv: list[str], protocol: str | None) -> dict:
     with contextlib.redirect_stdout(io.StringIO()):
         if protocol is None:
             method, skills, vision = check_flags(args)
-            run = registry.resolve(args, method=method, skills=skills, vision=vision)
+            run = run_module.resolve(args, method=method, skills=skills, vision=vision)
         else:
-            run = registry.resolve(args, protocol, default_num_envs=1)
-    env_cfg = copy.deepcopy(run.env_cfg)
-    registry.update_cfg_from_args(env_cfg, None, args)  # make_env's part of the flags
-    seed = args.seed if args.seed is not None else task_registry.train_cfgs[args.task].seed
-    return {"env": to_dict(env_cfg), "train": to_dict(run.train_cfg), "device": str(args.device or "cpu"),
-            "seed": seed, "where": run.where, "run_dir": run.run_dir, "checkpoint": run.checkpoint,
-            "profile": run.profile}
+            run = run_module.resolve(args, protocol, default_num_envs=1)
+    return {"env": to_dict(run.env_cfg), "train": to_dict(run.train_cfg), "device": run.device, "seed": run.seed,
+            "where": run.where, "run_dir": run.run_dir, "checkpoint": run.checkpoint, "profile": run.profile}
 
 
 def main() -> None:

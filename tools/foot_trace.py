@@ -26,11 +26,12 @@ def main() -> None:
     a = parser.parse_args()
     import torch
 
-    from humanoid_gym.registry import load_run
+    from humanoid_gym.run import load_run
     from humanoid_gym.utils.cli import get_args
 
     args = get_args(argv=[f"--task={a.task}", f"--load_run={a.load_run}", f"--checkpoint={a.checkpoint}", "--device=cpu"])
-    env, _, runner, _, _, checkpoint = load_run(args, default_num_envs=1)
+    run, env, runner = load_run(args, default_num_envs=1)
+    checkpoint = run.checkpoint
     policy = runner.get_inference_policy(device="cpu")
     obs = env.get_observations()
     heights, moving = [], []

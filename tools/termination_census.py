@@ -15,7 +15,7 @@ from collections import Counter
 
 import torch
 
-from humanoid_gym.registry import load_run
+from humanoid_gym.run import load_run
 from humanoid_gym.utils.cli import get_args
 
 
@@ -25,7 +25,7 @@ def main() -> None:
     own.add_argument("--seconds", type=float, default=8.0)
     mine, rest = own.parse_known_args()
     args = get_args(argv=rest + [f"--num_envs={mine.worlds}", "--device=cpu"])
-    env, _, runner, *_ = load_run(args, default_num_envs=mine.worlds)
+    _, env, runner = load_run(args, default_num_envs=mine.worlds)
     policy = runner.get_inference_policy(device="cpu")
     model, names = env.sim.mj_model, env.body_names
     ended, pairs = 0, Counter()

@@ -63,7 +63,7 @@ def evaluate_run(args) -> tuple[str, dict]:
     from humanoid_gym.evaluation.evaluator import idle_error
     from humanoid_gym.evaluation.rollouts import run_protocol
     from humanoid_gym.evaluation.tables import env_steps_text, rollouts_csv, write_tables
-    from humanoid_gym.registry import load_run, print_run_config
+    from humanoid_gym.run import load_run, print_run_config
     from humanoid_gym.utils.plots import BlendWeightRecorder
 
     protocol = getattr(args, "protocol", None) or "paper"
@@ -76,8 +76,8 @@ def evaluate_run(args) -> tuple[str, dict]:
     if getattr(args, "print_config", False):  # the config load_run would build, by layer; nothing is built
         print_run_config(args, DEFAULT_NUM_ENVS, protocol_overrides, f"evaluation protocol: {protocol}")
         return "", {}
-    env, env_cfg, runner, train_cfg, run_dir, checkpoint = load_run(
-        args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=protocol_overrides)
+    run, env, runner = load_run(args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=protocol_overrides)
+    env_cfg, train_cfg, run_dir, checkpoint = run.env_cfg, run.train_cfg, run.run_dir, run.checkpoint
     # checked before any rollout: the run's evaluation/ (a committed chunk's goes under logs/), or --out
     out_dir = runs.output_dir(run_dir, "evaluation", os.path.join(args.out, f"{args.task}_{os.path.basename(run_dir)}")
                               if getattr(args, "out", None) else None)
@@ -122,7 +122,7 @@ def evaluate_skill_file(args) -> tuple[str, dict]:
 
     from humanoid_gym.evaluation.evaluator import idle_error
     from humanoid_gym.evaluation.rollouts import run_protocol
-    from humanoid_gym.registry import skill_file_in_its_env
+    from humanoid_gym.run import skill_file_in_its_env
 
     if not os.path.isfile(args.skill):
         raise UserError(f"--skill={args.skill}: no such file")

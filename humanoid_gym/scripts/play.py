@@ -27,15 +27,16 @@ def play(args) -> dict:
     # torch, warp and mujoco load here, after the flags are parsed: a bad flag answers at once
     import torch
 
-    from humanoid_gym.registry import load_run, print_run_config
     from humanoid_gym.rl.export import export_policy
+    from humanoid_gym.run import load_run, print_run_config
     from humanoid_gym.sim.render import WorldVideo
     from humanoid_gym.utils.plots import plot_blend_weights
 
     if getattr(args, "print_config", False):  # the config load_run would build, by layer; nothing is built
         print_run_config(args, default_num_envs=1)
         return {}
-    env, env_cfg, runner, _, run_dir, checkpoint = load_run(args, default_num_envs=1)
+    run, env, runner = load_run(args, default_num_envs=1)
+    env_cfg, run_dir, checkpoint = run.env_cfg, run.run_dir, run.checkpoint
     policy = runner.get_inference_policy(device=str(env.device))
     # made before anything runs: the run's exported/ (a committed chunk's goes under logs/), or --out
     out_dir = runs.output_dir(run_dir, "exported", getattr(args, "out", None))

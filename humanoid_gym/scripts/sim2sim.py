@@ -42,13 +42,13 @@ def sim2sim(args) -> dict:
     from humanoid_gym import sim2sim as s2s
     from humanoid_gym.evaluation.rollouts import run_rollouts, summarize
     from humanoid_gym.evaluation.tables import markdown_table, write_tables
-    from humanoid_gym.registry import load_run, task_registry
     from humanoid_gym.rl.export import export_onnx
+    from humanoid_gym.run import load_run, make_env
     from humanoid_gym.sim.render import WorldVideo
 
     check = check_config(args)
-    env, env_cfg, runner, _, run_dir, checkpoint = load_run(
-        args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=apply_evaluation_overrides)
+    run, env, runner = load_run(args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=apply_evaluation_overrides)
+    env_cfg, run_dir, checkpoint = run.env_cfg, run.run_dir, run.checkpoint
     plain_cfg = s2s.plain_mujoco_cfg(env_cfg, check)  # refuses a bad --dt or a vision run before any rollout
     tag = os.path.splitext(os.path.basename(checkpoint))[0]
     out_dir = os.path.join(run_dir, "exported")
@@ -61,7 +61,7 @@ def sim2sim(args) -> dict:
     # the same env class on plain MuJoCo, as many worlds on the CPU and built from the same seed, so
     # both simulators score the same goals (one world there once drew other squat heights: the mean
     # root height then differed by 0.1 m while both tracked their own targets)
-    plain_env, _ = task_registry.make_env(args.task, _cpu_worlds(args, env.num_envs), plain_cfg)
+    plain_env, _ = make_env(args.task, _cpu_worlds(args, env.num_envs), plain_cfg)
     video = WorldVideo(plain_env.sim) if args.video else None
 
     def film(step):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import sys
 
 from humanoid_gym.rl.train_flags import EXAMPLE, EXTRA, check_command_line, check_flags
@@ -13,27 +14,57 @@ def train(args) -> str | None:
     method, skills, vision = check_flags(args)  # again: train() is also called with flags of its callers
     print_config = getattr(args, "print_config", False)
     # the seconds of the imports below are said (not where they are loaded already, or for YAML output)
-    if not print_config and "humanoid_gym.registry" not in sys.modules:
+    if not print_config and "humanoid_gym.run" not in sys.modules:
         print("loading torch, warp and mujoco", flush=True)
-    from humanoid_gym.registry import config_dicts, config_layers, resolve, task_registry
+    from humanoid_gym.registry import config_layers
+    from humanoid_gym.run import config_dicts, resolve
 
-    layers = config_layers() if print_config else None
-    setup = resolve(args, method=method, skills=skills, vision=vision, layers=layers)
-    if layers is not None:
-        what = f"resuming {setup.where}" if setup.checkpoint else "a new run"
-        print(layers.yaml(f"train.py --task={args.task}: {what}"), end="")
+    run = resolve(args, method=method, skills=skills, vision=vision, layers=config_layers() if print_config else None)
+    if run.layers is not None:
+        what = f"resuming {run.where}" if run.checkpoint else "a new run"
+        print(run.layers.yaml(f"train.py --task={args.task}: {what}"), end="")
         return None
-    with setup.run_folder() as folder:
-        env, env_cfg = task_registry.make_env(args.task, args, setup.env_cfg)
-        runner, train_cfg = task_registry.make_alg_runner(env, args.task, train_cfg=setup.train_cfg,
-                                                          log_root=None, log_dir=folder.path)
-        folder.save_config(args.task, *config_dicts(env_cfg, train_cfg))
+    with run.folder() as folder:
+        env = run.make_env()
+        runner = run.make_runner(env, folder.path)
+        folder.save_config(run.task, *config_dicts(run.env_cfg, run.train_cfg))
         if folder.path is not None:
-            print(setup.folder_line(folder), flush=True)
-        folder.learn(runner, train_cfg.runner.max_iterations)
+            print(run.folder_line(folder), flush=True)
+        learn(runner, folder, run.train_cfg.runner.max_iterations)
     if folder.path is not None:
         print(f"done: {folder.path}")
     return folder.path
+
+
+def learn(runner, folder, iterations: int) -> None:
+    """`runner.learn(iterations)` with how it ended recorded in the folder: completed, stopped by the
+    stop rule, or interrupted (Ctrl-C, `timeout --signal=INT`), which first saves the iteration
+    reached if this process learned anything. The interrupt goes on up: run_main exits 130, so a
+    shell or a job queue sees that the run was stopped."""
+    from humanoid_gym.utils.errors import UserError
+
+    try:
+        runner.learn(iterations, init_at_random_ep_len=True)
+    except KeyboardInterrupt:
+        if folder.path is not None and runner.env_steps > runner.env_steps_before:
+            path = os.path.join(folder.path, f"model_{runner.current_learning_iteration}.pt")
+            runner.save(path)
+            folder.end("interrupted", env_steps=runner.env_steps)
+            line = f"interrupted: saved {path}"
+            print(line, flush=True)
+            if not sys.stdout.isatty():  # under `| tee` a Ctrl-C kills the reader first: stderr too
+                print(line, file=sys.stderr, flush=True)
+        raise
+    except UserError as e:  # a checkpoint that could not be written (a full disk): how it ended
+        if folder.path is not None and folder.has_checkpoints():
+            try:
+                folder.end(f"failed: {e}", env_steps=runner.env_steps)
+            except OSError:  # the disk that refused the checkpoint may refuse this too: the error stands
+                pass
+        raise
+    if folder.path is not None:
+        folder.end(f"stopped: {runner.stop_reason}" if runner.stopped_at is not None else "completed",
+                   env_steps=runner.env_steps)
 
 
 def main() -> None:

@@ -25,10 +25,11 @@ EXAMPLE = "python humanoid_gym/scripts/view.py --task=h1_walking --load_run=-1 -
 
 def open_viewer(args):
     # torch, warp, mujoco and viser load here, after the flags are parsed and viser is checked for
-    from humanoid_gym.registry import load_run
+    from humanoid_gym.run import load_run
     from humanoid_gym.viewer import PolicyViewer
 
-    env, _, runner, _, run_dir, checkpoint = load_run(args, default_num_envs=1, edit_env_cfg=apply_evaluation_overrides)
+    run, env, runner = load_run(args, default_num_envs=1, edit_env_cfg=apply_evaluation_overrides)
+    checkpoint = run.checkpoint
     if args.env >= env.num_envs:
         raise UserError(f"--env={args.env}, but there are {env.num_envs} envs (--num_envs)")
     policy = runner.get_inference_policy(device=str(env.device))

@@ -18,7 +18,7 @@ import sys
 from humanoid_gym.utils.errors import UserError
 
 # the worlds a run gets on the CPU without --num_envs when its config asks for more than
-# 4 x this (the thousands a GPU runs); registry.update_cfg_from_args applies it
+# 4 x this (the thousands a GPU runs); run.apply_env_flags applies it
 CPU_NUM_ENVS = 16
 
 # name -> argparse keywords; a script picks the ones it uses

@@ -6,7 +6,6 @@ import difflib
 import os
 import re
 import shutil
-import sys
 from datetime import datetime
 
 import yaml
@@ -317,32 +316,8 @@ class RunFolder:
     def end(self, how: str, env_steps: int | None = None) -> None:
         mark_ended(self.path, how, env_steps)
 
-    def learn(self, runner, iterations: int) -> None:
-        """`runner.learn(iterations)` with how it ended recorded: completed, stopped by the stop rule,
-        or interrupted (Ctrl-C, `timeout --signal=INT`), which first saves the iteration reached if
-        this process learned anything. The interrupt goes on up: run_main exits 130, so a shell or
-        a job queue sees that the run was stopped."""
-        try:
-            runner.learn(iterations, init_at_random_ep_len=True)
-        except KeyboardInterrupt:
-            if runner.env_steps > runner.env_steps_before:
-                path = os.path.join(self.path, f"model_{runner.current_learning_iteration}.pt")
-                runner.save(path)
-                self.end("interrupted", env_steps=runner.env_steps)
-                line = f"interrupted: saved {path}"
-                print(line, flush=True)
-                if not sys.stdout.isatty():  # under `| tee` a Ctrl-C kills the reader first: stderr too
-                    print(line, file=sys.stderr, flush=True)
-            raise
-        except UserError as e:  # a checkpoint that could not be written (a full disk): how it ended
-            if checkpoints(self.path):
-                try:
-                    self.end(f"failed: {e}", env_steps=runner.env_steps)
-                except OSError:  # the disk that refused the checkpoint may refuse this too: the error stands
-                    pass
-            raise
-        self.end(f"stopped: {runner.stop_reason}" if runner.stopped_at is not None else "completed",
-                 env_steps=runner.env_steps)
+    def has_checkpoints(self) -> bool:
+        return bool(checkpoints(self.path))
 
     def close(self, unended: str | None = None) -> None:
         """Remove the folder if it holds no checkpoint; else, with `unended`, record that as how a
@@ -365,9 +340,6 @@ class NoRunFolder:
 
     def save_config(self, *_) -> None:
         pass
-
-    def learn(self, runner, iterations: int) -> None:
-        runner.learn(iterations, init_at_random_ep_len=True)
 
     def __enter__(self) -> "NoRunFolder":
         return self

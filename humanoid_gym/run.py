@@ -1,0 +1,412 @@
+"""A run, resolved once: `resolve(args)` reads the command line once (never writing it back) and
+returns a frozen `Run` that holds everything the env and the runner are built from; `Run.make_env()`,
+`Run.make_runner(env, log_dir)` and `Run.folder()` build them and locate nothing.
+
+    run = resolve(args)                      # train.py: a new run, or --resume of a saved one
+    run = resolve(args, "evaluation protocol")   # play.py, evaluate.py: a trained run rebuilt
+    env = run.make_env(); runner = run.make_runner(env, log_dir)
+
+Every value-setting step is inside `resolve`, in this order: the task's config classes, the method
+and its skills, a saved run's config.yaml, the command line (train flags, --num_envs or the CPU's
+default, --threads, --backend), the vision groups, the PPO profile, torchrun's device and seed;
+for a rebuild the training randomisation off and the protocol's edit. `--print_config` shows the
+layers (envs/base/config_layers.py). legged_gym's `task_registry.make_env` / `make_alg_runner`
+(registry.py) are adapters over this module.
+"""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+import os
+import random
+import weakref
+from typing import Any
+
+import numpy as np
+import torch
+from rsl_rl.utils.utils import resolve_callable
+
+from humanoid_gym.envs.base.base_config import to_dict
+from humanoid_gym.envs.base.config_layers import ConfigLayers
+from humanoid_gym.envs.base.legged_robot import LeggedRobot
+from humanoid_gym.evaluation.evaluator import STOP_RULES, Evaluator, StopRule
+from humanoid_gym.evaluation.protocol import evaluation_config, training_randomisation_off
+from humanoid_gym.registry import config_layers, task_registry
+from humanoid_gym.rl.distributed import local_device_and_seed
+from humanoid_gym.rl.methods import run_tag
+from humanoid_gym.rl.profiles import resolve_ppo_profile
+from humanoid_gym.rl.runner import Runner, rsl_rl_config
+from humanoid_gym.rl.skill_files import check_skill_sources
+from humanoid_gym.rl.skills import SKILL_FORMAT, load_skill, resolve_skills
+from humanoid_gym.utils import runs
+from humanoid_gym.utils.cli import CPU_NUM_ENVS, check_seed, check_task, default_device, is_verbose
+from humanoid_gym.utils.config_check import check_values
+from humanoid_gym.utils.errors import UserError
+
+
+@dataclasses.dataclass(frozen=True)
+class Run:
+    """What a run is built from; made by `resolve`, never by hand."""
+
+    task: str
+    env_cfg: Any
+    train_cfg: Any
+    device: str
+    seed: int
+    where: str  # where the values came from: the task's config, or a saved run's config.yaml
+    run_dir: str | None = None  # the saved run resumed or rebuilt (None: a new training run)
+    checkpoint: str | None = None  # its checkpoint that training continues from or that is rebuilt
+    profile: str | None = None  # the PPO profile applied (None: a saved run's values stand)
+    is_main_rank: bool = True  # False on a distributed run's other ranks, which write no run folder
+    protocol: str | None = None  # None: training; else the protocol a trained run is rebuilt under
+    layers: ConfigLayers | None = None  # each layer's values, for --print_config
+
+    def make_env(self):
+        """The env, seeded with the run's seed, on its device."""
+        set_seed(self.seed)
+        use_threads(self.env_cfg.sim.threads)
+        print(building_line(self.task, self.env_cfg, self.device), flush=True)
+        return task_registry.get_task_class(self.task)(cfg=self.env_cfg, device=self.device)
+
+    def make_runner(self, env, log_dir: str | None = None):
+        """The method's runner for `env`, with the run's checkpoint loaded: training continues from it
+        (with the in-training evaluation and stop rule); a rebuild only plays it."""
+        if self.protocol is not None:
+            runner = build_runner(env, self.train_cfg)
+            runner.load(str(self.checkpoint), for_training=False)
+            return runner
+        runner = build_runner(env, self.train_cfg, log_dir, *make_evaluator(env, self.train_cfg))
+        if self.checkpoint is not None:
+            runner.load(self.checkpoint)
+            print(f"resuming from {self.checkpoint} at iteration {runner.current_learning_iteration}", flush=True)
+        return runner
+
+    def folder(self) -> runs.RunFolder | runs.NoRunFolder:
+        """The run's folder, made now (a `with` removes it again if the run gets no checkpoint)."""
+        if not self.is_main_rank:
+            return runs.NoRunFolder()
+        return runs.RunFolder(self.train_cfg.runner.experiment_name, run_folder_name(self.env_cfg, self.train_cfg))
+
+    def folder_line(self, folder) -> str:
+        ppo = self.profile is not None and self.train_cfg.method.name != "dreamerv3"
+        return f"run folder: {folder.path}" + (f" (PPO profile: {self.profile})" if ppo else "")
+
+
+def resolve(args, protocol: str | None = None, *, method: str | None = None, skills: list[str] | None = None,
+            vision: list[str] | None = None, default_num_envs: int = 1, edit_env_cfg=None,
+            layers: ConfigLayers | None = None) -> Run:
+    """The one resolution of a run from the flags (--task, --resume/--load_run/--checkpoint, ...), a
+    saved run's config.yaml, the method and the protocol, each layer applied once; `layers` records
+    them for --print_config. Nothing is built and `args` is not written.
+
+    `protocol` None: what train.py trains (method, skills and vision groups as parsed from its
+    flags). A protocol's name ("evaluation protocol", "evaluation protocol: strict"): the trained run
+    --load_run names, rebuilt as play.py and evaluate.py use it, `default_num_envs` worlds unless
+    --num_envs says otherwise, the training randomisation off and `edit_env_cfg(env_cfg)` applied."""
+    check_task(args.task, task_registry.task_names())
+    if protocol is None:
+        return _for_training(args, method, skills, vision, layers)
+    return _rebuilt(args, protocol, default_num_envs, edit_env_cfg, layers)
+
+
+def _for_training(args, method, skills, vision, layers) -> Run:
+    """Training's layers in this order: the task's config classes, the method and its skills,
+    (--resume) the run's saved config.yaml, the command line, the vision groups, the CPU default of
+    worlds, the PPO profile. Checks everything that needs no env: the run to continue and its
+    checkpoint, the values, the seed, the skills' sources. Under torchrun each rank gets its own GPU
+    and seed."""
+    registered = task_registry.train_cfgs[args.task].runner
+    saved, where, run, resume_path = None, f"the config of {args.task}", None, None
+    load_run = registered.load_run if args.load_run is None else args.load_run
+    if args.resume or registered.resume:
+        # the run's config.yaml wins over the task's config classes, hand edits included, as when
+        # play.py and evaluate.py rebuild it; the flags given still override it
+        run, resume_path, saved, where = saved_run(
+            args.task, load_run, registered.checkpoint if args.checkpoint is None else args.checkpoint,
+            args.experiment_name)
+        runs.load_checkpoint(resume_path)  # a broken checkpoint fails before the env is built
+    env_cfg, train_cfg = task_registry.get_cfgs(args.task, saved=saved, method=method, skills=skills, where=where,
+                                                layers=layers)
+    update_cfg_from_args(None, train_cfg, args)
+    num_envs = args.num_envs
+    if run is not None:
+        if num_envs is None:  # the CPU's small default is for new runs: a resumed run keeps its worlds
+            num_envs = int(env_cfg.env.num_envs)
+            # a GPU chunk's thousands of worlds on a CPU: ~1 min an iteration at 4,096 (CPU runs here use 128-512)
+            on_cpu = str(args.device or default_device()).startswith("cpu")
+            cpu_hint = ("; on the CPU that is about a minute an iteration: --num_envs=128 --profile=cpu"
+                        if on_cpu and num_envs > 512 else "")
+            print(f"resuming with the run's own {num_envs} envs (--num_envs changes it){cpu_hint}", flush=True)
+        # recorded in the run's config.yaml: which run and checkpoint it continued
+        train_cfg.runner.load_run = run if runs.is_path(str(load_run)) else os.path.basename(run)
+        train_cfg.runner.checkpoint = next(it for it, path in runs.checkpoints(run) if path == resume_path)
+    if vision is not None:
+        env_cfg.vision.groups = list(vision)
+    if layers is not None and num_envs is None and cpu_default_num_envs(env_cfg, args.device) is not None:
+        env_cfg.env.num_envs = CPU_NUM_ENVS  # its own layer: no flag set it
+        layers.record("CPU default (no --num_envs)", env_cfg, None)
+    apply_env_flags(env_cfg, args, num_envs, args.device)
+    if layers is not None:
+        layers.record("command line", env_cfg, train_cfg)
+    profile = resolve_ppo_profile(train_cfg, args.device, getattr(args, "profile", None))
+    if layers is not None:
+        if profile is not None:
+            layers.record(f"PPO profile: {profile}", None, train_cfg)
+        return Run(args.task, env_cfg, train_cfg, args.device or default_device(), train_cfg.seed, where, run,
+                   resume_path, profile, layers=layers)
+    if train_cfg.runner.max_iterations < 1:
+        raise UserError(f"max_iterations must be at least 1 ({where} says {train_cfg.runner.max_iterations})")
+    check_values(*config_dicts(env_cfg, train_cfg), where)
+    train_cfg.seed = check_seed(train_cfg.seed, "seed")  # a config's -1 draws one, as --seed=-1 does
+    if getattr(train_cfg.policy, "skills", None):  # a blended task: its skills must exist first
+        check_skill_sources(train_cfg.policy.skills, env_cfg.asset.name)
+    device, seed, is_main_rank = local_device_and_seed(args.device, train_cfg.seed)
+    return Run(args.task, env_cfg, train_cfg, device or default_device(), seed, where, run, resume_path, profile,
+               is_main_rank)
+
+
+def _rebuilt(args, protocol: str, default_num_envs: int, edit_env_cfg, layers) -> Run:
+    """A trained run's layers: the task's config classes, its saved config.yaml, the worlds, then
+    (recorded as `protocol`) the training randomisation off and `edit_env_cfg`, then the command
+    line's --num_envs, --threads and --backend."""
+    run_dir, checkpoint, saved, where = saved_run(args.task, args.load_run, args.checkpoint, args.experiment_name)
+    env_cfg, train_cfg = task_registry.get_cfgs(args.task, saved=saved, where=where, layers=layers)
+    env_cfg.env.num_envs = default_num_envs
+    if layers is not None:
+        layers.record("command line", env_cfg)
+    training_randomisation_off(env_cfg)
+    if edit_env_cfg is not None:
+        edit_env_cfg(env_cfg)
+    if layers is not None:
+        layers.record(protocol, env_cfg)
+    apply_env_flags(env_cfg, args, args.num_envs, args.device)
+    if layers is not None:
+        layers.record("command line", env_cfg)
+    # seeded as legged_gym's make_env seeds: --seed, else the task's registered seed
+    seed = args.seed if args.seed is not None else task_registry.train_cfgs[args.task].seed
+    return Run(args.task, env_cfg, train_cfg, args.device or default_device(), seed, where, run_dir, checkpoint,
+               protocol=protocol, layers=layers)
+
+
+def load_run(args, default_num_envs: int = 1, edit_env_cfg=None, protocol: str = "evaluation protocol"):
+    """(run, env, runner) for --task/--load_run/--checkpoint: the trained run rebuilt under `protocol`
+    (see `resolve`), its env, and a runner with its checkpoint loaded. `edit_env_cfg(env_cfg)`, if
+    given, changes the rebuilt config before the env is made."""
+    run = resolve(args, protocol, default_num_envs=default_num_envs, edit_env_cfg=edit_env_cfg)
+    env = run.make_env()
+    return run, env, run.make_runner(env)
+
+
+def print_run_config(args, default_num_envs: int = 1, edit_env_cfg=None,
+                     protocol: str = "evaluation protocol") -> None:
+    """--print_config of play.py / evaluate.py: the config load_run would build the env from, each
+    value marked with its layer; builds nothing."""
+    run = resolve(args, protocol, default_num_envs=default_num_envs, edit_env_cfg=edit_env_cfg,
+                  layers=config_layers())
+    print(run.layers.yaml(f"{args.task}, run {run.run_dir}, {os.path.basename(run.checkpoint or '')}"), end="")
+
+
+# ------------------------------------------------------------------------- the command line's values
+def apply_env_flags(env_cfg, args, num_envs: int | None, device: str | None) -> None:
+    """--threads, --backend and the worlds (`num_envs`; None: the config's, or on the CPU the
+    CPU_NUM_ENVS default where the config asks for thousands) into `env_cfg`."""
+    if getattr(args, "threads", None) is not None:
+        env_cfg.sim.threads = args.threads
+    if getattr(args, "backend", None) is not None:
+        env_cfg.sim.backend = args.backend
+    if num_envs is not None:
+        env_cfg.env.num_envs = num_envs
+    elif cpu_default_num_envs(env_cfg, device) is not None:
+        env_cfg.env.num_envs = CPU_NUM_ENVS
+
+
+def cpu_default_num_envs(env_cfg, device: str | None) -> int | None:
+    """CPU_NUM_ENVS where a run without --num_envs goes to the CPU with a config's thousands of worlds
+    (a laptop-sized default; the GPU default stays the config's), else None."""
+    if torch.device(device or default_device()).type == "cpu" and env_cfg.env.num_envs > 4 * CPU_NUM_ENVS:
+        return CPU_NUM_ENVS
+    return None
+
+
+def update_cfg_from_args(env_cfg, train_cfg, args):
+    """legged_gym's one place where command-line values enter a config: --num_envs into `env_cfg`
+    (without it, on the CPU, a config's thousands of worlds become CPU_NUM_ENVS), the run flags and
+    --seed into `train_cfg`. Either config may be None, and so may `args` (no flags)."""
+    if env_cfg is not None:
+        apply_env_flags(env_cfg, args, getattr(args, "num_envs", None), getattr(args, "device", None))
+    if train_cfg is not None and args is not None:
+        r = train_cfg.runner
+        for flag in ("experiment_name", "run_name", "max_iterations", "load_run", "checkpoint"):
+            value = getattr(args, flag, None)
+            if value is not None:
+                setattr(r, flag, value)
+        if getattr(args, "resume", False):
+            r.resume = True
+        if getattr(args, "seed", None) is not None:
+            train_cfg.seed = args.seed
+    return env_cfg, train_cfg
+
+
+# ------------------------------------------------------------------------------------ building
+def set_seed(seed: int) -> None:
+    random.seed(seed)
+    np.random.seed(seed)
+    torch.manual_seed(seed)
+    if torch.cuda.is_available():
+        torch.cuda.manual_seed_all(seed)
+
+
+def use_threads(threads: int) -> None:
+    """This process's CPU threads: torch's intra-op pool (its default, every core, is what collapses
+    when another process shares the machine); the C engine reads sim.threads itself."""
+    threads = int(threads)
+    if threads < 1:
+        raise UserError(f"sim.threads must be at least 1 (got {threads})")
+    torch.set_num_threads(threads)
+    os.environ["OMP_NUM_THREADS"] = str(threads)  # for libraries that start their pools later
+
+
+def building_line(what: str, env_cfg, device: str) -> str:
+    """The line printed before an env is built (seconds: the scene, then MuJoCo Warp's kernels)."""
+    engine = "MuJoCo's C engine" if env_cfg.sim.backend == "mujoco" else "MuJoCo Warp"
+    worlds = int(env_cfg.env.num_envs)
+    return f"building {what}: {worlds:,} world{'s' if worlds != 1 else ''} on {device}, {engine}"
+
+
+def build_runner(env, train_cfg, log_dir: str | None = None, evaluator=None, stop_rule=None):
+    """The method's runner: rsl_rl's PPO (rl/runner.py), or one of its own with the same face
+    (`method.runner_class_name`: DreamerV3's in rl/dreamer.py)."""
+    runner_class = resolve_callable(train_cfg.method.runner_class_name)
+    if runner_class is not Runner:
+        return runner_class(env, train_cfg, log_dir=log_dir, device=str(env.device), evaluator=evaluator,
+                            stop_rule=stop_rule, eval_interval=train_cfg.runner.eval_interval, verbose=is_verbose())
+    return Runner(env, rsl_rl_config(train_cfg, env), log_dir=log_dir, device=str(env.device),
+                  full_log_interval=train_cfg.runner.full_log_interval, verbose=is_verbose(),
+                  evaluator=evaluator, stop_rule=stop_rule, eval_interval=train_cfg.runner.eval_interval,
+                  keep_checkpoints=train_cfg.runner.keep_checkpoints)
+
+
+def make_evaluator(env, train_cfg) -> tuple[Evaluator | None, StopRule | None]:
+    """A training run's periodic evaluation (evaluation/evaluator.py): the paper protocol on
+    runner.eval_worlds worlds of `env`'s class and config, and the stop rule that reads it; (None,
+    None) for the fixed budget (stop_rule "none") or an env without an Error."""
+    r = train_cfg.runner
+    if r.stop_rule not in STOP_RULES:
+        raise UserError(f"runner.stop_rule is one of {', '.join(STOP_RULES)}, not {r.stop_rule!r}")
+    if r.stop_rule == "none" or type(env).evaluation_error is LeggedRobot.evaluation_error:
+        return None, None
+    cfg = copy.deepcopy(env.cfg)
+    evaluation_config(cfg, "paper")  # as evaluate.py: the tables' protocol, not training's noise
+    cfg.env.num_envs = int(r.eval_worlds)
+    # eager: a few worlds gain nothing from a graph, and its replay in beside the training env's
+    # graph ended in an illegal memory access on the GPU (docs/gpu.md)
+    cfg.sim.capture_env_step = False
+    threshold = cfg.evaluation.success_threshold
+    print(building_line("the in-training evaluation", cfg, str(env.device)), flush=True)
+    evaluator = Evaluator(type(env)(cfg=cfg, device=str(env.device)), int(r.eval_rollouts))
+    # the idle level under the protocol's own goals (walking: its fixed evaluation command)
+    return evaluator, StopRule(r.plateau_patience_env_steps, r.plateau_significance, threshold, r.threshold_evaluations,
+                               evaluator.idle_error(), r.min_env_steps, r.idle_floor_env_steps)
+
+
+# ------------------------------------------------------------------------------------ run folders
+def config_dicts(env_cfg, train_cfg) -> tuple[dict, dict]:
+    return to_dict(env_cfg), to_dict(train_cfg)
+
+
+def run_folder_name(env_cfg, train_cfg) -> str:
+    """The part of a run folder's name after the date: method, vision groups, run_name."""
+    vision = "-".join(env_cfg.vision.groups)
+    return "_".join(filter(None, (run_tag(train_cfg), vision, train_cfg.runner.run_name)))
+
+
+def locate_run(experiment_name: str, load_run=None, checkpoint=None) -> tuple[str, str]:
+    """(run folder, model_<it>.pt) that legged_gym's load_run and checkpoint name (None or -1: the
+    newest run that ended, its last checkpoint)."""
+    run_dir = runs.find_run(experiment_name, -1 if load_run is None else load_run)
+    return run_dir, runs.find_checkpoint(run_dir, -1 if checkpoint is None else checkpoint)
+
+
+def saved_run(task: str, load_run=None, checkpoint=None, experiment_name: str | None = None
+              ) -> tuple[str, str, dict, str]:
+    """(run folder, checkpoint, its config.yaml as saved, that file's path) of a run of `task`, as a
+    resume and play/evaluate read it; a run of another task is refused."""
+    run, path = locate_run(experiment_name or task_registry.train_cfgs[task].runner.experiment_name,
+                           load_run, checkpoint)
+    saved = runs.load_config(run)
+    if saved.get("task") != task:
+        raise UserError(f"run {run} was trained on task '{saved.get('task')}', not '{task}'")
+    return run, path, saved, os.path.join(run, runs.CONFIG_FILE)
+
+
+# ------------------------------------------------------------------------------ a shipped skill
+def skill_file_in_its_env(path: str, world, protocol: str = "paper", terrain: str | None = None,
+                          command=None, task: str | None = None) -> tuple:
+    """(task, env, env_cfg, frozen skill) for a shipped skill file in its own env: the task its run
+    trained (recorded in the file; older files: `<robot>_<skill>`), built from today's config
+    classes with `protocol`'s settings; `world` carries num_envs, device, seed (and optionally
+    threads, backend) as legged_gym's make_env takes them; `task`, where the user named one, must be
+    the file's. evaluate.py --skill, the shipped-skill tests and lab/squeeze_probe.py share it."""
+    record = runs.load_checkpoint(path, map_location="cpu")  # read once: its skill, robot and task
+    if record.get("format") != SKILL_FORMAT:
+        raise UserError(f"--skill={path} is not a skill file ({SKILL_FORMAT}): write one with export_skill.py")
+    skill, robot = str(record["skill"]), str(record["robot"])
+    named, task = task, str(record.get("task") or f"{robot}_{skill}")
+    if named is not None and named != task:
+        raise UserError(f"--skill={path} is evaluated in the task its run trained, {task}, not --task={named}: "
+                        "drop --task (or give a skill file of that task)")
+    if task not in task_registry.task_classes:
+        raise UserError(f"--skill={path}: its run trained task '{task}', which is not registered here "
+                        "(--import the module that registers it)")
+    env_cfg, _ = task_registry.get_cfgs(task)
+    evaluation_config(env_cfg, protocol, terrain, command)
+    env, env_cfg = make_env(task, world, env_cfg)
+    entry = resolve_skills({skill: {"file": path, "clamp": [-1.0, 1.0]}}, robot, env.num_actions)
+    return task, env, env_cfg, load_skill(skill, entry[skill], robot, env.num_actions)
+
+
+# ------------------------------------------------------------------ legged_gym's registry methods
+def make_env(name: str, args=None, env_cfg=None):
+    """legged_gym's `task_registry.make_env`: the env of task `name` built from `env_cfg` (default:
+    the task's config) with the command line's --num_envs; seeded with --seed, else the task's PPO
+    seed."""
+    task_registry.get_task_class(name)
+    if env_cfg is None:
+        env_cfg, _ = task_registry.get_cfgs(name)
+    update_cfg_from_args(env_cfg, None, args)
+    seed = getattr(args, "seed", None)
+    device = getattr(args, "device", None) or default_device()
+    run = Run(name, env_cfg, None, device, seed if seed is not None else task_registry.train_cfgs[name].seed,
+              f"the config of {name}")
+    return run.make_env(), env_cfg
+
+
+def make_alg_runner(env, name: str | None = None, args=None, train_cfg=None, log_root="default",
+                    log_dir: str | None = None):
+    """legged_gym's `task_registry.make_alg_runner`: a PPO runner for `env` from `train_cfg` (default:
+    the task's config) with the command line's run flags. Its logs and checkpoints go to `log_dir`,
+    else as legged_gym's `log_root` says: "default" a new run folder under logs/<experiment_name>/
+    holding the config.yaml that play.py and evaluate.py rebuild the run from (removed again if it
+    never gets a checkpoint), None none. With `runner.resume` the checkpoint `runner.load_run` /
+    `runner.checkpoint` name (-1: the newest) is loaded."""
+    if train_cfg is None:
+        if name is None:
+            raise UserError("make_alg_runner needs a task name or a train_cfg")
+        _, train_cfg = task_registry.get_cfgs(name)
+    update_cfg_from_args(None, train_cfg, args)
+    r = train_cfg.runner
+    resume_path = locate_run(r.experiment_name, r.load_run, r.checkpoint)[1] if r.resume else None
+    made_here = log_dir is None and log_root is not None
+    if made_here:
+        if name is None:
+            raise UserError("make_alg_runner needs the task name to record its run (or log_root=None)")
+        experiment = r.experiment_name if log_root == "default" else log_root
+        folder = runs.RunFolder(experiment, run_folder_name(env.cfg, train_cfg))
+        folder.save_config(name, *config_dicts(env.cfg, train_cfg))
+        log_dir = folder.path
+    run = Run(name or "", env.cfg, train_cfg, str(env.device), train_cfg.seed, "make_alg_runner", None, resume_path)
+    runner = run.make_runner(env, log_dir)
+    if made_here:  # train.py ends its runs itself; a script of legged_gym's kind cannot
+        weakref.finalize(runner, folder.close, "process exited")
+    return runner, train_cfg
