@@ -11,7 +11,7 @@ flag=--graph; [ "$mode" = eager ] && flag=--eager
 out="$OUT/table_$mode.txt"
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader > "$out"
 row() {
-  timeout "${ROW_S:-120}" python3 humanoid_gym/scripts/benchmark.py --steps="${STEPS:-50}" --ppo_iterations="${PPO:-1}" \
+  timeout "${ROW_S:-240}" python3 humanoid_gym/scripts/benchmark.py --steps="${STEPS:-50}" --ppo_iterations="${PPO:-1}" \
     --num_envs_list="$worlds" "$flag" "$@" 2>&1 | grep -E '^\||on NVIDIA|on cuda|error|Error' >> "$out"
 }
 row --task=h1_walking

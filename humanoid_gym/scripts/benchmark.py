@@ -85,6 +85,9 @@ def measure(args) -> dict:
     if args.backend:
         env_cfg.sim.backend = args.backend
     resolve_ppo_profile(train_cfg, args.device, args.profile)
+    # the in-training evaluation is no part of an iteration's cost, and its env and idle rollouts
+    # took setup time (G1 walking's row did not start within 110 s on a cold H200)
+    train_cfg.runner.stop_rule = "none"
     env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
     runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, train_cfg=train_cfg, log_root=None)
     setup_s = time.perf_counter() - t0
