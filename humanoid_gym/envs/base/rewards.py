@@ -1,29 +1,37 @@
-"""The reward machinery and the regularisers every env shares (legged_gym / SkillBlender definitions).
+"""The reward machinery: the scaled sum of the terms `cfg.rewards.scales` switches on, and their
+per-term episode sums.
 
-`cfg.rewards.scales.<name>` switches on `_reward_<name>()` (legged_gym's convention), scaled by the
-policy dt; a subclass adds its own terms as methods of the same name. Each term's docstring states
-its formula.
+A scale `<name>` (scaled by the policy dt) switches on the env's `_reward_<name>()` method where it
+has one (legged_gym's convention: a user's subclass adds or replaces a term so), else the function
+of that name in the env's table `reward_terms` (envs/base/reward_terms.py: the shared terms, as
+functions of (state, cfg)).
 """
 
 from __future__ import annotations
 
+import functools
+from typing import ClassVar
+
 import torch
+
+from humanoid_gym.envs.base import reward_terms as shared
 
 
 class RewardTerms:
-    """Mixed into LeggedRobot: the scaled sum, its per-term episode sums, and the shared terms."""
+    """Mixed into LeggedRobot: the scaled sum, its per-term episode sums, and the table of terms."""
 
-    @staticmethod
-    def kernel(delta: torch.Tensor, k: float = 4.0) -> torch.Tensor:
-        """exp(−k · mean |Δ|) over every dimension but the first: the reference's goal kernel."""
-        return torch.exp(-k * delta.abs().flatten(1).mean(dim=1))
+    reward_terms: ClassVar[dict[str, shared.RewardTerm]] = shared.SHARED_TERMS
+    kernel = staticmethod(shared.kernel)
 
     def _prepare_rewards(self) -> None:
         self.reward_functions = {}
         for name in self.reward_scales:
             fn = getattr(self, f"_reward_{name}", None)
+            if fn is None and name in self.reward_terms:
+                fn = functools.partial(self.reward_terms[name], self, self.cfg)
             if fn is None:
-                raise AttributeError(f"{type(self).__name__} has a scale for '{name}' but no _reward_{name}()")
+                raise AttributeError(f"{type(self).__name__} has a scale for '{name}' but no _reward_{name}() "
+                                     "and no such entry in its reward_terms")
             self.reward_functions[name] = fn
         names = list(self.reward_functions)
         self._reward_scale_column = torch.tensor([self.reward_scales[n] for n in names], device=self.device)[:, None]
@@ -43,69 +51,6 @@ class RewardTerms:
         self.rew_buf = terms.sum(dim=0)
         if self.cfg.rewards.only_positive_rewards:
             self.rew_buf = torch.clamp(self.rew_buf, min=0.0)
-
-    def _reward_torques(self):
-        """sum(tau^2) over actuators: torque penalty (negative scale)."""
-        return torch.sum(self.torques**2, dim=1)
-
-    def _reward_dof_vel(self):
-        """sum(dq^2) over joints: joint velocity penalty (negative scale)."""
-        return torch.sum(self.dof_vel**2, dim=1)
-
-    def _reward_dof_acc(self):
-        """sum(((dq_last - dq) / dt)^2) over joints: joint acceleration penalty (negative scale)."""
-        return torch.sum(((self.last_dof_vel - self.dof_vel) / self.dt) ** 2, dim=1)
-
-    def _reward_orientation(self):
-        """0.5 * (exp(-10 * (|roll| + |pitch|)) + exp(-20 * |projected_gravity_xy|)): base kept upright."""
-        roll_pitch = torch.abs(self.base_euler[:, :2]).sum(dim=1)
-        return 0.5 * (torch.exp(-10.0 * roll_pitch) + torch.exp(-20.0 * torch.norm(self.projected_gravity[:, :2], dim=1)))
-
-    def _reward_collision(self):
-        """count of penalized_bodies with contact force |F| > 0.1 (0 if none): penalty (negative scale)."""
-        if len(self.penalized_bodies) == 0:
-            return torch.zeros(self.num_envs, device=self.device)
-        forces = torch.norm(self.contact_forces[:, self.penalized_bodies], dim=-1)
-        return (forces > 0.1).float().sum(dim=1)
-
-    def _reward_action_smoothness(self):
-        """sum((a - a_1)^2) + sum((a - 2*a_1 + a_2)^2) + 0.05 * sum(|a|): penalty (negative scale)."""
-        a, a1, a2 = self.actions, self.last_actions, self.last_last_actions
-        return (
-            torch.sum((a - a1) ** 2, dim=1)
-            + torch.sum((a - 2 * a1 + a2) ** 2, dim=1)
-            + 0.05 * torch.sum(torch.abs(a), dim=1)
-        )
-
-    def _reward_base_acc(self):
-        """exp(-3 * |root_vel_last - root_vel|), the 6-D free-joint velocity: small base acceleration."""
-        return torch.exp(-3.0 * torch.norm(self.last_root_vel - self.root_vel, dim=1))
-
-    def _reward_feet_distance(self):
-        """0.5*(exp(-100|clamp(d-min_feet_dist,-0.5,0)|) + exp(-100|clamp(d-max_feet_dist,0,0.5)|)), d: feet xy."""
-        d = torch.norm(self.foot_pos[:, 0, :2] - self.foot_pos[:, 1, :2], dim=1)
-        r = self.cfg.rewards
-        low = torch.exp(-100 * torch.abs(torch.clamp(d - r.min_feet_dist, -0.5, 0.0)))
-        high = torch.exp(-100 * torch.abs(torch.clamp(d - r.max_feet_dist, 0.0, 0.5)))
-        return 0.5 * (low + high)
-
-    def _reward_feet_contact_forces(self):
-        """sum over feet of clamp(|F| - max_contact_force, 0, 400): excess force penalty (negative scale)."""
-        forces = torch.norm(self.contact_forces[:, self.foot_bodies], dim=-1)
-        return torch.clamp(forces - self.cfg.rewards.max_contact_force, 0.0, 400.0).sum(dim=1)
-
-    def _reward_default_joint_pos(self):
-        """exp(-100 * clamp(|dq_hip_L| + |dq_hip_R| - 0.1, 0, 50)) - 0.01 * |dq|; dq_hip: hip yaw/roll q - q0."""
-        dq = self.dof_pos - self.default_dof_pos
-        hips = dq[:, self.hip_yaw_roll_idx]
-        left = self.hip_yaw_roll_left
-        y = torch.norm(hips * left, dim=1) + torch.norm(hips * ~left, dim=1)
-        return torch.exp(-100 * torch.clamp(y - 0.1, 0, 50)) - 0.01 * torch.norm(dq, dim=1)
-
-    def _reward_upper_body_pos(self):
-        """exp(-4 * mean|q - q_default|) over rewards.upper_body_joint_groups (kernel): upper body at default."""
-        idx = self.upper_body_idx
-        return self.kernel(self.dof_pos[:, idx] - self.default_dof_pos[idx])
 
     def _reward_indices(self) -> None:
         """The joint index tensors of the shared terms that are on (built once, with the others)."""
