@@ -202,9 +202,9 @@ def print_run_config(args, default_num_envs: int = 1, edit_env_cfg=None,
                      protocol: str = "evaluation protocol") -> None:
     """--print_config of play.py / evaluate.py: the config load_run would build the env from, each
     value marked with its layer; builds nothing."""
-    run = resolve(args, protocol, default_num_envs=default_num_envs, edit_env_cfg=edit_env_cfg,
-                  layers=config_layers())
-    print(run.layers.yaml(f"{args.task}, run {run.run_dir}, {os.path.basename(run.checkpoint or '')}"), end="")
+    layers = config_layers()
+    run = resolve(args, protocol, default_num_envs=default_num_envs, edit_env_cfg=edit_env_cfg, layers=layers)
+    print(layers.yaml(f"{args.task}, run {run.run_dir}, {os.path.basename(run.checkpoint or '')}"), end="")
 
 
 # ------------------------------------------------------------------------- the command line's values

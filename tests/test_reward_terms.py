@@ -1,5 +1,6 @@
-"""The shared reward terms (envs/base/reward_terms.py), each on a state built by hand with its value
-worked out by hand; an env's `_reward_<name>` method still wins over its table (legged_gym's way)."""
+"""The reward terms that are functions of (state, cfg) (envs/base/reward_terms.py, walking's in
+envs/skills/walking_rewards.py), each on a state built by hand with its value worked out by hand; an
+env's `_reward_<name>` method still wins over its table (legged_gym's way)."""
 
 import math
 from types import SimpleNamespace
@@ -8,9 +9,11 @@ import pytest
 import torch
 
 from humanoid_gym.envs.base import reward_terms
+from humanoid_gym.envs.skills import walking_rewards
 
 T = torch.tensor
-CFG = SimpleNamespace(rewards=SimpleNamespace(min_feet_dist=0.2, max_feet_dist=0.5, max_contact_force=100.0))
+CFG = SimpleNamespace(rewards=SimpleNamespace(min_feet_dist=0.2, max_feet_dist=0.5, max_contact_force=100.0,
+                                             tracking_sigma=5.0))
 
 
 def state(**fields) -> SimpleNamespace:
@@ -52,14 +55,48 @@ CASES = {
 }
 
 
-def test_every_shared_term_has_a_hand_built_case():
+def velocity(cmd, lin, ang, **more) -> SimpleNamespace:
+    """Two worlds' command (v_x, v_y, yaw rate) and base-frame velocities."""
+    return state(commands=T([[*c, 0.0] for c in cmd]), base_lin_vel=T(lin), base_ang_vel=T(ang), **more)
+
+
+STILL = [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]
+WALKING_CASES = {
+    # 0.01 m in 0.01 s: 1 m/s, sqrt 1 for the foot in contact; the lifted foot's 2 m/s does not count
+    "foot_slip": (state(foot_pos=T([[[0.01, 0, 0], [0.02, 0, 0]], [[0.0, 0, 0], [0.0, 0, 0]]]),
+                        last_foot_pos=torch.zeros(2, 2, 3), foot_contact=T([[True, False], [True, True]])), [1.0, 0.0]),
+    # on the command: 1; 0.2 m/s off in y: exp(-5 * 0.04)
+    "tracking_lin_vel": (velocity([[1.0, 0.0, 0.0], [1.0, 0.0, 0.0]], [[1.0, 0.0, 0.0], [1.0, 0.2, 0.0]], STILL),
+                         [1.0, math.exp(-0.2)]),
+    "tracking_ang_vel": (velocity([[0.0, 0.0, 0.5], [0.0, 0.0, 0.5]], STILL, [[0.0, 0.0, 0.5], [0.0, 0.0, 0.0]]),
+                         [1.0, math.exp(-1.25)]),
+    # still: 1; v_z 0.1 and roll rate 0.2: 0.5 * (e^-0.1 + e^-1)
+    "vel_mismatch_exp": (velocity(STILL, [[0.0, 0.0, 0.0], [0.0, 0.0, 0.1]], [[0.0, 0.0, 0.0], [0.2, 0.0, 0.0]]),
+                         [1.0, 0.5 * (math.exp(-0.1) + math.exp(-1.0))]),
+    # 0.8 of a 1 m/s command: 1.2; backwards against it: -2 (a command of 0.05 m/s would give 0)
+    "low_speed": (velocity([[1.0, 0.0, 0.0], [1.0, 0.0, 0.0]], [[0.8, 0.0, 0.0], [-0.8, 0.0, 0.0]], STILL), [1.2, -2.0]),
+    # on the command: 0.5 * 2; 0.1 m/s off: 0.5 * (e^-1 + 1) - 0.02
+    "track_vel_hard": (velocity([[1.0, 0.0, 0.0], [1.0, 0.0, 0.0]], [[1.0, 0.0, 0.0], [0.9, 0.0, 0.0]], STILL),
+                       [1.0, 0.5 * (math.exp(-1.0) + 1.0) - 0.02]),
+}
+TABLES = {**{n: (reward_terms.SHARED_TERMS, c) for n, c in CASES.items()},
+          **{n: (walking_rewards.WALKING_TERMS, c) for n, c in WALKING_CASES.items()}}
+
+
+def test_every_term_function_has_a_hand_built_case():
     assert sorted(CASES) == sorted(reward_terms.SHARED_TERMS)
+    assert sorted(WALKING_CASES) == sorted(walking_rewards.WALKING_TERMS)
 
 
-@pytest.mark.parametrize("name", sorted(CASES))
-def test_a_shared_term_on_a_state_built_by_hand(name):
-    s, expected = CASES[name]
-    value = reward_terms.SHARED_TERMS[name](s, CFG)
+def test_low_speed_is_zero_under_a_tenth_of_a_metre_a_second():
+    s = velocity([[0.05, 0.0, 0.0], [0.1, 0.0, 0.0]], [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0]], STILL)
+    assert walking_rewards.low_speed(s, CFG).tolist() == [0.0, 0.0]
+
+
+@pytest.mark.parametrize("name", sorted(TABLES))
+def test_a_term_on_a_state_built_by_hand(name):
+    table, (s, expected) = TABLES[name]
+    value = table[name](s, CFG)
     assert value.shape == (2,)
     torch.testing.assert_close(value, T(expected), rtol=1e-5, atol=1e-6)
 

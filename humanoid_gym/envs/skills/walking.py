@@ -14,12 +14,14 @@ import torch
 from humanoid_gym.envs import observations as obs_fn
 from humanoid_gym.envs.skills.skill_env import SkillEnv
 from humanoid_gym.envs.skills.walking_config import WalkingCfg, WalkingCfgPPO  # noqa: F401 (also their address before the split)
+from humanoid_gym.envs.skills.walking_rewards import WALKING_TERMS
 from humanoid_gym.utils.math import wrap_to_pi
 
 
 class WalkingEnv(SkillEnv):
     cfg: WalkingCfg
     skill = "walking"
+    reward_terms = {**SkillEnv.reward_terms, **WALKING_TERMS}
 
     def _init_buffers(self) -> None:
         super()._init_buffers()
@@ -211,11 +213,6 @@ class WalkingEnv(SkillEnv):
         self.feet_air_time *= ~contact_filt
         return air_time.sum(dim=1)
 
-    def _reward_foot_slip(self):
-        """sum over feet in contact of sqrt(|v_foot_xy|), v = d(foot_pos)/dt: slip penalty (negative scale)."""
-        foot_vel = (self.foot_pos - self.last_foot_pos)[:, :, :2] / self.dt
-        return (torch.sqrt(torch.norm(foot_vel, dim=2)) * self.foot_contact).sum(dim=1)
-
     def _reward_knee_distance(self):
         """0.5*(exp(-100|clamp(d-min_feet_dist,-0.5,0)|) + exp(-100|clamp(d-max_knee_dist,0,0.5)|)), d: knees xy."""
         knees = self.sim.xpos[:, self.knee_bodies, :2]
@@ -224,37 +221,6 @@ class WalkingEnv(SkillEnv):
         low = torch.exp(-100 * torch.abs(torch.clamp(d - r.min_feet_dist, -0.5, 0.0)))
         high = torch.exp(-100 * torch.abs(torch.clamp(d - r.max_knee_dist, 0.0, 0.5)))
         return 0.5 * (low + high)
-
-    def _reward_tracking_lin_vel(self):
-        """exp(-sigma * |v_cmd_xy - v_xy|^2), sigma = rewards.tracking_sigma: linear velocity tracking."""
-        err = torch.sum((self.commands[:, :2] - self.base_lin_vel[:, :2]) ** 2, dim=1)
-        return torch.exp(-err * self.cfg.rewards.tracking_sigma)
-
-    def _reward_tracking_ang_vel(self):
-        """exp(-sigma * (w_cmd_z - w_z)^2), sigma = rewards.tracking_sigma: yaw rate tracking."""
-        err = (self.commands[:, 2] - self.base_ang_vel[:, 2]) ** 2
-        return torch.exp(-err * self.cfg.rewards.tracking_sigma)
-
-    def _reward_vel_mismatch_exp(self):
-        """0.5 * (exp(-10 * v_z^2) + exp(-5 * |w_xy|)): little vertical and roll/pitch base velocity."""
-        lin = torch.exp(-10 * self.base_lin_vel[:, 2] ** 2)
-        ang = torch.exp(-5 * torch.norm(self.base_ang_vel[:, :2], dim=1))
-        return 0.5 * (lin + ang)
-
-    def _reward_low_speed(self):
-        """-1 if |v_x| < 0.5|c_x|, 1.2 if within [0.5, 1.2]|c_x|, else 0; -2 if signs differ; 0 if |c_x| <= 0.1."""
-        vx, cx = torch.abs(self.base_lin_vel[:, 0]), torch.abs(self.commands[:, 0])
-        reward = torch.zeros_like(vx)
-        reward = torch.where(vx < 0.5 * cx, -1.0, reward)
-        reward = torch.where((vx >= 0.5 * cx) & (vx <= 1.2 * cx), 1.2, reward)
-        reward = torch.where(torch.sign(self.base_lin_vel[:, 0]) != torch.sign(self.commands[:, 0]), -2.0, reward)
-        return reward * (cx > 0.1)
-
-    def _reward_track_vel_hard(self):
-        """0.5 * (exp(-10 * e_xy) + exp(-10 * e_yaw)) - 0.2 * (e_xy + e_yaw), e = |command - base velocity|."""
-        e_xy = torch.norm(self.commands[:, :2] - self.base_lin_vel[:, :2], dim=1)
-        e_yaw = torch.abs(self.commands[:, 2] - self.base_ang_vel[:, 2])
-        return 0.5 * (torch.exp(-10 * e_xy) + torch.exp(-10 * e_yaw)) - 0.2 * (e_xy + e_yaw)
 
     def _reward_base_height(self):
         """exp(-100 * |z_root - (mean stance foot z - 0.05) - rewards.base_height_target|): base height."""
