@@ -26,7 +26,7 @@ setup(
     ],
     entry_points={"console_scripts": [
         f"humanoid-{name.replace('_', '-')}=humanoid_gym.scripts.{name}:main"
-        for name in ("train", "play", "evaluate", "skillbench", "export_skill", "sim2sim", "benchmark", "view")
+        for name in ("train", "play", "evaluate", "skillbench", "export_skill", "sim2sim", "benchmark", "view", "plot")
     ]},
     extras_require={
         "dev": ["pytest>=8,<10", "onnxruntime>=1.18,<1.33", "onnx>=1.16,<1.24", "imageio>=2.30,<3",

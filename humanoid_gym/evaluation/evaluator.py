@@ -166,7 +166,7 @@ class PeriodicEvaluation:
         if writer is not None:
             for key in ("error_mean", "success_rate", "falls", "diverged"):
                 writer.add_scalar(f"Eval/{key.removesuffix('_mean')}", result[key], it)
-            if env_steps is not None:  # a run's chunks may differ in worlds: tools/plot_eval.py's x-axis
+            if env_steps is not None:  # a run's chunks may differ in worlds: evaluation/curves.py's x-axis
                 writer.add_scalar("Eval/env_steps", float(env_steps), it)
         print(f"evaluation at iteration {it}: Error {result['error_mean']:.4g}, success "
               f"{result['success_rate']:.0%}, falls {falls_cell(result)}", flush=True)

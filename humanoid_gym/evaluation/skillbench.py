@@ -22,6 +22,7 @@ from functools import cached_property
 import yaml
 
 from humanoid_gym.envs.catalog import CATALOG
+from humanoid_gym.evaluation.curves import events_seconds
 from humanoid_gym.evaluation.tables import env_steps_text, error_cell, falls_cell, markdown_grid
 from humanoid_gym.utils import hardware, runs
 
@@ -147,21 +148,6 @@ def read_saved(path: str) -> dict:
 def ledger(record: RunRecord) -> list[dict]:
     """Where the run trained: hardware.yaml's chunks, then those its checkpoint records."""
     return list(record.earlier_chunks.get("trained_on") or []) + record.recorded_hardware
-
-
-def events_seconds(folder: str) -> float | None:
-    """Each chunk's span of TensorBoard events in `folder`, added up (the gaps between chunks, other
-    sessions, not counted); None without events."""
-    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
-
-    total, found = 0.0, False
-    for path in glob.glob(os.path.join(folder, "events.out.tfevents.*")):
-        acc = EventAccumulator(path, size_guidance={"scalars": 0})
-        acc.Reload()
-        times = [e.wall_time for tag in acc.Tags().get("scalars", []) for e in acc.Scalars(tag)]
-        if times:
-            total, found = total + max(times) - min(times), True
-    return total if found else None
 
 
 def training_seconds(record: RunRecord) -> float | None:
