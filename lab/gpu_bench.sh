@@ -39,5 +39,5 @@ if [ "$part" = b ] || [ "$part" = all ]; then
   HUMANOID_GYM_SKILLS=/tmp/stand_in bench farreach_graph 50 --task=h1_farreach --num_envs_list=4096 --graph
   bench g1_graph 45 --task=g1_walking --num_envs_list=4096 --graph
   bench h1_2_graph 45 --task=h1_2_walking --num_envs_list=4096 --graph
-  timeout 60 python3 tools/profile_step.py --task=h1_walking --num_envs=4096 2>&1 | tail -14 | tee "$OUT/profile_h1.txt"
+  timeout 60 python3 humanoid_gym/scripts/benchmark.py --parts --task=h1_walking --num_envs=4096 2>&1 | tail -14 | tee "$OUT/profile_h1.txt"
 fi

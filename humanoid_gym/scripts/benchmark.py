@@ -9,7 +9,8 @@ Each env count runs in a fresh process so memory figures do not mix. `--method=d
 PPO column by DreamerV3's (rl/dreamer.py, its default S model): env-steps/s of acting (actor, env,
 replay buffer), gradient steps/s, and the env-steps/s of training at its replay ratio. `--vision=rgb` (depth,
 segmentation, points; comma-separated) turns the head camera's groups on at the config's resolution
-and adds world-renders/s of the render alone (refit + trace + read-out, every world).
+and adds world-renders/s of the render alone (refit + trace + read-out, every world). `--parts`
+instead splits the eager env step and a PPO iteration into their parts (evaluation/step_profile.py).
 """
 
 from __future__ import annotations
@@ -47,6 +48,9 @@ EXTRA = [
      "help": "PPO settings timed (rl/profiles.py): auto (cpu on a CPU device, else reference), cpu, reference (default: auto)"},
     {"name": "--method", "type": str, "default": None, "choices": ("ppo", "dreamerv3"),
      "help": "the learner timed after the env: PPO (default) or DreamerV3 (default 16 envs)"},
+    {"name": "--parts", "action": "store_true",
+     "help": "where the eager env step and a PPO iteration spend their time, part by part (synced timers), "
+             "at --num_envs (or the list's first count)"},
     {"name": "--single", "action": "store_true", "help": "(internal) measure one env count, print JSON"},
 ]
 
@@ -62,16 +66,13 @@ def _rate(fn, steps: int, num_envs: int, sync) -> float:
     return num_envs * steps / (time.perf_counter() - start)
 
 
-def measure(args) -> dict:
+def build(args, eager: bool = False):
+    """(env, env_cfg, runner, train_cfg) as the flags say, no run folder, no in-training evaluation."""
     # torch, warp and mujoco load here, after the flags are parsed: a bad flag answers at once
-    import torch
-
     from humanoid_gym.envs.base.vision_groups import parse_groups
     from humanoid_gym.rl.profiles import resolve_ppo_profile
-    from humanoid_gym.sim import synchronize
     from humanoid_gym.utils import task_registry
 
-    t0 = time.perf_counter()
     env_cfg, train_cfg = task_registry.get_cfgs(args.task, method=args.method)
     update_from_dict(env_cfg, DYNAMICS[args.variant])
     if args.vision:
@@ -88,8 +89,20 @@ def measure(args) -> dict:
     # the in-training evaluation is no part of an iteration's cost, and its env and idle rollouts
     # took setup time (G1 walking's row did not start within 110 s on a cold H200)
     train_cfg.runner.stop_rule = "none"
+    if eager:
+        env_cfg.sim.capture_env_step = False
     env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
     runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, train_cfg=train_cfg, log_root=None)
+    return env, env_cfg, runner, train_cfg
+
+
+def measure(args) -> dict:
+    import torch
+
+    from humanoid_gym.sim import synchronize
+
+    t0 = time.perf_counter()
+    env, env_cfg, runner, train_cfg = build(args)
     setup_s = time.perf_counter() - t0
     n, dev = env.num_envs, env.device
 
@@ -199,6 +212,27 @@ def table(results: list[dict], task: str) -> str:
     return "\n".join(lines)
 
 
+def print_parts(args, count: int) -> None:
+    """--parts: one process, the eager step (a captured one has no parts to time)."""
+    import torch
+
+    from humanoid_gym.evaluation.step_profile import parts_table, profile
+
+    if args.method == "dreamerv3":
+        raise UserError("--parts profiles PPO's iteration: drop --method=dreamerv3")
+    args.num_envs = count
+    env, _, runner, train_cfg = build(args, eager=True)
+    result = profile(env, runner, args.steps)
+    dev = env.device
+    card = torch.cuda.get_device_name(dev) if dev.type == "cuda" else "cpu"
+    print(f"{args.task}, {env.num_envs} envs on {card}: eager env step + policy, {args.steps} steps, "
+          f"{result['env_steps_per_s']:,.0f} env-steps/s")
+    print(parts_table(result))
+    total, update = result["ppo_iteration_s"], result["ppo_update_s"]
+    print(f"PPO iteration ({train_cfg.runner.num_steps_per_env} steps x {env.num_envs} envs): {total:.3f} s = "
+          f"rollout {total - update:.3f} s + update {update:.3f} s")
+
+
 def parse_tiles(text: str) -> tuple[int, int]:
     parts = text.lower().split("x")
     if len(parts) != 2 or not all(p.strip().isdigit() and int(p) > 0 for p in parts):
@@ -222,6 +256,9 @@ def main() -> None:
         print("BENCHMARK_JSON " + json.dumps(measure(args)))
         return
     counts = parse_counts(args.num_envs_list) if args.num_envs_list else [args.num_envs or 16]
+    if args.parts:
+        print_parts(args, counts[0])
+        return
     if args.terrain_tiles:
         parse_tiles(args.terrain_tiles)
     results = []
