@@ -27,9 +27,10 @@ import numpy as np
 import torch
 from rsl_rl.utils.utils import resolve_callable
 
-from humanoid_gym.envs.base.base_config import to_dict
+from humanoid_gym.envs.base.base_config import derive, to_dict
 from humanoid_gym.envs.base.config_layers import ConfigLayers
 from humanoid_gym.envs.base.legged_robot import LeggedRobot
+from humanoid_gym.envs.robots.robot import DYNAMICS
 from humanoid_gym.evaluation.evaluator import STOP_RULES, Evaluator, StopRule
 from humanoid_gym.evaluation.protocol import evaluation_config, training_randomisation_off
 from humanoid_gym.registry import config_layers, task_registry
@@ -105,28 +106,47 @@ def resolve(args, protocol: str | None = None, *, method: str | None = None, ski
     --load_run names, rebuilt as play.py and evaluate.py use it, `default_num_envs` worlds unless
     --num_envs says otherwise, the training randomisation off and `edit_env_cfg(env_cfg)` applied."""
     check_task(args.task, task_registry.task_names())
+    task = variant_task(args.task, getattr(args, "variant", None))
     if protocol is None:
-        return _for_training(args, method, skills, vision, layers)
-    return _rebuilt(args, protocol, default_num_envs, edit_env_cfg, layers)
+        return _for_training(args, task, method, skills, vision, layers)
+    return _rebuilt(args, task, protocol, default_num_envs, edit_env_cfg, layers)
 
 
-def _for_training(args, method, skills, vision, layers) -> Run:
+def variant_task(task: str, variant: str | None) -> str:
+    """`task`, or with a dynamics variant other than the project's the task `<task>_<variant>`
+    (registered now: the task's config classes with envs/robots/robot.py's DYNAMICS values written
+    in, its own experiment folder), so its run folder rebuilds as trained."""
+    if variant in (None, "project"):
+        return task
+    if variant not in DYNAMICS:
+        raise UserError(f"--variant is one of {', '.join(DYNAMICS)}, not {variant!r}")
+    name = f"{task}_{variant}"
+    if name not in task_registry.task_classes:
+        env_cfg, train_cfg = task_registry.env_cfgs[task], task_registry.train_cfgs[task]
+        variant_cfg = derive(type(env_cfg), type(env_cfg).__name__ + variant.title(), DYNAMICS[variant])
+        train = copy.deepcopy(train_cfg)
+        train.runner.experiment_name = name
+        task_registry.register(name, task_registry.get_task_class(task), variant_cfg(), train)
+    return name
+
+
+def _for_training(args, task, method, skills, vision, layers) -> Run:
     """Training's layers in this order: the task's config classes, the method and its skills,
     (--resume) the run's saved config.yaml, the command line, the vision groups, the CPU default of
     worlds, the PPO profile. Checks everything that needs no env: the run to continue and its
     checkpoint, the values, the seed, the skills' sources. Under torchrun each rank gets its own GPU
     and seed."""
-    registered = task_registry.train_cfgs[args.task].runner
-    saved, where, run, resume_path = None, f"the config of {args.task}", None, None
+    registered = task_registry.train_cfgs[task].runner
+    saved, where, run, resume_path = None, f"the config of {task}", None, None
     load_run = registered.load_run if args.load_run is None else args.load_run
     if args.resume or registered.resume:
         # the run's config.yaml wins over the task's config classes, hand edits included, as when
         # play.py and evaluate.py rebuild it; the flags given still override it
         run, resume_path, saved, where = saved_run(
-            args.task, load_run, registered.checkpoint if args.checkpoint is None else args.checkpoint,
+            task, load_run, registered.checkpoint if args.checkpoint is None else args.checkpoint,
             args.experiment_name)
         runs.load_checkpoint(resume_path)  # a broken checkpoint fails before the env is built
-    env_cfg, train_cfg = task_registry.get_cfgs(args.task, saved=saved, method=method, skills=skills, where=where,
+    env_cfg, train_cfg = task_registry.get_cfgs(task, saved=saved, method=method, skills=skills, where=where,
                                                 layers=layers)
     update_cfg_from_args(None, train_cfg, args)
     num_envs = args.num_envs
@@ -153,7 +173,7 @@ def _for_training(args, method, skills, vision, layers) -> Run:
     if layers is not None:
         if profile is not None:
             layers.record(f"PPO profile: {profile}", None, train_cfg)
-        return Run(args.task, env_cfg, train_cfg, args.device or default_device(), train_cfg.seed, where, run,
+        return Run(task, env_cfg, train_cfg, args.device or default_device(), train_cfg.seed, where, run,
                    resume_path, profile, layers=layers)
     if train_cfg.runner.max_iterations < 1:
         raise UserError(f"max_iterations must be at least 1 ({where} says {train_cfg.runner.max_iterations})")
@@ -162,16 +182,16 @@ def _for_training(args, method, skills, vision, layers) -> Run:
     if getattr(train_cfg.policy, "skills", None):  # a blended task: its skills must exist first
         check_skill_sources(train_cfg.policy.skills, env_cfg.asset.name)
     device, seed, is_main_rank = local_device_and_seed(args.device, train_cfg.seed)
-    return Run(args.task, env_cfg, train_cfg, device or default_device(), seed, where, run, resume_path, profile,
+    return Run(task, env_cfg, train_cfg, device or default_device(), seed, where, run, resume_path, profile,
                is_main_rank)
 
 
-def _rebuilt(args, protocol: str, default_num_envs: int, edit_env_cfg, layers) -> Run:
+def _rebuilt(args, task, protocol: str, default_num_envs: int, edit_env_cfg, layers) -> Run:
     """A trained run's layers: the task's config classes, its saved config.yaml, the worlds, then
     (recorded as `protocol`) the training randomisation off and `edit_env_cfg`, then the command
     line's --num_envs, --threads and --backend."""
-    run_dir, checkpoint, saved, where = saved_run(args.task, args.load_run, args.checkpoint, args.experiment_name)
-    env_cfg, train_cfg = task_registry.get_cfgs(args.task, saved=saved, where=where, layers=layers)
+    run_dir, checkpoint, saved, where = saved_run(task, args.load_run, args.checkpoint, args.experiment_name)
+    env_cfg, train_cfg = task_registry.get_cfgs(task, saved=saved, where=where, layers=layers)
     env_cfg.env.num_envs = default_num_envs
     if layers is not None:
         layers.record("command line", env_cfg)
@@ -184,8 +204,8 @@ def _rebuilt(args, protocol: str, default_num_envs: int, edit_env_cfg, layers) -
     if layers is not None:
         layers.record("command line", env_cfg)
     # seeded as legged_gym's make_env seeds: --seed, else the task's registered seed
-    seed = args.seed if args.seed is not None else task_registry.train_cfgs[args.task].seed
-    return Run(args.task, env_cfg, train_cfg, args.device or default_device(), seed, where, run_dir, checkpoint,
+    seed = args.seed if args.seed is not None else task_registry.train_cfgs[task].seed
+    return Run(task, env_cfg, train_cfg, args.device or default_device(), seed, where, run_dir, checkpoint,
                protocol=protocol, layers=layers)
 
 
@@ -204,7 +224,7 @@ def print_run_config(args, default_num_envs: int = 1, edit_env_cfg=None,
     value marked with its layer; builds nothing."""
     layers = config_layers()
     run = resolve(args, protocol, default_num_envs=default_num_envs, edit_env_cfg=edit_env_cfg, layers=layers)
-    print(layers.yaml(f"{args.task}, run {run.run_dir}, {os.path.basename(run.checkpoint or '')}"), end="")
+    print(layers.yaml(f"{run.task}, run {run.run_dir}, {os.path.basename(run.checkpoint or '')}"), end="")
 
 
 # ------------------------------------------------------------------------- the command line's values

@@ -7,6 +7,7 @@ import shutil
 
 import pytest
 import torch
+import yaml
 
 from humanoid_gym.utils.cli import get_args
 
@@ -68,3 +69,28 @@ def test_the_runner_loads_the_checkpoint_the_run_names_not_the_newest_one(run_co
     named = torch.load(run.checkpoint, weights_only=False)["iter"]
     assert runner.current_learning_iteration == named + 1 != 8  # model_<it>.pt goes on at it + 1
     assert env.num_envs == 2 and env.cfg is run.env_cfg
+
+
+def test_a_dynamics_variant_is_its_own_task_trained_and_rebuilt_with_the_same_flag(logs_root, monkeypatch, capsys):
+    from helpers import run_script
+
+    from humanoid_gym.rl.skill_files import default_skill_file
+
+    code, out, err = run_script("train", "--task=h1_reaching", "--variant=reference", "--device=cpu", "--num_envs=2",
+                                "--max_iterations=1", monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 0, err
+    (run,) = os.listdir(logs_root / "h1_reaching_reference")
+    saved = yaml.safe_load(open(logs_root / "h1_reaching_reference" / run / "config.yaml"))
+    assert saved["task"] == "h1_reaching_reference"
+    assert (saved["env"]["asset"]["variant"], saved["env"]["sim"]["dt"], saved["env"]["control"]["decimation"]) \
+        == ("reference", 0.002, 5)
+    code, out, err = run_script("play", "--task=h1_reaching", "--variant=reference", "--device=cpu", "--steps=2",
+                                "--no_video", monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 0 and "played 2 steps of h1_reaching_reference" in out, err
+    # the project's dynamics are the task itself: no run of it exists here
+    code, _, err = run_script("play", "--task=h1_reaching", "--variant=project", "--device=cpu", "--steps=2",
+                              "--no_video", monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 2 and len(err) == 1 and "h1_reaching" in err[0], err
+    code, _, err = run_script("evaluate", f"--skill={default_skill_file('h1', 'reaching')}", "--variant=reference",
+                              "--device=cpu", monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 2 and len(err) == 1 and "drop --variant" in err[0], err

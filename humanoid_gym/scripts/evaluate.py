@@ -79,7 +79,7 @@ def evaluate_run(args) -> tuple[str, dict]:
     run, env, runner = load_run(args, default_num_envs=DEFAULT_NUM_ENVS, edit_env_cfg=protocol_overrides)
     env_cfg, train_cfg, run_dir, checkpoint = run.env_cfg, run.train_cfg, run.run_dir, run.checkpoint
     # checked before any rollout: the run's evaluation/ (a committed chunk's goes under logs/), or --out
-    out_dir = runs.output_dir(run_dir, "evaluation", os.path.join(args.out, f"{args.task}_{os.path.basename(run_dir)}")
+    out_dir = runs.output_dir(run_dir, "evaluation", os.path.join(args.out, f"{run.task}_{os.path.basename(run_dir)}")
                               if getattr(args, "out", None) else None)
     policy = runner.get_inference_policy(device=str(env.device))
     if BlendWeightRecorder.applies(policy):  # a blended task: keep env 0's per-joint skill weights
@@ -87,14 +87,14 @@ def evaluate_run(args) -> tuple[str, dict]:
     try:
         rollouts, summary = run_protocol(env, policy, args.rollouts, protocol)
     except NotImplementedError as e:
-        raise UserError(f"task '{args.task}' cannot be evaluated: {e}") from None
+        raise UserError(f"task '{run.task}' cannot be evaluated: {e}") from None
     if len(rollouts) < args.rollouts:
         print(f"warning: only {len(rollouts)} of {args.rollouts} rollouts ended within the step limit")
-    summary.update(task=args.task, method=method_label(train_cfg), run=os.path.basename(run_dir),
+    summary.update(task=run.task, method=method_label(train_cfg), run=os.path.basename(run_dir),
                    terrain=terrain_label(env_cfg), env_steps=runner.env_steps_before or None,
                    idle_error=idle_error(env, args.rollouts))
     tag = os.path.splitext(os.path.basename(checkpoint))[0]
-    label = f"{args.task} {os.path.basename(run_dir)} {tag}"
+    label = f"{run.task} {os.path.basename(run_dir)} {tag}"
     if summary["env_steps"]:  # what the policy trained on (checkpoints from before this was saved: unknown)
         label += f" ({env_steps_text(summary['env_steps'])} env-steps)"
     if terrain or summary["terrain"] != "flat":  # flat is every task's ground: named only when asked for
@@ -126,6 +126,9 @@ def evaluate_skill_file(args) -> tuple[str, dict]:
 
     if not os.path.isfile(args.skill):
         raise UserError(f"--skill={args.skill}: no such file")
+    if "variant" in getattr(args, "flags_given", ()):
+        raise UserError("--variant rebuilds a run of that variant; a skill file is evaluated in the task it records: "
+                        "drop --variant")
     protocol = getattr(args, "protocol", None) or "paper"
     world = SimpleNamespace(num_envs=args.num_envs or DEFAULT_NUM_ENVS, device=args.device, seed=args.seed,
                             threads=args.threads, backend=args.backend)

@@ -89,7 +89,7 @@ def play(args) -> dict:
         written["blend_weights"] = plot_blend_weights(
             torch.stack(blend_weights), policy.skill_names, env.dof_names, env.dt,
             os.path.join(out_dir, f"{tag}_blend_weights.png"))
-    print(f"played {args.steps} steps of {args.task} from {checkpoint}: mean return {total_reward.mean().item():.3f}")
+    print(f"played {args.steps} steps of {run.task} from {checkpoint}: mean return {total_reward.mean().item():.3f}")
     for kind, path in written.items():
         print(f"  {kind}: {path}")
     return written

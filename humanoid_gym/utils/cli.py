@@ -45,15 +45,20 @@ COMMON_FLAGS: dict[str, dict] = {
                    help="modules to import first, comma-separated (from this folder or the Python path): tasks "
                         "of your own that they register with task_registry.register can then be trained, "
                         "played and evaluated by name"),
+    "variant": dict(type=str, default=None, choices=("project", "reference"),
+                    help="the robot's dynamics: project (the default) or reference (the seed implementation's "
+                         "foot boxes, armature and 2 ms physics step, envs/robots/robot.py); a run of a variant is "
+                         "the task <task>_<variant>, in logs/<task>_<variant>/, and is played and evaluated with "
+                         "the same --variant"),
     "print_config": dict(action="store_true",
                          help="print the resolved config as YAML, each value that differs from LeggedRobotCfg / "
                               "LeggedRobotCfgPPO marked with the layer that set it, and exit (nothing is built)"),
 }
 # legged_gym's flags: what get_args() gives a script that names none (a user's own train.py)
-ALL_FLAGS = tuple(name for name in COMMON_FLAGS if name != "print_config")
-TRAIN_FLAGS = (*ALL_FLAGS, "print_config")
+ALL_FLAGS = tuple(name for name in COMMON_FLAGS if name not in ("print_config", "variant"))
+TRAIN_FLAGS = (*ALL_FLAGS, "variant", "print_config")
 RUN_FLAGS = ("task", "num_envs", "load_run", "checkpoint", "experiment_name", "seed", "device", "backend", "threads",
-             "verbose", "import")
+             "verbose", "import", "variant")
 # the legged_gym flag that scripts here accept and ignore (rendering is always offscreen)
 _IGNORED = ("--headless",)
 
