@@ -4,7 +4,7 @@ task's configs resolved from its classes, its method and a saved run's config.ya
 It sits above envs/ and rl/ (nothing there imports it) and registers every name of the catalog when
 first imported. Its address is legged_gym's: `from humanoid_gym.utils import get_args, task_registry`
 (utils/__init__.py loads this module on first use). A run from the command line is resolved and
-built by run.py; `make_env` and `make_alg_runner` here are legged_gym's names for it.
+built by run.py; `make_env` and `make_alg_runner` here are legged_gym's names for it (legged_gym_api.py).
 """
 
 from __future__ import annotations
@@ -122,21 +122,21 @@ class TaskRegistry:
 
     def make_env(self, name: str, args=None, env_cfg=None):
         """legged_gym's: the env of task `name` from `env_cfg` (default: the task's config) with the
-        command line's --num_envs and --seed (run.py's `make_env`, over a `Run`)."""
-        from humanoid_gym import run  # legged_gym's accommodation: the layer above (.importlinter)
+        command line's --num_envs and --seed (legged_gym_api.py, over run.py's `Run`)."""
+        from humanoid_gym import legged_gym_api  # the layer above (.importlinter)
 
         if self is not task_registry:
             raise UserError("make_env builds from the package's task_registry")
-        return run.make_env(name, args, env_cfg)
+        return legged_gym_api.make_env(name, args, env_cfg)
 
     def make_alg_runner(self, env, name: str | None = None, args=None, train_cfg=None, log_root="default",
                         log_dir: str | None = None):
-        """legged_gym's: a PPO runner for `env` (run.py's `make_alg_runner`, over a `Run`)."""
-        from humanoid_gym import run  # legged_gym's accommodation: the layer above (.importlinter)
+        """legged_gym's: a PPO runner for `env` (legged_gym_api.py, over run.py's `Run`)."""
+        from humanoid_gym import legged_gym_api  # the layer above (.importlinter)
 
         if self is not task_registry:
             raise UserError("make_alg_runner builds from the package's task_registry")
-        return run.make_alg_runner(env, name, args, train_cfg, log_root, log_dir)
+        return legged_gym_api.make_alg_runner(env, name, args, train_cfg, log_root, log_dir)
 
 
 task_registry = TaskRegistry()

@@ -20,7 +20,6 @@ import copy
 import dataclasses
 import os
 import random
-import weakref
 from typing import Any
 
 import numpy as np
@@ -148,7 +147,7 @@ def _for_training(args, task, method, skills, vision, layers) -> Run:
         runs.load_checkpoint(resume_path)  # a broken checkpoint fails before the env is built
     env_cfg, train_cfg = task_registry.get_cfgs(task, saved=saved, method=method, skills=skills, where=where,
                                                 layers=layers)
-    update_cfg_from_args(None, train_cfg, args)
+    apply_run_flags(train_cfg, args)
     num_envs = args.num_envs
     if run is not None:
         if num_envs is None:  # the CPU's small default is for new runs: a resumed run keeps its worlds
@@ -209,6 +208,15 @@ def _rebuilt(args, task, protocol: str, default_num_envs: int, edit_env_cfg, lay
                protocol=protocol, layers=layers)
 
 
+def run_for_config(task: str, env_cfg, world=None) -> Run:
+    """A Run of `task` from a config built elsewhere and a namespace of world flags (num_envs, device,
+    seed, threads, backend; any may be missing), seeded with its seed, else the task's PPO seed."""
+    apply_env_flags(env_cfg, world, getattr(world, "num_envs", None), getattr(world, "device", None))
+    seed = getattr(world, "seed", None)
+    return Run(task, env_cfg, None, getattr(world, "device", None) or default_device(),
+               seed if seed is not None else task_registry.train_cfgs[task].seed, f"the config of {task}")
+
+
 def load_run(args, default_num_envs: int = 1, edit_env_cfg=None, protocol: str = "evaluation protocol"):
     """(run, env, runner) for --task/--load_run/--checkpoint: the trained run rebuilt under `protocol`
     (see `resolve`), its env, and a runner with its checkpoint loaded. `edit_env_cfg(env_cfg)`, if
@@ -241,31 +249,26 @@ def apply_env_flags(env_cfg, args, num_envs: int | None, device: str | None) -> 
         env_cfg.env.num_envs = CPU_NUM_ENVS
 
 
+def apply_run_flags(train_cfg, args) -> None:
+    """The run flags (--experiment_name, --run_name, --max_iterations, --load_run, --checkpoint,
+    --resume) and --seed into `train_cfg`."""
+    r = train_cfg.runner
+    for flag in ("experiment_name", "run_name", "max_iterations", "load_run", "checkpoint"):
+        value = getattr(args, flag, None)
+        if value is not None:
+            setattr(r, flag, value)
+    if getattr(args, "resume", False):
+        r.resume = True
+    if getattr(args, "seed", None) is not None:
+        train_cfg.seed = args.seed
+
+
 def cpu_default_num_envs(env_cfg, device: str | None) -> int | None:
     """CPU_NUM_ENVS where a run without --num_envs goes to the CPU with a config's thousands of worlds
     (a laptop-sized default; the GPU default stays the config's), else None."""
     if torch.device(device or default_device()).type == "cpu" and env_cfg.env.num_envs > 4 * CPU_NUM_ENVS:
         return CPU_NUM_ENVS
     return None
-
-
-def update_cfg_from_args(env_cfg, train_cfg, args):
-    """legged_gym's one place where command-line values enter a config: --num_envs into `env_cfg`
-    (without it, on the CPU, a config's thousands of worlds become CPU_NUM_ENVS), the run flags and
-    --seed into `train_cfg`. Either config may be None, and so may `args` (no flags)."""
-    if env_cfg is not None:
-        apply_env_flags(env_cfg, args, getattr(args, "num_envs", None), getattr(args, "device", None))
-    if train_cfg is not None and args is not None:
-        r = train_cfg.runner
-        for flag in ("experiment_name", "run_name", "max_iterations", "load_run", "checkpoint"):
-            value = getattr(args, flag, None)
-            if value is not None:
-                setattr(r, flag, value)
-        if getattr(args, "resume", False):
-            r.resume = True
-        if getattr(args, "seed", None) is not None:
-            train_cfg.seed = args.seed
-    return env_cfg, train_cfg
 
 
 # ------------------------------------------------------------------------------------ building
@@ -381,52 +384,6 @@ def skill_file_in_its_env(path: str, world, protocol: str = "paper", terrain: st
                         "(--import the module that registers it)")
     env_cfg, _ = task_registry.get_cfgs(task)
     evaluation_config(env_cfg, protocol, terrain, command)
-    env, env_cfg = make_env(task, world, env_cfg)
+    env = run_for_config(task, env_cfg, world).make_env()
     entry = resolve_skills({skill: {"file": path, "clamp": [-1.0, 1.0]}}, robot, env.num_actions)
     return task, env, env_cfg, load_skill(skill, entry[skill], robot, env.num_actions)
-
-
-# ------------------------------------------------------------------ legged_gym's registry methods
-def make_env(name: str, args=None, env_cfg=None):
-    """legged_gym's `task_registry.make_env`: the env of task `name` built from `env_cfg` (default:
-    the task's config) with the command line's --num_envs; seeded with --seed, else the task's PPO
-    seed."""
-    task_registry.get_task_class(name)
-    if env_cfg is None:
-        env_cfg, _ = task_registry.get_cfgs(name)
-    update_cfg_from_args(env_cfg, None, args)
-    seed = getattr(args, "seed", None)
-    device = getattr(args, "device", None) or default_device()
-    run = Run(name, env_cfg, None, device, seed if seed is not None else task_registry.train_cfgs[name].seed,
-              f"the config of {name}")
-    return run.make_env(), env_cfg
-
-
-def make_alg_runner(env, name: str | None = None, args=None, train_cfg=None, log_root="default",
-                    log_dir: str | None = None):
-    """legged_gym's `task_registry.make_alg_runner`: a PPO runner for `env` from `train_cfg` (default:
-    the task's config) with the command line's run flags. Its logs and checkpoints go to `log_dir`,
-    else as legged_gym's `log_root` says: "default" a new run folder under logs/<experiment_name>/
-    holding the config.yaml that play.py and evaluate.py rebuild the run from (removed again if it
-    never gets a checkpoint), None none. With `runner.resume` the checkpoint `runner.load_run` /
-    `runner.checkpoint` name (-1: the newest) is loaded."""
-    if train_cfg is None:
-        if name is None:
-            raise UserError("make_alg_runner needs a task name or a train_cfg")
-        _, train_cfg = task_registry.get_cfgs(name)
-    update_cfg_from_args(None, train_cfg, args)
-    r = train_cfg.runner
-    resume_path = locate_run(r.experiment_name, r.load_run, r.checkpoint)[1] if r.resume else None
-    made_here = log_dir is None and log_root is not None
-    if made_here:
-        if name is None:
-            raise UserError("make_alg_runner needs the task name to record its run (or log_root=None)")
-        experiment = r.experiment_name if log_root == "default" else log_root
-        folder = runs.RunFolder(experiment, run_folder_name(env.cfg, train_cfg))
-        folder.save_config(name, *config_dicts(env.cfg, train_cfg))
-        log_dir = folder.path
-    run = Run(name or "", env.cfg, train_cfg, str(env.device), train_cfg.seed, "make_alg_runner", None, resume_path)
-    runner = run.make_runner(env, log_dir)
-    if made_here:  # train.py ends its runs itself; a script of legged_gym's kind cannot
-        weakref.finalize(runner, folder.close, "process exited")
-    return runner, train_cfg

@@ -8,8 +8,8 @@ from helpers import run_script
 # --------------------------------------------------------------------------------- --print_config
 def test_print_config_round_trips_and_names_the_robot_and_method_layers(monkeypatch, capsys):
     from humanoid_gym.envs.base.base_config import to_dict
+    from humanoid_gym.legged_gym_api import update_cfg_from_args
     from humanoid_gym.rl.profiles import resolve_ppo_profile
-    from humanoid_gym.run import update_cfg_from_args
     from humanoid_gym.utils import task_registry
     from humanoid_gym.utils.cli import get_args
 

@@ -109,7 +109,7 @@ def test_a_subclass_changing_one_number_registers_a_task_that_builds():
 def test_command_line_values_enter_a_config_in_one_place():
     """--num_envs wins; without it the CPU gets CPU_NUM_ENVS worlds instead of a GPU-sized config's
     thousands; the run flags and --seed go into the PPO config."""
-    from humanoid_gym.run import update_cfg_from_args
+    from humanoid_gym.legged_gym_api import update_cfg_from_args
     from humanoid_gym.utils import task_registry
     from humanoid_gym.utils.cli import CPU_NUM_ENVS, get_args
 

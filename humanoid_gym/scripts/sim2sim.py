@@ -43,7 +43,7 @@ def sim2sim(args) -> dict:
     from humanoid_gym.evaluation.rollouts import run_rollouts, summarize
     from humanoid_gym.evaluation.tables import markdown_table, write_tables
     from humanoid_gym.rl.export import export_onnx
-    from humanoid_gym.run import load_run, make_env
+    from humanoid_gym.run import load_run, run_for_config
     from humanoid_gym.sim.render import WorldVideo
 
     check = check_config(args)
@@ -61,7 +61,7 @@ def sim2sim(args) -> dict:
     # the same env class on plain MuJoCo, as many worlds on the CPU and built from the same seed, so
     # both simulators score the same goals (one world there once drew other squat heights: the mean
     # root height then differed by 0.1 m while both tracked their own targets)
-    plain_env, _ = make_env(args.task, _cpu_worlds(args, env.num_envs), plain_cfg)
+    plain_env = run_for_config(run.task, plain_cfg, _cpu_worlds(args, env.num_envs)).make_env()
     video = WorldVideo(plain_env.sim) if args.video else None
 
     def film(step):
