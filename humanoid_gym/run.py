@@ -103,11 +103,12 @@ def resolve(args, protocol: str | None = None, *, method: str | None = None, ski
     `protocol` None: what train.py trains (method, skills and vision groups as parsed from its
     flags). A protocol's name ("evaluation protocol", "evaluation protocol: strict"): the trained run
     --load_run names, rebuilt as play.py and evaluate.py use it, `default_num_envs` worlds unless
-    --num_envs says otherwise, the training randomisation off and `edit_env_cfg(env_cfg)` applied."""
+    --num_envs says otherwise, the training randomisation off and `edit_env_cfg(env_cfg)` applied
+    (for training `edit_env_cfg` is a script's own settings, applied after the vision groups)."""
     check_task(args.task, task_registry.task_names())
     task = variant_task(args.task, getattr(args, "variant", None))
     if protocol is None:
-        return _for_training(args, task, method, skills, vision, layers)
+        return _for_training(args, task, method, skills, vision, edit_env_cfg, layers)
     return _rebuilt(args, task, protocol, default_num_envs, edit_env_cfg, layers)
 
 
@@ -129,7 +130,7 @@ def variant_task(task: str, variant: str | None) -> str:
     return name
 
 
-def _for_training(args, task, method, skills, vision, layers) -> Run:
+def _for_training(args, task, method, skills, vision, edit_env_cfg, layers) -> Run:
     """Training's layers in this order: the task's config classes, the method and its skills,
     (--resume) the run's saved config.yaml, the command line, the vision groups, the CPU default of
     worlds, the PPO profile. Checks everything that needs no env: the run to continue and its
@@ -162,6 +163,8 @@ def _for_training(args, task, method, skills, vision, layers) -> Run:
         train_cfg.runner.checkpoint = next(it for it, path in runs.checkpoints(run) if path == resume_path)
     if vision is not None:
         env_cfg.vision.groups = list(vision)
+    if edit_env_cfg is not None:  # a script's own settings (benchmark.py: terrain, step graph)
+        edit_env_cfg(env_cfg)
     if layers is not None and num_envs is None and cpu_default_num_envs(env_cfg, args.device) is not None:
         env_cfg.env.num_envs = CPU_NUM_ENVS  # its own layer: no flag set it
         layers.record("CPU default (no --num_envs)", env_cfg, None)

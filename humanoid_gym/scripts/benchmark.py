@@ -21,8 +21,6 @@ import subprocess
 import sys
 import time
 
-from humanoid_gym.envs.base.base_config import update_from_dict
-from humanoid_gym.envs.robots.robot import DYNAMICS
 from humanoid_gym.utils.cli import get_args, run_main
 from humanoid_gym.utils.errors import UserError
 
@@ -67,33 +65,29 @@ def _rate(fn, steps: int, num_envs: int, sync) -> float:
 
 
 def build(args, eager: bool = False):
-    """(env, env_cfg, runner, train_cfg) as the flags say, no run folder, no in-training evaluation."""
+    """(env, env_cfg, runner, train_cfg) as the flags say (run.resolve: method, variant, worlds,
+    backend, threads, PPO profile), no run folder, no in-training evaluation."""
     # torch, warp and mujoco load here, after the flags are parsed: a bad flag answers at once
     from humanoid_gym.envs.base.vision_groups import parse_groups
-    from humanoid_gym.rl.profiles import resolve_ppo_profile
-    from humanoid_gym.utils import task_registry
+    from humanoid_gym.run import resolve
 
-    env_cfg, train_cfg = task_registry.get_cfgs(args.task, method=args.method)
-    update_from_dict(env_cfg, DYNAMICS[args.variant])
-    if args.vision:
-        env_cfg.vision.groups = parse_groups(args.vision)
-    if args.terrain:
-        env_cfg.terrain.mesh_type = args.terrain
-    if args.terrain_tiles:
-        env_cfg.terrain.num_rows, env_cfg.terrain.num_cols = parse_tiles(args.terrain_tiles)
-    if args.graph or args.eager:
-        env_cfg.sim.capture_env_step = bool(args.graph)
-    if args.backend:
-        env_cfg.sim.backend = args.backend
-    resolve_ppo_profile(train_cfg, args.device, args.profile)
+    def edit(env_cfg) -> None:
+        if args.terrain:
+            env_cfg.terrain.mesh_type = args.terrain
+        if args.terrain_tiles:
+            env_cfg.terrain.num_rows, env_cfg.terrain.num_cols = parse_tiles(args.terrain_tiles)
+        if args.graph or args.eager:
+            env_cfg.sim.capture_env_step = bool(args.graph)
+        if eager:
+            env_cfg.sim.capture_env_step = False
+
+    run = resolve(args, method=args.method, vision=parse_groups(args.vision) if args.vision else None,
+                  edit_env_cfg=edit)
     # the in-training evaluation is no part of an iteration's cost, and its env and idle rollouts
     # took setup time (G1 walking's row did not start within 110 s on a cold H200)
-    train_cfg.runner.stop_rule = "none"
-    if eager:
-        env_cfg.sim.capture_env_step = False
-    env, env_cfg = task_registry.make_env(args.task, args, env_cfg)
-    runner, train_cfg = task_registry.make_alg_runner(env, args.task, args, train_cfg=train_cfg, log_root=None)
-    return env, env_cfg, runner, train_cfg
+    run.train_cfg.runner.stop_rule = "none"
+    env = run.make_env()
+    return env, env.cfg, run.make_runner(env), run.train_cfg
 
 
 def measure(args) -> dict:
