@@ -6,12 +6,13 @@ returns a frozen `Run` that holds everything the env and the runner are built fr
     run = resolve(args, "evaluation protocol")   # play.py, evaluate.py: a trained run rebuilt
     env = run.make_env(); runner = run.make_runner(env, log_dir)
 
-Every value-setting step is inside `resolve`, in this order: the task's config classes, the method
-and its skills, a saved run's config.yaml, the command line (train flags, --num_envs or the CPU's
-default, --threads, --backend), the vision groups, the PPO profile, torchrun's device and seed;
-for a rebuild the training randomisation off and the protocol's edit. `--print_config` shows the
-layers (envs/base/config_layers.py). legged_gym's `task_registry.make_env` / `make_alg_runner`
-(registry.py) are adapters over this module.
+Every value-setting step is inside `resolve`, in this order: the dynamics variant (--variant: the
+task `<task>_<variant>`), the task's config classes, the method and its skills, a saved run's
+config.yaml, the run flags, the vision groups, a script's own edits, the worlds (--num_envs or the
+CPU's default), --threads and --backend, the PPO profile, torchrun's device and seed; for a rebuild
+the training randomisation off and the protocol's edit before the worlds. `--print_config` shows
+the layers (envs/base/config_layers.py). legged_gym's `task_registry.make_env` / `make_alg_runner`
+are adapters over this module (legged_gym_api.py).
 """
 
 from __future__ import annotations
