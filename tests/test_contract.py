@@ -86,8 +86,11 @@ def test_a_skill_variant_is_its_own_shipped_file_trained_by_its_own_task(tmp_pat
 
 def test_farreach_uses_the_goal_skill_machinery():
     assert issubclass(FarReachEnv, TimedGoals) and issubclass(FarReachEnv, WristGoals)
-    for name in ("_reward_wrist_pos", "wrist_error", "sample_offsets", "evaluation_error", "_goal_obs"):
+    for name in ("wrist_error", "sample_offsets", "evaluation_error", "_goal_obs"):
         assert getattr(FarReachEnv, name) is getattr(ReachingEnv, name) is getattr(WristGoals, name)
+    # the wrists' reward term: WristGoals' one function in both tables
+    assert FarReachEnv.reward_table()["wrist_pos"] is ReachingEnv.reward_table()["wrist_pos"] \
+        is WristGoals.reward_terms["wrist_pos"]
     for name in ("rollout_boundary", "_goal_phase", "_post_physics_step_callback"):
         assert getattr(FarReachEnv, name) is getattr(TimedGoals, name)
     for name in ("to_heading", "heading_to_world", "kernel"):  # one definition, the base's

@@ -1,6 +1,7 @@
-"""The reward terms that are functions of (state, cfg) (envs/base/reward_terms.py, walking's in
-envs/skills/walking_rewards.py), each on a state built by hand with its value worked out by hand; an
-env's `_reward_<name>` method still wins over its table (legged_gym's way)."""
+"""The reward terms that are functions of (state, cfg), every one in an env's table (the shared ones
+in envs/base/reward_terms.py, walking's in envs/skills/walking_rewards.py, the goal terms beside their
+env), each on a state built by hand with its value worked out by hand; an env's `_reward_<name>`
+method still wins over its table (legged_gym's way)."""
 
 import math
 from types import SimpleNamespace
@@ -9,7 +10,8 @@ import pytest
 import torch
 
 from humanoid_gym.envs.base import reward_terms
-from humanoid_gym.envs.skills import walking_rewards
+from humanoid_gym.envs.skills import reaching, squatting, stepping, walking_rewards
+from humanoid_gym.envs.tasks import button_press, cabinet_close, football_shoot, task_env
 
 T = torch.tensor
 CFG = SimpleNamespace(rewards=SimpleNamespace(min_feet_dist=0.2, max_feet_dist=0.5, max_contact_force=100.0,
@@ -79,13 +81,47 @@ WALKING_CASES = {
     "track_vel_hard": (velocity([[1.0, 0.0, 0.0], [1.0, 0.0, 0.0]], [[1.0, 0.0, 0.0], [0.9, 0.0, 0.0]], STILL),
                        [1.0, 0.5 * (math.exp(-1.0) + 1.0) - 0.02]),
 }
-TABLES = {**{n: (reward_terms.SHARED_TERMS, c) for n, c in CASES.items()},
-          **{n: (walking_rewards.WALKING_TERMS, c) for n, c in WALKING_CASES.items()}}
+def goal(**fields) -> SimpleNamespace:
+    """A state whose goal error methods return the given tensors."""
+    return state(**{k: (lambda v=v: v) if k.endswith("_error") else v for k, v in fields.items()})
 
 
-def test_every_term_function_has_a_hand_built_case():
-    assert sorted(CASES) == sorted(reward_terms.SHARED_TERMS)
-    assert sorted(WALKING_CASES) == sorted(walking_rewards.WALKING_TERMS)
+E1 = math.exp(-1.0)
+# the goal terms are the reference's kernel exp(-4 * mean |error|): on the goal 1, at a mean 0.25 off e^-1
+GOAL_CASES = {
+    (reaching, "wrist_pos"): (goal(wrist_error=T([[[0.0] * 3] * 2, [[0.25] * 3, [-0.25] * 3]])), [1.0, E1]),
+    (squatting, "squatting"): (goal(height_error=T([0.0, -0.25])), [1.0, E1]),
+    (stepping, "feet_pos"): (goal(foot_error=T([[[0.0, 0.0]] * 2, [[0.5, 0.0], [0.0, 0.5]]])), [1.0, E1]),
+    (button_press, "wrist_button_distance"): (goal(left_wrist_error=T([[0.0] * 3, [0.25] * 3])), [1.0, E1]),
+    # the right arm's joints 1 and 2 of 3; joint 0 (the left arm) does not count
+    (button_press, "right_arm_default"): (state(dof_pos=T([[5.0, 0.1, 0.2], [0.0, 0.35, 0.2]]),
+                                                default_dof_pos=T([0.0, 0.1, 0.2]), right_arm_idx=T([1, 2])),
+                                          [1.0, math.exp(-0.5)]),
+    (cabinet_close, "wrist_arti_obj_distance"): (goal(wrist_error=T([[0.0] * 6, [0.25] * 6])), [1.0, E1]),
+    (cabinet_close, "arti_obj_dof"): (state(door_angles=T([[0.0, 0.0], [0.5, 0.0]])), [1.0, E1]),
+    # torso over the ball's spawn (xy only: its height does not count)
+    (football_shoot, "torso_pos"): (state(ball_spawn=T([[1.0, 2.0, 0.1], [0.25, 0.25, 0.1]]),
+                                          torso_pos=T([[1.0, 2.0, 1.0], [0.0, 0.0, 1.0]])), [1.0, E1]),
+    # k = 1: a mean 1 m off is e^-1
+    (football_shoot, "ball_pos"): (state(ball_pos=T([[3.0, 0.0, 0.1], [4.0, 1.0, 1.0]]),
+                                         ball_goal=T([[3.0, 0.0, 0.1], [3.0, 0.0, 0.0]])), [1.0, E1]),
+    # rewarded axes x, y only (BoxPush): z off by a metre does not count
+    (task_env, "box_pos"): (state(box_pos=T([[1.0, 0.0, 9.0], [1.25, 0.25, 0.0]]), box_goal=T([[1.0, 0.0, 0.0]] * 2),
+                                  box_axes=T([0, 1])), [1.0, E1]),
+    (task_env, "wrist_box_distance"): (goal(wrist_box_error=T([[0.0] * 6, [-0.25] * 6])), [1.0, E1]),
+}
+TABLES = {**{("reward_terms", n): (reward_terms.SHARED_TERMS[n], c) for n, c in CASES.items()},
+          **{("walking_rewards", n): (walking_rewards.WALKING_TERMS[n], c) for n, c in WALKING_CASES.items()},
+          **{(m.__name__.rsplit(".", 1)[-1], n): (vars(m)[n], c) for (m, n), c in GOAL_CASES.items()}}
+
+
+def test_every_term_function_of_every_registered_env_has_a_hand_built_case():
+    """A term added to any env's table without a case here fails this."""
+    from humanoid_gym.utils import task_registry
+
+    in_tables = {fn for name in task_registry.task_names()
+                 for fn in task_registry.get_task_class(name).reward_table().values()}
+    assert in_tables == {fn for fn, _ in TABLES.values()}
 
 
 def test_low_speed_is_zero_under_a_tenth_of_a_metre_a_second():
@@ -93,10 +129,10 @@ def test_low_speed_is_zero_under_a_tenth_of_a_metre_a_second():
     assert walking_rewards.low_speed(s, CFG).tolist() == [0.0, 0.0]
 
 
-@pytest.mark.parametrize("name", sorted(TABLES))
-def test_a_term_on_a_state_built_by_hand(name):
-    table, (s, expected) = TABLES[name]
-    value = table[name](s, CFG)
+@pytest.mark.parametrize("where", sorted(TABLES), ids="/".join)
+def test_a_term_on_a_state_built_by_hand(where):
+    term, (s, expected) = TABLES[where]
+    value = term(s, CFG)
     assert value.shape == (2,)
     torch.testing.assert_close(value, T(expected), rtol=1e-5, atol=1e-6)
 

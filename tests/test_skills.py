@@ -278,13 +278,13 @@ def _shift_targets(env, skill, d):
     if skill == "reaching":
         env.wrist_targets[:] = env.wrist_pos
         env.wrist_targets[..., 2] += d
-        return env._reward_wrist_pos(), d / 3  # 2 of 6 components off by d
+        return env.reward_functions["wrist_pos"](), d / 3  # 2 of 6 components off by d
     if skill == "squatting":
         env.height_target[:] = env.root_pos[:, 2] + d
-        return env._reward_squatting(), d
+        return env.reward_functions["squatting"](), d
     env.foot_targets[:] = env.foot_pos
     env.foot_targets[:, 0, :2] += d * torch.stack((torch.cos(env.heading), torch.sin(env.heading)), dim=1)
-    return env._reward_feet_pos(), d / 4  # the left foot off by d along its heading: 1 of 4 components
+    return env.reward_functions["feet_pos"](), d / 4  # the left foot off by d along its heading: 1 of 4 components
 
 
 @pytest.mark.parametrize("skill", list(SKILLS))

@@ -63,7 +63,7 @@ def test_box_on_its_goal_gives_zero_error_and_stays_there():
         env.sim.qpos[:, env.box_qadr + 3 : env.box_qadr + 7] = torch.tensor([1.0, 0, 0, 0])
         refresh(env)
         assert env.evaluation_error().max() < 1e-6 and env.success().all()
-        torch.testing.assert_close(env._reward_box_pos(), torch.ones(2))
+        torch.testing.assert_close(env.reward_functions["box_pos"](), torch.ones(2))
         for _ in range(20):  # it rests on the (back) table
             env.step(torch.zeros(2, env.num_actions))
         assert env.evaluation_error().max() < 0.01 and env.success().all(), task
@@ -129,7 +129,7 @@ def test_wrists_on_their_targets_give_zero_error():
     assert not env.success().any()
     env.wrist_targets[:] = env.wrist_pos
     assert env.evaluation_error().max() < 1e-6 and env.success().all()
-    torch.testing.assert_close(env._reward_wrist_pos(), torch.ones(2))
+    torch.testing.assert_close(env.reward_functions["wrist_pos"](), torch.ones(2))
     torch.testing.assert_close(env._goal_obs(), torch.zeros(2, 6))
 
     env = make("h1_buttonpress")

@@ -1,8 +1,9 @@
 """The regularisers every env shares (legged_gym / SkillBlender definitions), as functions of
 (state, cfg): `state` is what `LeggedRobot.read_state` reads each step plus the history buffers and
-the joint indices built once (`RewardState` names each), `cfg` the env's config. An env's table,
-`LeggedRobot.reward_terms`, maps a `cfg.rewards.scales` name to its function; each term's docstring
-states its formula, tests/test_reward_terms.py checks each on a state built by hand.
+the joint indices built once (`RewardState` names each), `cfg` the env's config. These are
+`LeggedRobot.reward_terms`; an env's table (`reward_table()`, envs/base/rewards.py) adds its own
+classes' terms. Each term's docstring states its formula; tests/test_reward_terms.py checks each on
+a state built by hand.
 """
 
 from __future__ import annotations

@@ -3,8 +3,8 @@ per-term episode sums.
 
 A scale `<name>` (scaled by the policy dt) switches on the env's `_reward_<name>()` method where it
 has one (legged_gym's convention: a user's subclass adds or replaces a term so), else the function
-of that name in the env's table `reward_terms` (envs/base/reward_terms.py: the shared terms, as
-functions of (state, cfg)).
+of that name in the env's table (`reward_table()`: the `reward_terms` of each class it is made of;
+envs/base/reward_terms.py holds the shared ones), each a function of (state, cfg).
 """
 
 from __future__ import annotations
@@ -20,15 +20,26 @@ from humanoid_gym.envs.base import reward_terms as shared
 class RewardTerms:
     """Mixed into LeggedRobot: the scaled sum, its per-term episode sums, and the table of terms."""
 
+    # each class's own terms; an env's table is theirs over its bases (reward_table)
     reward_terms: ClassVar[dict[str, shared.RewardTerm]] = shared.SHARED_TERMS
     kernel = staticmethod(shared.kernel)
 
+    @classmethod
+    def reward_table(cls) -> dict[str, shared.RewardTerm]:
+        """Scale name -> term function: the `reward_terms` of every class this env is made of, a
+        subclass's entry over its base's."""
+        table: dict[str, shared.RewardTerm] = {}
+        for klass in reversed(cls.__mro__):
+            table.update(vars(klass).get("reward_terms", {}))
+        return table
+
     def _prepare_rewards(self) -> None:
         self.reward_functions = {}
+        table = self.reward_table()
         for name in self.reward_scales:
             fn = getattr(self, f"_reward_{name}", None)
-            if fn is None and name in self.reward_terms:
-                fn = functools.partial(self.reward_terms[name], self, self.cfg)
+            if fn is None and name in table:
+                fn = functools.partial(table[name], self, self.cfg)
             if fn is None:
                 raise AttributeError(f"{type(self).__name__} has a scale for '{name}' but no _reward_{name}() "
                                      "and no such entry in its reward_terms")

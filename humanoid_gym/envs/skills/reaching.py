@@ -11,6 +11,7 @@ from __future__ import annotations
 import torch
 
 from humanoid_gym.envs import observations as obs_fn
+from humanoid_gym.envs.base.reward_terms import kernel
 from humanoid_gym.envs.skills.goal_skill import GoalSkillEnv
 from humanoid_gym.envs.skills.reaching_config import ReachingCfg, ReachingCfgPPO  # noqa: F401 (also their address before the split)
 
@@ -33,9 +34,16 @@ def sample_sphere_in_box(radius: float, box, count: int, device="cpu", min_radiu
     return torch.cat(found)[:count].to(device)
 
 
+def wrist_pos(s, cfg) -> torch.Tensor:
+    """exp(-4 * mean|wrist - target|) (kernel), heading frame: both wrists to their targets."""
+    return kernel(s.wrist_error())
+
+
 class WristGoals:
     """Both wrists to world targets: mixed into a TimedGoals env whose `cfg.goals` gives the
     offsets' sphere and per-hand boxes (reaching, FarReach). Goal: wrists − targets, heading frame."""
+    # its reward terms (envs/base/rewards.py: a scale finds its term here or in a base class's table)
+    reward_terms = {"wrist_pos": wrist_pos}
 
     def _init_buffers(self) -> None:
         super()._init_buffers()
@@ -61,10 +69,6 @@ class WristGoals:
 
     def goal_markers(self) -> torch.Tensor:
         return self.wrist_targets
-
-    def _reward_wrist_pos(self):
-        """exp(-4 * mean|wrist - target|) (kernel), heading frame: both wrists to their targets."""
-        return self.kernel(self.wrist_error())
 
     def evaluation_error(self) -> torch.Tensor:
         """Mean |wrist − target| over both hands and xyz [m]."""

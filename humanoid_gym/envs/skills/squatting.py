@@ -9,6 +9,7 @@ from __future__ import annotations
 import torch
 
 from humanoid_gym.envs import observations as obs_fn
+from humanoid_gym.envs.base.reward_terms import kernel
 from humanoid_gym.envs.skills.goal_skill import GoalSkillEnv
 from humanoid_gym.envs.skills.squatting_config import SquattingCfg, SquattingCfgPPO  # noqa: F401 (also their address before the split)
 
@@ -19,9 +20,16 @@ def sample_heights(goals, count: int, device="cpu") -> torch.Tensor:
     return torch.clamp(z, goals.height_range[0], goals.height_range[1])
 
 
+def squatting(s, cfg) -> torch.Tensor:
+    """exp(-4 * |z_root - height_target|) (kernel): pelvis to the target height."""
+    return kernel(s.height_error()[:, None])
+
+
 class SquattingEnv(GoalSkillEnv):
     cfg: SquattingCfg
     skill = "squatting"
+    # its reward terms (envs/base/rewards.py: a scale finds its term here or in a base class's table)
+    reward_terms = {"squatting": squatting}
 
     def _init_buffers(self) -> None:
         super()._init_buffers()
@@ -48,10 +56,6 @@ class SquattingEnv(GoalSkillEnv):
 
     def _critic_extras(self) -> torch.Tensor:
         return torch.cat((self.root_pos[:, 2:3], self.height_target[:, None], self._goal_phase()), dim=1)
-
-    def _reward_squatting(self):
-        """exp(-4 * |z_root - height_target|) (kernel): pelvis to the target height."""
-        return self.kernel(self.height_error()[:, None])
 
     def evaluation_error(self) -> torch.Tensor:
         """|root z − target z| [m]."""

@@ -14,6 +14,7 @@ import torch
 
 from humanoid_gym.envs import observations as obs_fn
 from humanoid_gym.envs.base.mirror import VECTOR
+from humanoid_gym.envs.base.reward_terms import kernel
 from humanoid_gym.envs.skills.goal_skill import GoalSkillEnv
 from humanoid_gym.envs.skills.stepping_config import SteppingCfg, SteppingCfgPPO  # noqa: F401 (also their address before the split)
 
@@ -33,9 +34,16 @@ def mirror_foot_pairs(x: torch.Tensor) -> torch.Tensor:
     return pairs.reshape(x.shape)
 
 
+def feet_pos(s, cfg) -> torch.Tensor:
+    """exp(-4 * mean|foot_xy - target_xy|) (kernel), heading frame: both feet to their targets."""
+    return kernel(s.foot_error())
+
+
 class SteppingEnv(GoalSkillEnv):
     cfg: SteppingCfg
     skill = "stepping"
+    # its reward terms (envs/base/rewards.py: a scale finds its term here or in a base class's table)
+    reward_terms = {"feet_pos": feet_pos}
 
     def _init_buffers(self) -> None:
         super()._init_buffers()
@@ -73,10 +81,6 @@ class SteppingEnv(GoalSkillEnv):
     def _mirror_critic_extras(self, extras: torch.Tensor) -> torch.Tensor:
         """[feet xy (4) | targets xy (4) | goal phase (1)] (heading frame, relative to the root)."""
         return torch.cat((mirror_foot_pairs(extras[..., :4]), mirror_foot_pairs(extras[..., 4:8]), extras[..., 8:]), dim=-1)
-
-    def _reward_feet_pos(self):
-        """exp(-4 * mean|foot_xy - target_xy|) (kernel), heading frame: both feet to their targets."""
-        return self.kernel(self.foot_error())
 
     def idle_error(self) -> float:
         """Feet kept at the default stance: with exact homes one of the four components is off by

@@ -21,7 +21,7 @@ from humanoid_gym.utils.math import wrap_to_pi
 class WalkingEnv(SkillEnv):
     cfg: WalkingCfg
     skill = "walking"
-    reward_terms = {**SkillEnv.reward_terms, **WALKING_TERMS}
+    reward_terms = WALKING_TERMS
 
     def _init_buffers(self) -> None:
         super()._init_buffers()

@@ -10,12 +10,25 @@ from __future__ import annotations
 
 import torch
 
+from humanoid_gym.envs.base.reward_terms import kernel
 from humanoid_gym.envs.tasks.button_press_config import ButtonPressCfg, ButtonPressCfgPPO  # noqa: F401 (also their address before the split)
 from humanoid_gym.envs.tasks.task_env import TaskEnv, uniform
 
 
+def wrist_button_distance(s, cfg) -> torch.Tensor:
+    """exp(-4 * mean|left wrist - button|) (kernel), world frame: left hand to the button."""
+    return kernel(s.left_wrist_error())
+
+
+def right_arm_default(s, cfg) -> torch.Tensor:
+    """exp(-4 * mean|q_right_arm - q_default|) (kernel): right arm kept at its default pose."""
+    return kernel(s.dof_pos[:, s.right_arm_idx] - s.default_dof_pos[s.right_arm_idx])
+
+
 class ButtonPressEnv(TaskEnv):
     cfg: ButtonPressCfg
+    # its reward terms (envs/base/rewards.py: a scale finds its term here or in a base class's table)
+    reward_terms = {"wrist_button_distance": wrist_button_distance, "right_arm_default": right_arm_default}
 
     def _add_scene_objects(self, spec) -> None:
         w = self.cfg.wall
@@ -48,15 +61,6 @@ class ButtonPressEnv(TaskEnv):
 
     def _critic_extras(self) -> torch.Tensor:
         return self.to_heading(self.button - self.root_pos)
-
-    def _reward_wrist_button_distance(self):
-        """exp(-4 * mean|left wrist - button|) (kernel), world frame: left hand to the button."""
-        return self.kernel(self.left_wrist_error())
-
-    def _reward_right_arm_default(self):
-        """exp(-4 * mean|q_right_arm - q_default|) (kernel): right arm kept at its default pose."""
-        dq = self.dof_pos[:, self.right_arm_idx] - self.default_dof_pos[self.right_arm_idx]
-        return self.kernel(dq)
 
     def evaluation_error(self) -> torch.Tensor:
         """Mean |(y, z) of left wrist − button| [m] (x, the depth into the wall, is excluded as in §11.2)."""

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import torch
 
+from humanoid_gym.envs.base.reward_terms import kernel
 from humanoid_gym.envs.tasks.cabinet_close_config import CabinetCloseCfg, CabinetCloseCfgPPO  # noqa: F401 (also their address before the split)
 from humanoid_gym.envs.tasks.task_env import TaskEnv
 from humanoid_gym.sim.objects import add_box, add_hinge
@@ -22,8 +23,20 @@ CARCASS = dict(contype=4, conaffinity=1)  # touches the robot (contype 1) but no
 DOOR = dict(contype=2, conaffinity=1)  # touches the robot but not the carcass or the other door
 
 
+def wrist_arti_obj_distance(s, cfg) -> torch.Tensor:
+    """exp(-4 * mean|wrist - wrist_target|) (kernel), world frame: each wrist to its door."""
+    return kernel(s.wrist_error())
+
+
+def arti_obj_dof(s, cfg) -> torch.Tensor:
+    """exp(-4 * mean|door angle|) (kernel): both doors closed (angle 0)."""
+    return kernel(s.door_angles)
+
+
 class CabinetCloseEnv(TaskEnv):
     cfg: CabinetCloseCfg
+    # its reward terms (envs/base/rewards.py: a scale finds its term here or in a base class's table)
+    reward_terms = {"wrist_arti_obj_distance": wrist_arti_obj_distance, "arti_obj_dof": arti_obj_dof}
 
     def _add_scene_objects(self, spec) -> None:
         c = self.cfg.cabinet
@@ -85,14 +98,6 @@ class CabinetCloseEnv(TaskEnv):
     def _critic_extras(self) -> torch.Tensor:
         wrists = self.to_heading(self.wrist_targets - self.root_pos[:, None]).reshape(self.num_envs, 6)
         return torch.cat((self.sim.qvel[:, self.door_dadr] * 0.05, wrists), dim=1)
-
-    def _reward_wrist_arti_obj_distance(self):
-        """exp(-4 * mean|wrist - wrist_target|) (kernel), world frame: each wrist to its door."""
-        return self.kernel(self.wrist_error())
-
-    def _reward_arti_obj_dof(self):
-        """exp(-4 * mean|door angle|) (kernel): both doors closed (angle 0)."""
-        return self.kernel(self.door_angles)
 
     def evaluation_error(self) -> torch.Tensor:
         """Mean |door angle| over both doors [rad]."""

@@ -13,13 +13,26 @@ from __future__ import annotations
 
 import torch
 
+from humanoid_gym.envs.base.reward_terms import kernel
 from humanoid_gym.envs.tasks.football_shoot_config import FootballShootCfg, FootballShootCfgPPO  # noqa: F401 (also their address before the split)
 from humanoid_gym.envs.tasks.task_env import TaskEnv, uniform
 from humanoid_gym.utils.errors import UserError
 
 
+def torso_pos(s, cfg) -> torch.Tensor:
+    """exp(-4 * mean|ball_spawn_xy - torso_xy|) (kernel): torso over where the ball was put down."""
+    return kernel((s.ball_spawn - s.torso_pos)[:, :2])
+
+
+def ball_pos(s, cfg) -> torch.Tensor:
+    """exp(-1 * mean|ball_pos - ball_goal|) (kernel, k=1.0): ball to the goal."""
+    return kernel(s.ball_pos - s.ball_goal, k=1.0)
+
+
 class FootballShootEnv(TaskEnv):
     cfg: FootballShootCfg
+    # its reward terms (envs/base/rewards.py: a scale finds its term here or in a base class's table)
+    reward_terms = {"torso_pos": torso_pos, "ball_pos": ball_pos}
 
     def _add_scene_objects(self, spec) -> None:
         f, b = self.cfg.goal_frame, self.cfg.ball
@@ -78,14 +91,6 @@ class FootballShootEnv(TaskEnv):
     def _critic_extras(self) -> torch.Tensor:
         ball_vel = self.sim.qvel[:, self.ball_dadr : self.ball_dadr + 3]
         return torch.cat((self.to_heading(self.ball_goal - self.root_pos), self.to_heading(ball_vel), self.ball_mass), dim=1)
-
-    def _reward_torso_pos(self):
-        """exp(-4 * mean|ball_spawn_xy - torso_xy|) (kernel): torso over where the ball was put down."""
-        return self.kernel((self.ball_spawn - self.torso_pos)[:, :2])
-
-    def _reward_ball_pos(self):
-        """exp(-1 * mean|ball_pos - ball_goal|) (kernel, k=1.0): ball to the goal."""
-        return self.kernel(self.ball_pos - self.ball_goal, k=1.0)
 
     def evaluation_error(self) -> torch.Tensor:
         """[m] ||ball − goal||, or the reference's mean |ball − goal| over xyz (`evaluation.error`)."""

@@ -17,6 +17,7 @@ from __future__ import annotations
 import torch
 
 from humanoid_gym.envs.base.legged_robot import LeggedRobot
+from humanoid_gym.envs.base.reward_terms import kernel
 from humanoid_gym.envs.tasks.task_env_config import BoxTaskCfg, TaskCfg, TaskCfgPPO  # noqa: F401 (also their address before the split)
 from humanoid_gym.sim import objects
 from humanoid_gym.utils.math import yaw_quat
@@ -90,10 +91,22 @@ class TaskEnv(LeggedRobot):
         return self.evaluation_error() < self.cfg.evaluation.success_threshold
 
 
+def box_pos(s, cfg) -> torch.Tensor:
+    """exp(-4 * mean|box_pos - box_goal|) over rewards.box_axes (kernel): box to its goal."""
+    return kernel((s.box_pos - s.box_goal)[:, s.box_axes])
+
+
+def wrist_box_distance(s, cfg) -> torch.Tensor:
+    """exp(-4 * mean|wrist - box_pos|) (kernel), both wrists, world frame: hands to the box."""
+    return kernel(s.wrist_box_error())
+
+
 class BoxTaskEnv(TaskEnv):
     """A free box (or package) to move to a goal point. Goal: [box − goal (3), wrists − box (6)]."""
 
     cfg: BoxTaskCfg
+    # its reward terms (envs/base/rewards.py: a scale finds its term here or in a base class's table)
+    reward_terms = {"box_pos": box_pos, "wrist_box_distance": wrist_box_distance}
 
     def _add_scene_objects(self, spec) -> None:
         t, b = self.cfg.tables, self.cfg.box
@@ -175,14 +188,6 @@ class BoxTaskEnv(TaskEnv):
         )
 
     # -------------------------------------------------------------------------- rewards
-    def _reward_box_pos(self):
-        """exp(-4 * mean|box_pos - box_goal|) over rewards.box_axes (kernel): box to its goal."""
-        return self.kernel((self.box_pos - self.box_goal)[:, self.box_axes])
-
-    def _reward_wrist_box_distance(self):
-        """exp(-4 * mean|wrist - box_pos|) (kernel), both wrists, world frame: hands to the box."""
-        return self.kernel(self.wrist_box_error())
-
     def evaluation_error(self) -> torch.Tensor:
         """Mean |box − goal| over the rewarded axes [m] (PackageLift: |Δz|)."""
         return (self.box_pos - self.box_goal)[:, self.box_axes].abs().mean(dim=1)
