@@ -15,7 +15,8 @@ from humanoid_gym.envs.tasks import button_press, cabinet_close, football_shoot,
 
 T = torch.tensor
 CFG = SimpleNamespace(rewards=SimpleNamespace(min_feet_dist=0.2, max_feet_dist=0.5, max_contact_force=100.0,
-                                             tracking_sigma=5.0))
+                                             tracking_sigma=5.0, target_feet_height=0.1, max_knee_dist=0.25,
+                                             base_height_target=0.89))
 
 
 def state(**fields) -> SimpleNamespace:
@@ -110,8 +111,44 @@ GOAL_CASES = {
                                   box_axes=T([0, 1])), [1.0, E1]),
     (task_env, "wrist_box_distance"): (goal(wrist_box_error=T([[0.0] * 6, [-0.25] * 6])), [1.0, E1]),
 }
+def gait(stance, **fields) -> SimpleNamespace:
+    """A state whose gait clock has the feet `stance` down."""
+    return state(_stance_mask=lambda: T(stance), **fields)
+
+
+def air_time_state() -> SimpleNamespace:
+    # the left feet touch down now; world 1's right foot is in stance, world 2's airborne
+    return gait([[False, True], [False, False]], foot_contact=T([[True, False], [True, False]]),
+                last_contacts=T([[False, False], [False, False]]), feet_air_time=T([[0.3, 0.0], [0.6, 0.2]]))
+
+
+def clearance_state() -> SimpleNamespace:
+    # world 1's left foot swings and reaches 0.1 m this step; world 2's feet swing at 0
+    return gait([[False, True], [False, False]], foot_pos=T([[[0, 0, 0.11], [0, 0, 0.0]], [[0, 0, 0.0], [0, 0, 0.0]]]),
+                last_foot_pos=T([[[0, 0, 0.1], [0, 0, 0.0]], [[0, 0, 0.0], [0, 0, 0.0]]]),
+                feet_height=T([[0.09, 0.0], [0.0, 0.0]]), foot_contact=T([[False, True], [False, False]]))
+
+
+GAIT_CASES = {
+    # on the gait reference: 1; 0.5 rad off in all (0.3, 0.4): e^-1 - 0.1
+    "joint_pos": (state(dof_pos=T([[0.1, 0.2], [0.4, 0.6]]), _reference_dof_pos=lambda: T([[0.1, 0.2], [0.1, 0.2]])),
+                  [1.0, math.exp(-1.0) - 0.1]),
+    "feet_clearance": (clearance_state(), [1.0, 0.0]),
+    # contacts as the clock says: 1; both feet against it: -0.3
+    "feet_contact_number": (gait([[True, False], [True, False]], foot_contact=T([[True, False], [False, True]])),
+                            [1.0, -0.3]),
+    # 0.3 s + this step's 0.01 s at touch-down; 0.6 s capped at 0.5
+    "feet_air_time": (air_time_state(), [0.31, 0.5]),
+    "knee_distance": (state(sim=SimpleNamespace(xpos=T([[[9, 9, 9], [0.0, 0.0, 0.5], [0.0, 0.22, 0.5]],
+                                                       [[9, 9, 9], [0.0, 0.0, 0.5], [0.1, 0.0, 0.5]]])),
+                            knee_bodies=T([1, 2])), [1.0, 0.5 * (math.exp(-10.0) + 1.0)]),
+    # both feet down at 0.05 m under a 0.89 m pelvis: on target; no stance foot: 0.85 + 0.05, 1 cm high
+    "base_height": (gait([[True, True], [False, False]], root_pos=T([[0.0, 0.0, 0.89], [0.0, 0.0, 0.85]]),
+                         foot_pos=T([[[0, 0, 0.05], [0, 0, 0.05]], [[0, 0, 0.3], [0, 0, 0.3]]])), [1.0, math.exp(-1.0)]),
+}
 TABLES = {**{("reward_terms", n): (reward_terms.SHARED_TERMS[n], c) for n, c in CASES.items()},
-          **{("walking_rewards", n): (walking_rewards.WALKING_TERMS[n], c) for n, c in WALKING_CASES.items()},
+          **{("walking_rewards", n): (walking_rewards.WALKING_TERMS[n], c)
+             for n, c in {**WALKING_CASES, **GAIT_CASES}.items()},
           **{(m.__name__.rsplit(".", 1)[-1], n): (vars(m)[n], c) for (m, n), c in GOAL_CASES.items()}}
 
 
@@ -122,6 +159,18 @@ def test_every_term_function_of_every_registered_env_has_a_hand_built_case():
     in_tables = {fn for name in task_registry.task_names()
                  for fn in task_registry.get_task_class(name).reward_table().values()}
     assert in_tables == {fn for fn, _ in TABLES.values()}
+
+
+def test_the_gait_terms_carry_each_foot_s_air_time_and_swing_height_to_the_next_step():
+    s = air_time_state()
+    walking_rewards.feet_air_time(s, CFG)
+    # touched down (or in stance): back to 0; world 2's airborne right foot keeps counting
+    torch.testing.assert_close(s.feet_air_time, T([[0.0, 0.0], [0.0, 0.21]]))
+    assert s.last_contacts.tolist() == [[True, False], [True, False]]
+    s = clearance_state()
+    walking_rewards.feet_clearance(s, CFG)
+    # the swing foot keeps its lift (0.10 m); a foot in contact starts again from 0
+    torch.testing.assert_close(s.feet_height, T([[0.1, 0.0], [0.0, 0.0]]))
 
 
 def test_low_speed_is_zero_under_a_tenth_of_a_metre_a_second():
