@@ -1,5 +1,5 @@
 task: h1_2_stepping
-started: '2026-12-24T20:44:17.076079'
+started: '2026-12-24T20:53:56.345831'
 env:
   asset:
     file: resources/robots/h1_2/h1_2.xml
@@ -70,7 +70,7 @@ env:
     critic_frame_stack: 3
     episode_length_s: 24.0
     final_observations: false
-    num_envs: 4096
+    num_envs: 128
   evaluation:
     overrides: {}
     paper:
@@ -151,7 +151,7 @@ env:
     - waist
     - arms
   sim:
-    backend: warp
+    backend: mujoco
     capture_env_step: true
     cone: pyramidal
     dt: 0.005
@@ -228,8 +228,8 @@ train:
     lam: 0.9
     learning_rate: 0.001
     max_grad_norm: 1.0
-    num_learning_epochs: 5
-    num_mini_batches: 4
+    num_learning_epochs: 2
+    num_mini_batches: 1
     optimizer: adam
     schedule: adaptive
     use_clipped_value_loss: true
@@ -275,7 +275,7 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 1786
+    checkpoint: 1818
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
@@ -283,14 +283,14 @@ train:
     full_log_interval: 50
     idle_floor_env_steps: 100000000
     keep_checkpoints: 0
-    load_run: 2026-12-24_19-12-26
+    load_run: runs/h1_2_stepping/2026-12-24_20-44-13
     logger: tensorboard
     max_iterations: 30000
     min_env_steps: 15000000
     num_steps_per_env: 24
     plateau_patience_env_steps: 50000000
     plateau_significance: 2.0
-    profile: reference
+    profile: cpu
     resume: true
     run_name: ''
     save_interval: 100
@@ -301,3 +301,7 @@ train:
     mirror_loss_coeff: 0.0
     use_data_augmentation: true
     use_mirror_loss: false
+ended:
+  how: interrupted
+  at: '2026-12-24T22:09:09'
+  env_steps: 44203008
