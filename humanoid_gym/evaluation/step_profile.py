@@ -76,28 +76,18 @@ def profile(env, runner, steps: int, ppo_iterations: int = 2) -> dict:
     parts = {part: s / steps for part, s in totals.items()}
     parts[OTHER] = max(wall - sum(totals.values()), 0.0) / steps
 
-    update_s = [0.0]
-    update = runner.alg.update
-
-    def timed_update(*a, **k):
-        sync()
-        t = time.perf_counter()
-        try:
-            return update(*a, **k)
-        finally:
-            sync()
-            update_s[0] += time.perf_counter() - t
-
-    runner.alg.update = timed_update
+    learning: dict[str, float] = defaultdict(float)
+    _timed(runner.alg, "update", "update", learning, [0], sync)
     runner.alg.train_mode()
     runner.learn(1)  # warm-up
-    update_s[0] = 0.0
+    learning.clear()
     sync()
     t = time.perf_counter()
     runner.learn(ppo_iterations)
     sync()
     return {"step_parts": parts, "env_steps_per_s": env.num_envs * steps / wall,
-            "ppo_iteration_s": (time.perf_counter() - t) / ppo_iterations, "ppo_update_s": update_s[0] / ppo_iterations}
+            "ppo_iteration_s": (time.perf_counter() - t) / ppo_iterations,
+            "ppo_update_s": learning["update"] / ppo_iterations}
 
 
 def parts_table(result: dict) -> str:
