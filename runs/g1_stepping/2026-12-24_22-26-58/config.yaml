@@ -1,5 +1,5 @@
 task: g1_stepping
-started: '2026-12-24T20:53:56.965828'
+started: '2026-12-24T22:26:58.790404'
 env:
   asset:
     file: resources/robots/g1/g1.xml
@@ -274,7 +274,7 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 2123
+    checkpoint: 4382
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
@@ -282,7 +282,7 @@ train:
     full_log_interval: 50
     idle_floor_env_steps: 100000000
     keep_checkpoints: 0
-    load_run: runs/g1_stepping/2026-12-24_20-44-14
+    load_run: runs/g1_stepping/2026-12-24_20-53-56
     logger: tensorboard
     max_iterations: 30000
     min_env_steps: 15000000
@@ -302,5 +302,5 @@ train:
     use_mirror_loss: false
 ended:
   how: interrupted
-  at: '2026-12-24T22:09:09'
-  env_steps: 44807424
+  at: '2026-12-24T22:47:53'
+  env_steps: 47735040

@@ -1,5 +1,5 @@
 task: h1_2_stepping
-started: '2026-12-24T20:53:56.345831'
+started: '2026-12-24T22:26:58.780147'
 env:
   asset:
     file: resources/robots/h1_2/h1_2.xml
@@ -275,7 +275,7 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 1818
+    checkpoint: 4096
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
@@ -283,7 +283,7 @@ train:
     full_log_interval: 50
     idle_floor_env_steps: 100000000
     keep_checkpoints: 0
-    load_run: runs/h1_2_stepping/2026-12-24_20-44-13
+    load_run: runs/h1_2_stepping/2026-12-24_20-53-56
     logger: tensorboard
     max_iterations: 30000
     min_env_steps: 15000000
@@ -303,5 +303,5 @@ train:
     use_mirror_loss: false
 ended:
   how: interrupted
-  at: '2026-12-24T22:09:09'
-  env_steps: 44203008
+  at: '2026-12-24T22:47:53'
+  env_steps: 47063040
