@@ -206,19 +206,22 @@ def _rebuilt(args, task, protocol: str, default_num_envs: int, edit_env_cfg, lay
     apply_env_flags(env_cfg, args, args.num_envs, args.device)
     if layers is not None:
         layers.record("command line", env_cfg)
-    # seeded as legged_gym's make_env seeds: --seed, else the task's registered seed
-    seed = args.seed if args.seed is not None else task_registry.train_cfgs[task].seed
-    return Run(task, env_cfg, train_cfg, args.device or default_device(), seed, where, run_dir, checkpoint,
-               protocol=protocol, layers=layers)
+    return Run(task, env_cfg, train_cfg, args.device or default_device(), flag_seed(task, args), where, run_dir,
+               checkpoint, protocol=protocol, layers=layers)
+
+
+def flag_seed(task: str, flags) -> int:
+    """A built-not-trained env's seed, as legged_gym's make_env seeds: --seed, else the task's PPO seed."""
+    seed = getattr(flags, "seed", None)
+    return seed if seed is not None else task_registry.train_cfgs[task].seed
 
 
 def run_for_config(task: str, env_cfg, world=None) -> Run:
     """A Run of `task` from a config built elsewhere and a namespace of world flags (num_envs, device,
     seed, threads, backend; any may be missing), seeded with its seed, else the task's PPO seed."""
     apply_env_flags(env_cfg, world, getattr(world, "num_envs", None), getattr(world, "device", None))
-    seed = getattr(world, "seed", None)
-    return Run(task, env_cfg, None, getattr(world, "device", None) or default_device(),
-               seed if seed is not None else task_registry.train_cfgs[task].seed, f"the config of {task}")
+    return Run(task, env_cfg, None, getattr(world, "device", None) or default_device(), flag_seed(task, world),
+               f"the config of {task}")
 
 
 def load_run(args, default_num_envs: int = 1, edit_env_cfg=None, protocol: str = "evaluation protocol"):

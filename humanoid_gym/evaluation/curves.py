@@ -50,28 +50,31 @@ def events_seconds(run_dir: str) -> float | None:
     return sum(c.end - c.start for c in found) if found else None
 
 
-def idle_level(run_dir: str) -> float | None:
-    """The run's newest logged idle level (Eval/idle_error: an untouched object, a held pose)."""
+def idle_level(run_dir: str, found: list[Chunk] | None = None) -> float | None:
+    """The run's newest logged idle level (Eval/idle_error: an untouched object, a held pose);
+    `found`: its chunks where they are read already."""
     newest = None
-    for chunk in chunks(run_dir):
+    for chunk in chunks(run_dir) if found is None else found:
         for _, wall, value in chunk.scalars.get("Eval/idle_error", []):
             if newest is None or wall > newest[0]:
                 newest = (wall, value)
     return None if newest is None else newest[1]
 
 
-def eval_curve(run_dir: str, chunk_envs: list[int] | None = None) -> tuple[list[float], list[float], list[float]]:
+def eval_curve(run_dir: str, chunk_envs: list[int] | None = None,
+               found: list[Chunk] | None = None) -> tuple[list[float], list[float], list[float]]:
     """(env-steps, minutes, Eval/error) at each evaluation of the run and of the chunks in its events.
     Env-steps are Eval/env_steps where the events have them, else counted from the iterations with
     `chunk_envs` (worlds of each chunk, oldest first; default: the run's own config's for all);
-    minutes are each evaluation's time since its chunk's first event, plus the chunks before."""
+    minutes are each evaluation's time since its chunk's first event, plus the chunks before.
+    `found`: its chunks where they are read already."""
     config = os.path.join(run_dir, "config.yaml")
     if not os.path.isfile(config):
         raise UserError(f"{run_dir} is not a run folder (no config.yaml)")
     with open(config) as f:
         saved = yaml.safe_load(f)
     steps_per_env = int(saved["train"]["runner"]["num_steps_per_env"])
-    found = chunks(run_dir)
+    found = chunks(run_dir) if found is None else found
     envs = chunk_envs or [int(saved["env"]["env"]["num_envs"])] * len(found)
     if len(envs) != len(found):
         raise UserError(f"{run_dir}: {len(found)} chunks of events, {len(envs)} world counts given")

@@ -35,7 +35,7 @@ def _save(fig, out: str) -> None:
 
 
 def plot_eval(specs: list[str], out: str, threshold: float | None, title: str) -> None:
-    from humanoid_gym.evaluation.curves import eval_curve, idle_level
+    from humanoid_gym.evaluation.curves import chunks, eval_curve, idle_level
 
     plt = _pyplot()
     fig, (by_steps, by_time) = plt.subplots(1, 2, figsize=(11, 3.8), sharey=True)
@@ -47,7 +47,8 @@ def plot_eval(specs: list[str], out: str, threshold: float | None, title: str) -
             chunk_envs = [int(n) for n in envs.split(",")] if envs else None
         except ValueError:
             raise UserError(f"'{spec}': the worlds after @ are whole numbers, one per chunk (e.g. @128,4096)") from None
-        steps, minutes, errors = eval_curve(run, chunk_envs)
+        found = chunks(run)  # read once: the curve and the idle level come from the same events
+        steps, minutes, errors = eval_curve(run, chunk_envs, found)
         drawn += len(errors)
         # an evaluation whose Error is off any scale (a world that blew up) is named, not drawn to scale
         for s, e in zip(steps, errors):
@@ -56,7 +57,7 @@ def plot_eval(specs: list[str], out: str, threshold: float | None, title: str) -
         top = max([top] + [e for e in errors if e < 10.0])
         line, = by_steps.plot([s / 1e6 for s in steps], errors, marker=".", label=label)
         by_time.plot(minutes, errors, marker=".", label=label)
-        idle = idle_level(run)
+        idle = idle_level(run, found)
         if idle is not None:  # the level the curve must leave, in the run's colour
             for ax in (by_steps, by_time):
                 ax.axhline(idle, color=line.get_color(), linestyle=":", linewidth=1, label=f"{label}: idle")

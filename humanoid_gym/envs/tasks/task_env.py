@@ -187,7 +187,6 @@ class BoxTaskEnv(TaskEnv):
             dim=1,
         )
 
-    # -------------------------------------------------------------------------- rewards
     def evaluation_error(self) -> torch.Tensor:
         """Mean |box − goal| over the rewarded axes [m] (PackageLift: |Δz|)."""
         return (self.box_pos - self.box_goal)[:, self.box_axes].abs().mean(dim=1)
