@@ -2,6 +2,7 @@
 # Makes a run the committed chunk that the next GPU machine (or the CPU) continues; then commit runs/.
 #   bash lab/collect_chunks.sh FILES_AT            the <task>.tgz that a call of lab/gpu_runs.sh returned
 #   bash lab/collect_chunks.sh logs/<task>/<run>   a run trained here (e.g. on the CPU)
+# PYTHON names the interpreter (default python3): one with torch and this package
 # runs/<task>/<run>/ keeps one run per task and method (the run folder's name after its date stamp:
 # '' for a skill, _skillblender, _ppo, _skillblender_wo_walking, ...): the newest checkpoint
 # (networks, iteration, env-steps; its optimiser state dropped), its config.yaml, and the TensorBoard
@@ -15,7 +16,7 @@ if [ -f "$from/config.yaml" ]; then  # a run folder: pack it as gpu_runs.sh pack
   cp "$from/config.yaml" ${last:+"$from/$last"} "$packed/$name/"
   # its events, and those of the runs it resumed from here (train.runner.load_run, one after the
   # other: a CPU run resumed after each plateau stop), so the chunk's curve has every stretch
-  for run in "$from" $(python3 - "$from" <<'PY'
+  for run in "$from" $("${PYTHON:-python3}" - "$from" <<'PY'
 import os, sys, yaml
 run, seen = sys.argv[1], set()
 while run not in seen:
@@ -65,7 +66,7 @@ for tgz in "$from"/*.tgz; do
   done
   rm -rf "runs/$task/$name" && mkdir -p "runs/$task" && mv "$tmp/$name" "runs/$task/" && rm -rf "$tmp"
   # the networks only (lab/slim_chunk.py): a resume starts the optimiser afresh, and runs/ fits a GPU call
-  python3 lab/slim_chunk.py runs/"$task"/"$name"/model_*.pt > /dev/null \
+  PYTHONPATH=$PWD${PYTHONPATH:+:$PYTHONPATH} "${PYTHON:-python3}" lab/slim_chunk.py runs/"$task"/"$name"/model_*.pt > /dev/null \
     || echo "$task: could not drop the optimiser state (no torch here?): run lab/slim_chunk.py before committing"
   echo "$task: runs/$task/$name/$(ls "runs/$task/$name" | grep -E '^model_' | sort -t_ -k2 -n | tail -1)"
 done

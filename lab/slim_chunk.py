@@ -1,5 +1,7 @@
-"""Drop the optimiser state from a committed chunk's checkpoint (two thirds of a PPO checkpoint): the
-networks, iteration and env-steps stay, and a resume starts Adam afresh (rl/runner.Runner.load says so).
+"""Slim a committed chunk's checkpoint in place (humanoid_gym/rl/slim.py): the optimiser state goes, and
+a blend's frozen skills where they equal the skill files its config.yaml names; the networks it
+trains, iteration and env-steps stay. A resume starts Adam afresh (rl/runner.Runner.load says so) and
+reads the skills from those files.
 lab/collect_chunks.sh runs it on every chunk it commits, so runs/ stays small enough for a lent-GPU call.
 
     python lab/slim_chunk.py runs/<task>/<run>/model_<it>.pt [...]
@@ -12,13 +14,20 @@ import sys
 
 import torch
 
+from humanoid_gym.rl.slim import run_skill_files, slim_checkpoint
+from humanoid_gym.utils.errors import UserError
+
 
 def slim(path: str) -> tuple[int, int]:
     before = os.path.getsize(path)
     saved = torch.load(path, map_location="cpu", weights_only=False)
-    if "optimizer_state_dict" in saved and "actor_state_dict" in saved:  # a PPO checkpoint (not DreamerV3's)
-        del saved["optimizer_state_dict"]
-        torch.save(saved, path + ".tmp")
+    try:
+        skill_files = run_skill_files(path)
+    except UserError:  # no readable config.yaml beside it: its skills (if any) stay in it
+        skill_files = None
+    slimmed = slim_checkpoint(saved, skill_files)
+    if slimmed is not saved:
+        torch.save(slimmed, path + ".tmp")
         os.replace(path + ".tmp", path)
     return before, os.path.getsize(path)
 

@@ -3,6 +3,7 @@ run records how it ended, and -1 prefers runs that ended over one that was kille
 
 import os
 import shutil
+import sys
 
 import yaml
 
@@ -117,7 +118,8 @@ def test_collect_chunks_keeps_one_chunk_per_task_and_method(tmp_path):
         return folder
 
     def collect(folder):
-        subprocess.run(["bash", str(project / "lab" / "collect_chunks.sh"), str(folder)], check=True, capture_output=True)
+        subprocess.run(["bash", str(project / "lab" / "collect_chunks.sh"), str(folder)], check=True, capture_output=True,
+                       env={**os.environ, "PYTHON": sys.executable})
         return sorted(p.name for p in (project / "runs" / "h1_packagelift").iterdir())
 
     logs = tmp_path / "logs" / "h1_packagelift"
@@ -180,6 +182,7 @@ def test_collect_chunks_keeps_the_curve_of_a_run_resumed_here_several_times(tmp_
         # the second resume names its run by path, as --load_run=logs/<task>/<run> does
         before = str(folder) if name == "2026-01-01_00-00-00_ppo" else name
     subprocess.run(["bash", str(project / "lab" / "collect_chunks.sh"), str(logs / "2026-01-01_02-00-00_ppo")],
+                   env={**os.environ, "PYTHON": sys.executable},
                    check=True, capture_output=True)
     chunk = project / "runs" / "h1_boxpush" / "2026-01-01_02-00-00_ppo"
     assert sorted(p.name for p in chunk.glob("events.out.tfevents.*")) == [

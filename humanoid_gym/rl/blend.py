@@ -33,7 +33,8 @@ from tensordict import TensorDict
 from torch import nn
 
 from humanoid_gym.envs.skills.contract import CLOCK_DIM, CLOCK_GROUP, SKILL_GOALS, clock_dim
-from humanoid_gym.rl.skills import FrozenSkill, load_skill, proprio_dim, resolve_skills
+from humanoid_gym.rl.skills import SOURCE_KEYS, FrozenSkill, load_skill, proprio_dim, resolve_skills
+from humanoid_gym.rl.slim import frozen_state_from_files
 from humanoid_gym.utils.errors import UserError
 
 
@@ -171,6 +172,9 @@ class BlendActorCritic(MLPModel):
         if not entries or any("arch" not in e for e in entries.values()):
             entries = resolve_skills(entries, robot, output_dim)
         frozen = {name: load_skill(name, e, robot, output_dim) for name, e in entries.items()}
+        # where each skill's file is, for a committed chunk that left the frozen weights out (rl/slim.py)
+        self.skill_specs = {name: {k: e[k] for k in SOURCE_KEYS if k in e} for name, e in entries.items()}
+        self.robot = robot
         self.blend_obs_normalization = obs_normalization
         encoders = self._image_encoders(cnn_cfg)
         self.mlp = self.pipeline(
@@ -189,6 +193,12 @@ class BlendActorCritic(MLPModel):
         self.skill_names = self.mlp.skill_names
         self.blend_weights: torch.Tensor | None = None
         self.subgoals: torch.Tensor | None = None
+
+    def frozen_skills_from_files(self) -> dict:
+        """The frozen skills' weights as this actor's state dict names them (`mlp.skills.<i>.*`), read
+        from the files their specs name (the shipped ones by default)."""
+        specs = {name: {**self.skill_specs[name], "arch": skill.arch} for name, skill in zip(self.skill_names, self.mlp.skills)}
+        return frozen_state_from_files(specs, self.robot)
 
     def pipeline_kwargs(self, entries: dict, options: dict) -> dict:
         """The pipeline's own keyword arguments (a baseline's numbers), from the resolved skill entries."""

@@ -19,6 +19,7 @@ from humanoid_gym.envs.skills.contract import CLOCK_GROUP, clock_dim
 from humanoid_gym.evaluation.evaluator import EvaluatedLearner, PeriodicEvaluation
 from humanoid_gym.rl.logger import CompactLogger, StopTraining
 from humanoid_gym.rl.skills import resolve_skills
+from humanoid_gym.rl.slim import restore_frozen_skills
 from humanoid_gym.rl.symmetry import symmetry_cfg
 from humanoid_gym.sim.memory import check_fits
 from humanoid_gym.utils import runs
@@ -255,6 +256,7 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
         loaded = runs.load_checkpoint(path, map_location=map_location or self.device)
         if "actor_state_dict" not in loaded or "iter" not in loaded:
             raise UserError(f"checkpoint {path} is not a training checkpoint (model_<it>.pt of a run)")
+        loaded = restore_frozen_skills(loaded, self.alg.actor, path)
         for part, model in (("actor", self.alg.actor), ("critic", self.alg.critic)):
             diffs = shape_mismatches(model.state_dict(), loaded.get(f"{part}_state_dict", {}))
             if diffs:

@@ -38,6 +38,7 @@ SKILL_GOAL_DIMS = {name: goal.dim for name, goal in SKILL_GOALS.items()}
 # tasks whose policy observation is a skill's ([the same goal | proprio]), so a run of one can stand
 # in for the skill: the paper's HB baseline puts the PPO FarReach policy where reaching would be
 SAME_CONTRACT_TASKS = {"reaching": ("reaching_wide", "farreach")}  # and reaching's variant
+SOURCE_KEYS = ("file", "run", "variant", "checkpoint")  # a skill spec's keys that name its file
 ARCH_KEYS = ("skill", "robot", "num_actions", "goal_dim", "obs_dim", "hidden_dims", "activation", "obs_normalization")
 
 
@@ -169,7 +170,9 @@ def resolve_skills(skills: dict, robot: str, num_actions: int) -> dict:
             arch, _ = read_skill(weights, name)
             check_arch(arch, name, robot, num_actions, weights)
             spec["arch"] = dict(arch)
-        out[name] = {"clamp": copy.deepcopy(spec["clamp"]), "arch": arch, "weights": weights}
+        # where the file is stays beside them: a chunk committed without its frozen weights (rl/slim.py) reads them again
+        source = {k: copy.deepcopy(spec[k]) for k in SOURCE_KEYS if spec.get(k) is not None}
+        out[name] = {"clamp": copy.deepcopy(spec["clamp"]), "arch": arch, "weights": weights, **source}
     return out
 
 

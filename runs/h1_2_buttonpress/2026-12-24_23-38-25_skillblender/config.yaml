@@ -1,8 +1,8 @@
-task: h1_packagecarry
-started: '2026-12-24T20:39:29.794881'
+task: h1_2_buttonpress
+started: '2026-12-24T23:38:36.235073'
 env:
   asset:
-    file: resources/robots/h1/h1.xml
+    file: resources/robots/h1_2/h1_2.xml
     foot_sites:
     - left_foot
     - right_foot
@@ -28,20 +28,19 @@ env:
       - hip_yaw
       - hip_roll
     knee_body_substring: knee
-    name: h1
+    name: h1_2
     penalize_contacts_on:
     - hip
     - knee
-    reference_foot_box:
-    - 0.15
-    - 0.015
-    - 0.01
-    - 0.05
-    - 0.0
-    - -0.06
+    - pelvis
+    - torso
+    - shoulder
+    - elbow
+    reference_foot_box: null
     terminate_after_contacts_on:
     - pelvis
     - torso
+    - shoulder
     - hip
     - knee
     torso_site: torso
@@ -49,36 +48,6 @@ env:
     wrist_sites:
     - left_wrist
     - right_wrist
-  box:
-    contact_priority: 2
-    contact_solimp:
-    - 0.999
-    - 0.9999
-    - 0.001
-    friction: 5.0
-    mass: 1.0
-    mass_range:
-    - 0.1
-    - 2.0
-    rgba:
-    - 0.6
-    - 0.45
-    - 0.3
-    - 1.0
-    size:
-    - 0.5
-    - 0.1
-    - 1.0
-    spawn_x:
-    - 0.5
-    - 0.7
-    spawn_y:
-    - -0.05
-    - 0.05
-    spawn_yaw:
-    - 0.0
-    - 0.0
-    spawn_z: 0.5
   control:
     action_scale: 0.25
     decimation: 2
@@ -110,7 +79,7 @@ env:
       overrides:
         env:
           episode_length_s: 2.5
-      skip_first_rollouts: 1
+      skip_first_rollouts: 0
       skip_first_steps: 0
     rough_terrain:
       mesh_type: heightfield
@@ -124,27 +93,24 @@ env:
       overrides: {}
       skip_first_rollouts: 0
       skip_first_steps: 0
-    success_threshold: 0.1
+    success_threshold: 0.05
   goal:
-    dx:
-    - 0.3
-    - 1.0
-    dy:
-    - -0.3
-    - 0.3
-    dz:
-    - 0.3
-    - 0.6
+    y:
+    - -0.5
+    - 0.5
+    z:
+    - 0.5
+    - 1.5
   init_state:
     default_joint_angles:
       hip_pitch: -0.4
       knee: 0.8
-      ankle: -0.4
+      ankle_pitch: -0.4
     joint_pos_noise: 0.1
     pos:
     - 0.0
     - 0.0
-    - 0.99
+    - 0.975
     random_yaw: false
     rot:
     - 1.0
@@ -170,18 +136,14 @@ env:
       lin_vel: 2.0
   rewards:
     base_height_target: 0.89
-    box_axes:
-    - 0
-    - 1
-    - 2
     cycle_time: 0.64
     max_contact_force: 700.0
     max_feet_dist: 0.5
     min_feet_dist: 0.2
     only_positive_rewards: true
     scales:
-      box_pos: 5.0
-      wrist_box_distance: 5.0
+      right_arm_default: 0.5
+      wrist_button_distance: 5.0
     target_feet_height: 0.06
     target_joint_pos_scale: 0.17
     tracking_sigma: 5.0
@@ -201,12 +163,6 @@ env:
     njmax: 320
     threads: 1
     use_graphs: true
-  tables:
-    centres: []
-    size:
-    - 0.9
-    - 1.5
-    - 0.05
   terrain:
     border_size: 25.0
     boxes_cell: 0.2
@@ -262,6 +218,15 @@ env:
     num_points: 256
     textures: true
     width: 64
+  wall:
+    centre:
+    - 1.5
+    - 0.0
+    - 1.5
+    size:
+    - 0.05
+    - 2.0
+    - 3.0
 train:
   algorithm:
     class_name: humanoid_gym.rl.runner:PPO
@@ -325,10 +290,10 @@ train:
         - 2.0
         arch:
           skill: walking
-          robot: h1
-          num_actions: 19
+          robot: h1_2
+          num_actions: 21
           goal_dim: 5
-          obs_dim: 68
+          obs_dim: 74
           hidden_dims:
           - 512
           - 256
@@ -339,29 +304,12 @@ train:
         clamp:
         - -1.0
         - 1.0
-        variant: wide
         arch:
           skill: reaching
-          robot: h1
-          num_actions: 19
+          robot: h1_2
+          num_actions: 21
           goal_dim: 6
-          obs_dim: 69
-          hidden_dims:
-          - 512
-          - 256
-          - 128
-          activation: elu
-          obs_normalization: true
-      squatting:
-        clamp:
-        - -1.0
-        - 1.0
-        arch:
-          skill: squatting
-          robot: h1
-          num_actions: 19
-          goal_dim: 1
-          obs_dim: 64
+          obs_dim: 75
           hidden_dims:
           - 512
           - 256
@@ -373,13 +321,13 @@ train:
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
-    experiment_name: h1_packagecarry
+    experiment_name: h1_2_buttonpress
     full_log_interval: 50
     idle_floor_env_steps: 100000000
     keep_checkpoints: 0
     load_run: -1
     logger: tensorboard
-    max_iterations: 30001
+    max_iterations: 15001
     min_env_steps: 20000000
     num_steps_per_env: 24
     plateau_patience_env_steps: 50000000
@@ -395,3 +343,7 @@ train:
     mirror_loss_coeff: 0.0
     use_data_augmentation: false
     use_mirror_loss: false
+ended:
+  how: interrupted
+  at: '2026-12-24T23:59:43'
+  env_steps: 68812800

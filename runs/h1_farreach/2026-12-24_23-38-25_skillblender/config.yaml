@@ -1,5 +1,5 @@
 task: h1_farreach
-started: '2026-12-24T20:39:09.909773'
+started: '2026-12-24T23:38:56.472474'
 env:
   asset:
     file: resources/robots/h1/h1.xml
@@ -331,7 +331,7 @@ train:
           activation: elu
           obs_normalization: true
   runner:
-    checkpoint: 217
+    checkpoint: 299
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
@@ -339,7 +339,7 @@ train:
     full_log_interval: 50
     idle_floor_env_steps: 100000000
     keep_checkpoints: 0
-    load_run: 2026-12-24_14-34-27_skillblender
+    load_run: 2026-12-24_20-38-55_skillblender
     logger: tensorboard
     max_iterations: 15001
     min_env_steps: 20000000
@@ -357,3 +357,7 @@ train:
     mirror_loss_coeff: 0.0
     use_data_augmentation: false
     use_mirror_loss: false
+ended:
+  how: interrupted
+  at: '2026-12-24T23:59:43'
+  env_steps: 92798976

@@ -1,17 +1,17 @@
-task: g1_stepping
-started: '2026-12-24T22:26:58.790404'
+task: h1_stepping
+started: '2026-12-24T23:38:38.814092'
 env:
   asset:
-    file: resources/robots/g1/g1.xml
+    file: resources/robots/h1/h1.xml
     foot_sites:
     - left_foot
     - right_foot
     head_camera:
-      body: waist_yaw_link
+      body: torso_link
       pos:
-      - 0.05366
-      - 0.01753
-      - 0.47387
+      - 0.125
+      - 0.0
+      - 0.68
       quat:
       - 0.91496
       - 0.0
@@ -20,7 +20,7 @@ env:
       fovy: 58.0
     joint_groups:
       waist:
-      - waist
+      - torso
       arms:
       - shoulder
       - elbow
@@ -28,15 +28,20 @@ env:
       - hip_yaw
       - hip_roll
     knee_body_substring: knee
-    name: g1
+    name: h1
     penalize_contacts_on:
     - hip
     - knee
-    reference_foot_box: null
+    reference_foot_box:
+    - 0.15
+    - 0.015
+    - 0.01
+    - 0.05
+    - 0.0
+    - -0.06
     terminate_after_contacts_on:
     - pelvis
     - torso
-    - waist
     - shoulder
     - elbow
     - hip
@@ -69,7 +74,7 @@ env:
     critic_frame_stack: 3
     episode_length_s: 24.0
     final_observations: false
-    num_envs: 128
+    num_envs: 4096
   evaluation:
     overrides: {}
     paper:
@@ -93,19 +98,19 @@ env:
       skip_first_steps: 0
     success_threshold: 0.05
   goals:
-    feet_max_radius: 0.15
+    feet_max_radius: 0.25
     home_joint_noise: 0.1
     resampling_time: 1.0
   init_state:
     default_joint_angles:
       hip_pitch: -0.4
       knee: 0.8
-      ankle_pitch: -0.4
+      ankle: -0.4
     joint_pos_noise: 0.1
     pos:
     - 0.0
     - 0.0
-    - 0.75
+    - 0.99
     random_yaw: false
     rot:
     - 1.0
@@ -138,11 +143,11 @@ env:
     only_positive_rewards: true
     scales:
       dof_acc: -1.0e-07
-      dof_vel: -5.0e-05
+      dof_vel: -0.0005
       feet_pos: 5.0
       orientation: 1.0
       torques: -1.0e-05
-      upper_body_pos: 1.0
+      upper_body_pos: 0.5
     target_feet_height: 0.06
     target_joint_pos_scale: 0.17
     tracking_sigma: 5.0
@@ -150,7 +155,7 @@ env:
     - waist
     - arms
   sim:
-    backend: mujoco
+    backend: warp
     capture_env_step: true
     cone: pyramidal
     dt: 0.005
@@ -227,8 +232,8 @@ train:
     lam: 0.9
     learning_rate: 0.001
     max_grad_norm: 1.0
-    num_learning_epochs: 2
-    num_mini_batches: 1
+    num_learning_epochs: 5
+    num_mini_batches: 4
     optimizer: adam
     schedule: adaptive
     use_clipped_value_loss: true
@@ -274,23 +279,23 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 4382
+    checkpoint: -1
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
-    experiment_name: g1_stepping
+    experiment_name: h1_stepping
     full_log_interval: 50
     idle_floor_env_steps: 100000000
     keep_checkpoints: 0
-    load_run: runs/g1_stepping/2026-12-24_20-53-56
+    load_run: -1
     logger: tensorboard
-    max_iterations: 30000
+    max_iterations: 37503
     min_env_steps: 15000000
     num_steps_per_env: 24
     plateau_patience_env_steps: 50000000
     plateau_significance: 2.0
-    profile: cpu
-    resume: true
+    profile: reference
+    resume: false
     run_name: ''
     save_interval: 100
     stop_rule: evaluation
@@ -302,5 +307,5 @@ train:
     use_mirror_loss: false
 ended:
   how: interrupted
-  at: '2026-12-24T22:47:53'
-  env_steps: 47735040
+  at: '2026-12-24T23:59:43'
+  env_steps: 51412992

@@ -1,0 +1,74 @@
+"""rl/slim.py: a committed chunk leaves out the optimiser and a blend's frozen skills; a resume, play or
+evaluation reads the skills again from their files, and refuses files that are not the ones it trained with."""
+
+import os
+import shutil
+
+import pytest
+import torch
+from test_task_train_play import stand_in_skill
+
+from humanoid_gym.rl.slim import DROPPED, FROZEN_PREFIX, frozen_digest, slim_checkpoint
+from humanoid_gym.utils.cli import get_args
+from humanoid_gym.utils.errors import UserError
+
+FAST = ["--task=h1_buttonpress", "--num_envs=4", "--device=cpu"]
+
+
+def test_the_digest_sees_every_frozen_value_and_nothing_else():
+    state = {f"{FROZEN_PREFIX}0.mlp.0.weight": torch.zeros(3, 2), f"{FROZEN_PREFIX}0.normalizer.count": torch.tensor(7),
+             "mlp.high_level.0.weight": torch.ones(2)}
+    before = frozen_digest(state)
+    assert frozen_digest({**state, "mlp.high_level.0.weight": torch.zeros(2)}) == before
+    changed = dict(state)
+    changed[f"{FROZEN_PREFIX}0.mlp.0.weight"] = torch.zeros(3, 2).index_fill(0, torch.tensor([1]), 1e-7)
+    assert frozen_digest(changed) != before
+    assert frozen_digest({**state, f"{FROZEN_PREFIX}0.normalizer.count": torch.tensor(8)}) != before
+
+
+def test_a_plain_ppo_checkpoint_keeps_its_actor():
+    saved = {"actor_state_dict": {"mlp.0.weight": torch.ones(2)}, "optimizer_state_dict": {"state": {}}, "iter": 3}
+    slim = slim_checkpoint(saved)
+    assert set(slim) == {"actor_state_dict", "iter"} and torch.equal(slim["actor_state_dict"]["mlp.0.weight"], torch.ones(2))
+
+
+@pytest.fixture()
+def blend_run(tmp_path, monkeypatch):
+    from humanoid_gym.scripts.train import EXTRA, train
+
+    monkeypatch.setenv("HUMANOID_GYM_LOGS", str(tmp_path / "logs"))
+    monkeypatch.setenv("HUMANOID_GYM_SKILLS", str(tmp_path / "skills"))
+    stand_in_skill("walking", 3, tmp_path / "skills" / "h1" / "walking.pt")
+    stand_in_skill("reaching", 6, tmp_path / "skills" / "h1" / "reaching.pt")
+    run = train(get_args(argv=FAST + ["--max_iterations=1"], extra=EXTRA))
+    return run, tmp_path
+
+
+def test_a_slim_blend_chunk_resumes_with_the_skills_of_its_files(blend_run):
+    from lab.slim_chunk import slim
+    from humanoid_gym.scripts.train import EXTRA, train
+
+    run, tmp = blend_run
+    checkpoint = os.path.join(run, "model_0.pt")
+    full = torch.load(checkpoint, weights_only=False)["actor_state_dict"]
+    before, after = slim(checkpoint)
+    slimmed = torch.load(checkpoint, weights_only=False)
+    assert after < before and DROPPED in slimmed
+    assert not any(k.startswith(FROZEN_PREFIX) for k in slimmed["actor_state_dict"])
+    assert any(k.startswith(FROZEN_PREFIX) for k in full)
+    resumed = train(get_args(argv=FAST + ["--max_iterations=1", "--resume", f"--load_run={os.path.basename(run)}"],
+                             extra=EXTRA))
+    again = torch.load(os.path.join(resumed, "model_1.pt"), weights_only=False)["actor_state_dict"]
+    frozen = [k for k in full if k.startswith(FROZEN_PREFIX)]
+    assert all(torch.equal(full[k], again[k]) for k in frozen)  # the skills it trained with, read from the files
+    # a skill shipped again since: the resume refuses, in one line, before training anything
+    shutil.move(str(tmp / "skills" / "h1" / "reaching.pt"), str(tmp / "reaching_before.pt"))
+    stand_in_skill("reaching", 6, tmp / "skills" / "h1" / "reaching.pt")
+    with pytest.raises(UserError, match="not the ones it trained with"):
+        train(get_args(argv=FAST + ["--max_iterations=1", "--resume", f"--load_run={os.path.basename(run)}",
+                                    "--checkpoint=0"], extra=EXTRA))
+    # a chunk whose skills are not the files' keeps its own copy: nothing it needs is left out
+    kept = os.path.join(resumed, "model_1.pt")
+    slim(kept)
+    assert DROPPED not in torch.load(kept, weights_only=False)
+    assert all(torch.equal(full[k], torch.load(kept, weights_only=False)["actor_state_dict"][k]) for k in frozen)
