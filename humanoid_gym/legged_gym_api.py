@@ -16,7 +16,16 @@ from __future__ import annotations
 import weakref
 
 from humanoid_gym.registry import task_registry
-from humanoid_gym.run import Run, apply_env_flags, apply_run_flags, config_dicts, locate_run, run_folder_name, run_for_config
+from humanoid_gym.run import (
+    Run,
+    apply_env_flags,
+    apply_run_flags,
+    config_dicts,
+    locate_run,
+    resolved_skills,
+    run_folder_name,
+    run_for_config,
+)
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
 
@@ -57,6 +66,7 @@ def make_alg_runner(env, name: str | None = None, args=None, train_cfg=None, log
     update_cfg_from_args(None, train_cfg, args)
     r = train_cfg.runner
     resume_path = locate_run(r.experiment_name, r.load_run, r.checkpoint)[1] if r.resume else None
+    skills = resolved_skills(env.cfg, train_cfg)  # before the config is saved: it records their architecture
     made_here = log_dir is None and log_root is not None
     if made_here:
         if name is None:
@@ -65,7 +75,8 @@ def make_alg_runner(env, name: str | None = None, args=None, train_cfg=None, log
         folder = runs.RunFolder(experiment, run_folder_name(env.cfg, train_cfg))
         folder.save_config(name, *config_dicts(env.cfg, train_cfg))
         log_dir = folder.path
-    run = Run(name or "", env.cfg, train_cfg, str(env.device), train_cfg.seed, "make_alg_runner", None, resume_path)
+    run = Run(name or "", env.cfg, train_cfg, str(env.device), train_cfg.seed, "make_alg_runner", None, resume_path,
+              skills=skills)
     runner = run.make_runner(env, log_dir)
     if made_here:  # train.py ends its runs itself; a script of legged_gym's kind cannot
         weakref.finalize(runner, folder.close, "process exited")

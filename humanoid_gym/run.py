@@ -40,6 +40,7 @@ from humanoid_gym.rl.profiles import resolve_ppo_profile
 from humanoid_gym.rl.runner import Runner, rsl_rl_config
 from humanoid_gym.rl.skill_files import check_skill_sources
 from humanoid_gym.rl.skills import SKILL_FORMAT, load_skill, resolve_skills
+from humanoid_gym.sim.scene import actuator_count
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.cli import CPU_NUM_ENVS, check_seed, check_task, default_device, is_verbose
 from humanoid_gym.utils.config_check import check_values
@@ -62,6 +63,7 @@ class Run:
     is_main_rank: bool = True  # False on a distributed run's other ranks, which write no run folder
     protocol: str | None = None  # None: training; else the protocol a trained run is rebuilt under
     layers: ConfigLayers | None = None  # each layer's values, for --print_config
+    skills: dict | None = None  # a blended task's skills, resolved (rl/skills.resolve_skills: arch and file)
 
     def make_env(self):
         """The env, seeded with the run's seed, on its device."""
@@ -74,10 +76,10 @@ class Run:
         """The method's runner for `env`, with the run's checkpoint loaded: training continues from it
         (with the in-training evaluation and stop rule); a rebuild only plays it."""
         if self.protocol is not None:
-            runner = build_runner(env, self.train_cfg)
+            runner = build_runner(env, self.train_cfg, skills=self.skills)
             runner.load(str(self.checkpoint), for_training=False)
             return runner
-        runner = build_runner(env, self.train_cfg, log_dir, *make_evaluator(env, self.train_cfg))
+        runner = build_runner(env, self.train_cfg, log_dir, *make_evaluator(env, self.train_cfg), skills=self.skills)
         if self.checkpoint is not None:
             runner.load(self.checkpoint)
             print(f"resuming from {self.checkpoint} at iteration {runner.current_learning_iteration}", flush=True)
@@ -182,11 +184,9 @@ def _for_training(args, task, method, skills, vision, edit_env_cfg, layers) -> R
         raise UserError(f"max_iterations must be at least 1 ({where} says {train_cfg.runner.max_iterations})")
     check_values(*config_dicts(env_cfg, train_cfg), where)
     train_cfg.seed = check_seed(train_cfg.seed, "seed")  # a config's -1 draws one, as --seed=-1 does
-    if getattr(train_cfg.policy, "skills", None):  # a blended task: its skills must exist first
-        check_skill_sources(train_cfg.policy.skills, env_cfg.asset.name)
     device, seed, is_main_rank = local_device_and_seed(args.device, train_cfg.seed)
     return Run(task, env_cfg, train_cfg, device or default_device(), seed, where, run, resume_path, profile,
-               is_main_rank)
+               is_main_rank, skills=resolved_skills(env_cfg, train_cfg))
 
 
 def _rebuilt(args, task, protocol: str, default_num_envs: int, edit_env_cfg, layers) -> Run:
@@ -207,7 +207,20 @@ def _rebuilt(args, task, protocol: str, default_num_envs: int, edit_env_cfg, lay
     if layers is not None:
         layers.record("command line", env_cfg)
     return Run(task, env_cfg, train_cfg, args.device or default_device(), flag_seed(task, args), where, run_dir,
-               checkpoint, protocol=protocol, layers=layers)
+               checkpoint, protocol=protocol, layers=layers,
+               skills=resolved_skills(env_cfg, train_cfg) if layers is None else None)
+
+
+def resolved_skills(env_cfg, train_cfg) -> dict | None:
+    """A blended task's skills (rl/skills.resolve_skills), checked against the robot's joint targets
+    before any env is built; each one's architecture is written into `policy.skills`, so the run's
+    config.yaml is whole before anything is built. A new run's skills must exist first (all missing
+    ones in one error); a saved run's come with its checkpoint. None for a task without skills."""
+    specs = getattr(train_cfg.policy, "skills", None)
+    if not specs:
+        return None
+    check_skill_sources(specs, env_cfg.asset.name)
+    return resolve_skills(specs, env_cfg.asset.name, actuator_count(env_cfg.asset.file))
 
 
 def flag_seed(task: str, flags) -> int:
@@ -304,14 +317,14 @@ def building_line(what: str, env_cfg, device: str) -> str:
     return f"building {what}: {worlds:,} world{'s' if worlds != 1 else ''} on {device}, {engine}"
 
 
-def build_runner(env, train_cfg, log_dir: str | None = None, evaluator=None, stop_rule=None):
+def build_runner(env, train_cfg, log_dir: str | None = None, evaluator=None, stop_rule=None, skills=None):
     """The method's runner: rsl_rl's PPO (rl/runner.py), or one of its own with the same face
-    (`method.runner_class_name`: DreamerV3's in rl/dreamer.py)."""
+    (`method.runner_class_name`: DreamerV3's in rl/dreamer.py); `skills` as `resolved_skills` gave them."""
     runner_class = resolve_callable(train_cfg.method.runner_class_name)
     if runner_class is not Runner:
         return runner_class(env, train_cfg, log_dir=log_dir, device=str(env.device), evaluator=evaluator,
                             stop_rule=stop_rule, eval_interval=train_cfg.runner.eval_interval, verbose=is_verbose())
-    return Runner(env, rsl_rl_config(train_cfg, env), log_dir=log_dir, device=str(env.device),
+    return Runner(env, rsl_rl_config(train_cfg, env, skills), log_dir=log_dir, device=str(env.device),
                   full_log_interval=train_cfg.runner.full_log_interval, verbose=is_verbose(),
                   evaluator=evaluator, stop_rule=stop_rule, eval_interval=train_cfg.runner.eval_interval,
                   keep_checkpoints=train_cfg.runner.keep_checkpoints)

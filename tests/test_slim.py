@@ -45,8 +45,8 @@ def blend_run(tmp_path, monkeypatch):
 
 
 def test_a_slim_blend_chunk_resumes_with_the_skills_of_its_files(blend_run):
-    from lab.slim_chunk import slim
     from humanoid_gym.scripts.train import EXTRA, train
+    from lab.slim_chunk import slim
 
     run, tmp = blend_run
     checkpoint = os.path.join(run, "model_0.pt")

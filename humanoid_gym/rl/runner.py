@@ -27,12 +27,14 @@ from humanoid_gym.utils.errors import UserError
 from humanoid_gym.utils.hardware import HardwareLedger
 
 
-def rsl_rl_config(train_cfg, env=None) -> dict:
+def rsl_rl_config(train_cfg, env=None, skills: dict | None = None) -> dict:
     """LeggedRobotCfgPPO -> the dict OnPolicyRunner takes.
 
-    A blended task (`policy.skills`) gets its skills resolved against `env` here: every source is
-    checked, and each skill's architecture is written back into `policy.skills` so the run's saved
-    config rebuilds the actor without the skill files (their weights live in the task checkpoint).
+    A blended task (`policy.skills`) takes `skills`, its skills as `resolve_skills` gave them when the
+    run was resolved (run.py); without them they are resolved against `env` here. Either way every
+    source is checked, and each skill's architecture is written back into `policy.skills` so the
+    run's saved config rebuilds the actor without the skill files (their weights live in the task
+    checkpoint).
     """
     r, p = train_cfg.runner, train_cfg.policy
     actor = {
@@ -45,7 +47,11 @@ def rsl_rl_config(train_cfg, env=None) -> dict:
     if getattr(p, "skills", None):
         if env is None:
             raise UserError("a blended task's PPO config needs its env to resolve policy.skills")
-        actor["skills"] = resolve_skills(p.skills, env.cfg.asset.name, env.num_actions)
+        if skills is None:
+            skills = resolve_skills(p.skills, env.cfg.asset.name, env.num_actions)
+        elif any(int(e["arch"]["num_actions"]) != env.num_actions for e in skills.values()):
+            raise UserError(f"the skills were resolved for another robot than this env's {env.num_actions} joint targets")
+        actor["skills"] = skills
         actor["robot"] = env.cfg.asset.name
     options = to_dict(train_cfg.method.options) if hasattr(train_cfg, "method") else {}
     if options:  # a baseline's own numbers (rl/methods.py), for its pipeline (rl/baselines.py)

@@ -25,9 +25,9 @@ def train(args) -> str | None:
         print(run.layers.yaml(f"train.py --task={args.task}: {what}"), end="")
         return None
     with run.folder() as folder:
+        folder.save_config(run.task, *config_dicts(run.env_cfg, run.train_cfg))
         env = run.make_env()
         runner = run.make_runner(env, folder.path)
-        folder.save_config(run.task, *config_dicts(run.env_cfg, run.train_cfg))
         if folder.path is not None:
             print(run.folder_line(folder), flush=True)
         learn(runner, folder, run.train_cfg.runner.max_iterations)

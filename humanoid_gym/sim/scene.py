@@ -108,6 +108,12 @@ def build_scene(
 HEAD_CAMERA = "head"
 
 
+def actuator_count(robot_file: str) -> int:
+    """How many joint targets a robot takes (its MJCF's actuators; a task's objects add none), read
+    without compiling: a blended run's skills are checked against it before any env is built."""
+    return len(mujoco.MjSpec.from_file(robot_file).actuators)
+
+
 def add_head_camera(spec: mujoco.MjSpec, body: str, pos, quat, fovy: float) -> None:
     """The camera "head" at a URDF-style frame (x forward, z up) of `body`.
 
