@@ -25,7 +25,7 @@ if [ "$part" = slim ]; then  # the essentials in ~6 min: graph check, the 4096 t
   STEPS=50 PPO=1 bench h1_graph 130 --task=h1_walking --num_envs_list=4096,16384 --graph
   timeout 45 python3 lab/contact_budget.py --task=h1_walking --num_envs=4096 --seconds=2 2>&1 | tail -4 | tee "$OUT/contacts_h1.txt"
   STEPS=50 PPO=1 bench h1_eager 45 --task=h1_walking --num_envs_list=4096 --eager
-  python3 tools/stand_in_skills.py h1 /tmp/stand_in > /dev/null
+  python3 humanoid_gym/scripts/export_skill.py --stand_in=h1 --out=/tmp/stand_in --replace > /dev/null
   STEPS=50 PPO=1 HUMANOID_GYM_SKILLS=/tmp/stand_in bench farreach_graph 45 --task=h1_farreach --num_envs_list=4096 --graph
 fi
 if [ "$part" = a ] || [ "$part" = all ]; then
@@ -33,7 +33,7 @@ if [ "$part" = a ] || [ "$part" = all ]; then
   bench h1_graph 300 --task=h1_walking --num_envs_list=1024,4096,8192,16384 --graph
 fi
 if [ "$part" = b ] || [ "$part" = all ]; then
-  python3 tools/stand_in_skills.py h1 /tmp/stand_in > /dev/null
+  python3 humanoid_gym/scripts/export_skill.py --stand_in=h1 --out=/tmp/stand_in --replace > /dev/null
   timeout 60 python3 lab/contact_budget.py --task=h1_walking --num_envs=4096 --seconds=3 2>&1 | tail -4 | tee "$OUT/contacts_h1.txt"
   bench h1_eager 50 --task=h1_walking --num_envs_list=4096 --eager
   HUMANOID_GYM_SKILLS=/tmp/stand_in bench farreach_graph 50 --task=h1_farreach --num_envs_list=4096 --graph

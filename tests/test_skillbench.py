@@ -74,3 +74,16 @@ def test_bad_input_is_one_line(tmp_path, monkeypatch, capsys):
         code, _, err = run_script("skillbench", *argv, f"--out={tmp_path / 'out'}", monkeypatch=monkeypatch, capsys=capsys)
         assert code == 2 and len(err) == 1 and err[0].startswith("error: ") and expected in err[0], err
     assert not (tmp_path / "out" / "skillbench_h1.md").exists()
+
+
+def test_idle_levels_are_what_doing_nothing_scores(monkeypatch, capsys):
+    """--idle: each task's Error with zero actions under the paper protocol; an untouched button sits
+    far above its threshold, and the table has the task's own threshold."""
+    import humanoid_gym.evaluation.skillbench as skillbench
+
+    monkeypatch.setattr(skillbench, "skillbench_tasks", lambda robot: [f"{robot}_buttonpress"])  # one task: seconds
+    code, out, err = run_script("skillbench", "--robot=h1", "--idle", "--rollouts=1", monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 0, err
+    row = next(line for line in out.splitlines() if line.startswith("| h1_buttonpress |"))
+    idle, threshold = (float(cell) for cell in row.strip("| ").split(" | ")[1:])
+    assert threshold == 0.05 and idle > 4 * threshold

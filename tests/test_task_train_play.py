@@ -110,3 +110,25 @@ def test_missing_skill_files_are_one_error_that_says_how_to_make_them(logs_root,
         assert "skill file missing: " + os.path.join(str(tmp_path), "no_skills", "h1", f"{skill}.pt") in line
         assert f"--task=h1_{skill}" in line and "export_skill.py" in line
     assert not os.path.exists(logs_root)
+
+
+def test_stand_in_skills_let_a_blended_task_train_before_its_skills_exist(tmp_path, monkeypatch, capsys):
+    """export_skill.py --stand_in: untrained files of the robot's four skills, each fitting the
+    robot's joint targets; a blended task trains on them; bad input is one line."""
+    from helpers import one_error, run_script
+
+    from humanoid_gym.rl.skills import SKILL_GOAL_DIMS, read_skill
+    from humanoid_gym.scripts.train import EXTRA, train
+
+    out = tmp_path / "stand_in"
+    code, _, err = run_script("export_skill", "--stand_in=g1", f"--out={out}", monkeypatch=monkeypatch, capsys=capsys)
+    assert code == 0, err
+    assert sorted(os.listdir(out / "g1")) == sorted(f"{skill}.pt" for skill in SKILL_GOAL_DIMS)
+    monkeypatch.setenv("HUMANOID_GYM_SKILLS", str(out))
+    monkeypatch.setenv("HUMANOID_GYM_LOGS", str(tmp_path / "logs"))
+    run = train(get_args(argv=["--task=g1_buttonpress", "--num_envs=2", "--device=cpu", "--max_iterations=1"], extra=EXTRA))
+    assert os.path.isfile(os.path.join(run, "model_0.pt"))
+    assert read_skill(str(out / "g1" / "reaching.pt"), "reaching")[0]["num_actions"] == 21
+    one_error(run_script("export_skill", "--stand_in=g1", f"--out={out}", monkeypatch=monkeypatch, capsys=capsys),
+              "exists: add --replace")
+    one_error(run_script("export_skill", "--stand_in=g1", monkeypatch=monkeypatch, capsys=capsys), "--out=DIR")

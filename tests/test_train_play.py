@@ -165,3 +165,21 @@ def test_a_chunk_without_optimiser_state_resumes(logs_root, capsys):
     evaluate.evaluate_run(get_args(argv=["--task=h1_walking", f"--load_run={os.path.basename(run)}", "--device=cpu",
                                          "--num_envs=2", "--rollouts=1"], extra=evaluate.EXTRA))
     assert "optimiser state" not in capsys.readouterr().out
+
+
+def test_play_of_a_stepping_skill_traces_its_feet(logs_root, capsys):
+    """A stepping run's play writes the foot trace (lift and distance to the goal of both feet) and
+    says how high each foot went; another skill's does not."""
+    from humanoid_gym.scripts.play import EXTRA, play
+    from humanoid_gym.scripts.train import train
+
+    run = train(get_args(argv=["--task=h1_stepping", "--num_envs=2", "--device=cpu", "--max_iterations=1"]))
+    argv = ["--task=h1_stepping", f"--load_run={os.path.basename(run)}", "--device=cpu", "--steps=30", "--no_video", "--no_export"]
+    written = play(get_args(argv=argv, extra=EXTRA))
+    assert os.path.getsize(written["foot_trace"]) > 10_000
+    line = next(t for t in capsys.readouterr().out.splitlines() if t.startswith("played 30 steps"))
+    lifts = [float(x) for x in re.findall(r"foot max ([0-9.]+) cm", line)]
+    assert len(lifts) == 2 and all(0.0 <= x < 100.0 for x in lifts)
+    walking = run_train("--max_iterations=1")
+    assert "foot_trace" not in play(get_args(argv=["--task=h1_walking", f"--load_run={os.path.basename(walking)}",
+                                                   "--device=cpu", "--steps=3", "--no_video", "--no_export"], extra=EXTRA))

@@ -1,6 +1,9 @@
 """Watch a trained policy: records an mp4 of env 0 and exports the policy to TorchScript and ONNX.
 
     python humanoid_gym/scripts/play.py --task=h1_walking --load_run=-1
+
+A blended task's rollout also gives the blend weights of env 0 as a PNG, a stepping skill's the foot
+trace (each foot's lift and distance to its goal, and a line: does the moving foot lift?).
 """
 
 from __future__ import annotations
@@ -25,12 +28,13 @@ EXAMPLE = "python humanoid_gym/scripts/play.py --task=h1_walking --load_run=-1"
 
 def play(args) -> dict:
     # torch, warp and mujoco load here, after the flags are parsed: a bad flag answers at once
+    import numpy as np
     import torch
 
     from humanoid_gym.rl.export import export_policy
     from humanoid_gym.run import load_run, print_run_config
     from humanoid_gym.sim.render import WorldVideo
-    from humanoid_gym.utils.plots import plot_blend_weights
+    from humanoid_gym.utils.plots import foot_lift_summary, plot_blend_weights, plot_foot_trace
 
     if getattr(args, "print_config", False):  # the config load_run would build, by layer; nothing is built
         print_run_config(args, default_num_envs=1)
@@ -60,6 +64,7 @@ def play(args) -> dict:
     obs = env.get_observations()
     total_reward = torch.zeros(env.num_envs, device=env.device)
     blend_weights = []  # a blended task's per-joint skill weights of env 0, step by step
+    feet = [] if hasattr(env, "foot_error") else None  # a stepping skill's foot heights and goal distances
     step = 0
     try:
         with torch.inference_mode():
@@ -69,6 +74,8 @@ def play(args) -> dict:
                 total_reward += rew
                 if getattr(policy, "blend_weights", None) is not None:
                     blend_weights.append(policy.blend_weights[world].cpu())
+                if feet is not None:
+                    feet.append((env.foot_pos[world, :, 2].cpu().numpy(), env.foot_error()[world].norm(dim=-1).cpu().numpy()))
                 if video is not None and step % stride == 0:
                     video.capture(env.vision.view(world) if env.vision is not None else None,
                                   markers=env.goal_markers()[world].cpu().numpy())
@@ -89,7 +96,13 @@ def play(args) -> dict:
         written["blend_weights"] = plot_blend_weights(
             torch.stack(blend_weights), policy.skill_names, env.dof_names, env.dt,
             os.path.join(out_dir, f"{tag}_blend_weights.png"))
-    print(f"played {args.steps} steps of {run.task} from {checkpoint}: mean return {total_reward.mean().item():.3f}")
+    lifts = ""
+    if feet:
+        heights, distances = (np.stack(part) for part in zip(*feet))
+        title = f"{run.task} {os.path.basename(os.path.dirname(checkpoint))} {os.path.basename(checkpoint)}"
+        written["foot_trace"] = plot_foot_trace(heights, distances, env.dt, title, os.path.join(out_dir, f"{tag}_feet.png"))
+        lifts = f"; {foot_lift_summary(heights)}"
+    print(f"played {args.steps} steps of {run.task} from {checkpoint}: mean return {total_reward.mean().item():.3f}{lifts}")
     for kind, path in written.items():
         print(f"  {kind}: {path}")
     return written

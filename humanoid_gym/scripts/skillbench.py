@@ -8,6 +8,11 @@ evaluated now (paper protocol, 20 rollouts on 4 worlds of its own simulator, on 
 skips these). Each row: Error ± std, success, falls, Tilt, h, τ, P, env-steps and their share of the
 reference's budget, the wall-clock of training, the cards it trained on, and where the row came from.
 The table goes to stdout and, as skillbench_<robot>.md / .csv, to --out (default logs/skillbench/).
+
+    python humanoid_gym/scripts/skillbench.py --robot=h1 --idle
+
+prints instead each task's idle level (the Error of doing nothing, paper protocol, on the CPU): what
+a run's evaluations must leave before it has learned anything.
 """
 
 from __future__ import annotations
@@ -30,6 +35,8 @@ EXTRA = [
     {"name": "--saved_only", "action": "store_true", "help": "rows of saved evaluations only: no run is evaluated now"},
     {"name": "--rollouts", "type": int, "default": 20, "min": 1, "help": "rollouts of each run evaluated now (default: 20)"},
     {"name": "--out", "type": str, "default": None, "help": "folder for skillbench_<robot>.md/.csv (default: logs/skillbench)"},
+    {"name": "--idle", "action": "store_true",
+     "help": "print each task's idle level (zero actions, paper protocol, --rollouts) instead of the table"},
 ]
 
 
@@ -50,8 +57,34 @@ def evaluate_now(record, iteration: int, rollouts: int, out: str) -> dict:
     return summary
 
 
+def idle_levels(robot: str, rollouts: int = 20, num_envs: int = 4, backend: str = "mujoco") -> str:
+    """The idle level of each of the robot's tasks (the Error of doing nothing: the default pose held,
+    every object untouched; evaluator.idle_error) under the paper protocol, on the CPU, as a markdown
+    table: what the stop rule and evaluate.py's `idle` column measure a run against."""
+    from types import SimpleNamespace
+
+    from humanoid_gym.evaluation.evaluator import idle_error
+    from humanoid_gym.evaluation.protocol import evaluation_config
+    from humanoid_gym.evaluation.skillbench import skillbench_tasks
+    from humanoid_gym.registry import task_registry
+    from humanoid_gym.run import run_for_config
+
+    lines = ["| task | idle Error | success threshold |", "|---|---:|---:|"]
+    for task in skillbench_tasks(robot):
+        cfg, _ = task_registry.get_cfgs(task)
+        evaluation_config(cfg, "paper")
+        cfg.sim.backend = backend
+        env = run_for_config(task, cfg, SimpleNamespace(num_envs=num_envs, device="cpu", seed=1)).make_env()
+        lines.append(f"| {task} | {idle_error(env, rollouts):.3f} | {cfg.evaluation.success_threshold:g} |")
+        print(lines[-1], flush=True)
+    return "\n".join(lines) + "\n"
+
+
 def skillbench(args) -> str:
     from humanoid_gym.evaluation.skillbench import HEADER, checkpoint_iteration, find_records, markdown, read_saved, row
+
+    if getattr(args, "idle", False):
+        return idle_levels(args.robot, args.rollouts)
 
     records = find_records(args.robot, args.runs_root)
     if not records:

@@ -42,7 +42,7 @@ class ReachingWideCfg(ReachingCfg):
     The reference's targets (0.25 m from home, each wrist kept 0.10 m outside its home) leave the
     wrists short of a 0.1 m package's faces (lab/lift_reach_probe.py); here targets fill the shell
     from 0.05 to 0.30 m and reach 0.15 m inward (each wrist stays on its own side of the midline; a run
-    with 0.18 m ended its episodes on the elbow meeting the torso, tools/termination_census.py).
+    with 0.18 m ended its episodes on the elbow meeting the torso, lab/termination_census.py).
     Down and forward stay the reference's 0.25 m: standing, the arm reaches no lower (the hanging
     wrist is 0.26 m under its home), and a first run with targets 0.40 m down fell in a third of
     its evaluations; the package tasks lower the wrists by squatting."""

@@ -5,7 +5,7 @@ for S seconds and counts, per termination, the termination bodies in contact and
 (the other body of the contact, read from MuJoCo's contact list: the C engine's own, or a host copy of
 a MuJoCo Warp world).
 
-    python tools/termination_census.py --task=h1_reaching_wide --load_run=<run> [--worlds=16] [--seconds=8]
+    python lab/termination_census.py --task=h1_reaching_wide --load_run=<run> [--worlds=16] [--seconds=8]
 """
 
 from __future__ import annotations
