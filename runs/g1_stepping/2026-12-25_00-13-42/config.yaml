@@ -1,5 +1,5 @@
 task: g1_stepping
-started: '2026-12-24T23:38:28.552060'
+started: '2026-12-25T00:13:42.755009'
 env:
   asset:
     file: resources/robots/g1/g1.xml
@@ -69,7 +69,7 @@ env:
     critic_frame_stack: 3
     episode_length_s: 24.0
     final_observations: false
-    num_envs: 4096
+    num_envs: 128
   evaluation:
     overrides: {}
     paper:
@@ -150,7 +150,7 @@ env:
     - waist
     - arms
   sim:
-    backend: warp
+    backend: mujoco
     capture_env_step: true
     cone: pyramidal
     dt: 0.005
@@ -227,8 +227,8 @@ train:
     lam: 0.9
     learning_rate: 0.001
     max_grad_norm: 1.0
-    num_learning_epochs: 5
-    num_mini_batches: 4
+    num_learning_epochs: 2
+    num_mini_batches: 1
     optimizer: adam
     schedule: adaptive
     use_clipped_value_loss: true
@@ -274,7 +274,7 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 5335
+    checkpoint: 5855
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
@@ -282,14 +282,14 @@ train:
     full_log_interval: 50
     idle_floor_env_steps: 100000000
     keep_checkpoints: 0
-    load_run: 2026-12-24_22-26-58
+    load_run: runs/g1_stepping/2026-12-24_23-38-25
     logger: tensorboard
     max_iterations: 30000
     min_env_steps: 15000000
     num_steps_per_env: 24
     plateau_patience_env_steps: 50000000
     plateau_significance: 2.0
-    profile: reference
+    profile: cpu
     resume: true
     run_name: ''
     save_interval: 100
@@ -302,5 +302,5 @@ train:
     use_mirror_loss: false
 ended:
   how: interrupted
-  at: '2026-12-24T23:59:43'
-  env_steps: 98853120
+  at: '2026-12-25T00:29:50'
+  env_steps: 100232448

@@ -1,5 +1,5 @@
 task: h1_2_stepping
-started: '2026-12-24T22:26:58.780147'
+started: '2026-12-24T23:46:25.660348'
 env:
   asset:
     file: resources/robots/h1_2/h1_2.xml
@@ -275,7 +275,7 @@ train:
     critic_vision: true
     init_noise_std: 1.0
   runner:
-    checkpoint: 4096
+    checkpoint: 5027
     eval_interval: 100
     eval_rollouts: 20
     eval_worlds: 4
@@ -283,7 +283,7 @@ train:
     full_log_interval: 50
     idle_floor_env_steps: 100000000
     keep_checkpoints: 0
-    load_run: runs/h1_2_stepping/2026-12-24_20-53-56
+    load_run: runs/h1_2_stepping/2026-12-24_22-26-58
     logger: tensorboard
     max_iterations: 30000
     min_env_steps: 15000000
@@ -303,5 +303,5 @@ train:
     use_mirror_loss: false
 ended:
   how: interrupted
-  at: '2026-12-24T22:47:53'
-  env_steps: 47063040
+  at: '2026-12-25T00:29:50'
+  env_steps: 52064256
