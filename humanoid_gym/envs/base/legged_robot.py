@@ -49,7 +49,7 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         self.sim, grid = build_simulator(cfg, str(self.device), self._add_scene_objects, vision=bool(vision_groups))
         # on CUDA the whole policy step is one graph (sim/simulator.py); a reset from outside the
         # step changes state the graph does not know, so it drops the graph
-        self.step_graph = CapturedStep(self.sim, self._step_once, enabled=cfg.sim.capture_env_step)
+        self.step_graph = CapturedStep(self.sim, self._policy_step, enabled=cfg.sim.capture_env_step)
         self._find_indices()
         if grid is not None:
             self.terrain = TerrainLevels(grid.origins, cfg.terrain, self.num_envs, self.device)
@@ -147,43 +147,40 @@ class LeggedRobot(ObservationGroups, RewardTerms, EpisodeMeasures, DomainRandomi
         self.step_graph(actions.to(self.device))
         return self._step_outputs()
 
-    def _step_once(self, actions: torch.Tensor) -> None:
+    def _policy_step(self, actions: torch.Tensor) -> None:
         """One policy step. On CUDA this is recorded once into a CUDA graph and replayed, so it
         must not sync with the host or branch on changing Python state."""
-        self._in_step = True
+        self._in_step = True  # a reset from outside the step drops the graph (reset_idx)
         try:
-            self._policy_step(actions)
+            clip = self.cfg.normalization.clip_actions
+            actions = torch.clamp(actions, -clip, clip)
+            dr = self.cfg.domain_rand
+            if dr.action_delay:
+                delay = torch.rand(self.num_envs, 1, device=self.device)
+                actions = (1 - delay) * actions + delay * self.actions
+            if dr.action_noise > 0:
+                actions = actions + dr.action_noise * torch.randn_like(actions) * actions
+            self.actions = actions
+
+            self.sim.ctrl[:] = self.default_dof_pos + self.cfg.control.action_scale * actions
+            self.sim.step()
+            self._post_physics_step()
+            # a world whose observation is not finite although its state passed bad_worlds() (once on the
+            # GPU: BoxTransfer at iteration 15, source not found) must not end the run of every world in
+            # rsl_rl's NaN check: its entries read 0 and it is reset as bad at the next step
+            torch.logical_and(torch.isfinite(self.policy_obs).all(1), torch.isfinite(self.critic_obs).all(1),
+                              out=self.obs_fault_buf)
+            self.obs_fault_buf.logical_not_()
+            self.extras["log"]["Sim/nonfinite_observation_worlds"] = self.obs_fault_buf.sum().float()
+            self.policy_obs.nan_to_num_(nan=0.0)
+            self.critic_obs.nan_to_num_(nan=0.0)
+            clip_obs = self.cfg.normalization.clip_observations
+            self.policy_obs.clamp_(-clip_obs, clip_obs)
+            self.critic_obs.clamp_(-clip_obs, clip_obs)
+            self._log_keys = list(self.extras["log"])
+            self._log_values = torch.stack([_log_scalar(v, self.device) for v in self.extras["log"].values()])
         finally:
             self._in_step = False
-
-    def _policy_step(self, actions: torch.Tensor) -> None:
-        clip = self.cfg.normalization.clip_actions
-        actions = torch.clamp(actions, -clip, clip)
-        dr = self.cfg.domain_rand
-        if dr.action_delay:
-            delay = torch.rand(self.num_envs, 1, device=self.device)
-            actions = (1 - delay) * actions + delay * self.actions
-        if dr.action_noise > 0:
-            actions = actions + dr.action_noise * torch.randn_like(actions) * actions
-        self.actions = actions
-
-        self.sim.ctrl[:] = self.default_dof_pos + self.cfg.control.action_scale * actions
-        self.sim.step()
-        self._post_physics_step()
-        # a world whose observation is not finite although its state passed bad_worlds() (once on the
-        # GPU: BoxTransfer at iteration 15, source not found) must not end the run of every world in
-        # rsl_rl's NaN check: its entries read 0 and it is reset as bad at the next step
-        torch.logical_and(torch.isfinite(self.policy_obs).all(1), torch.isfinite(self.critic_obs).all(1),
-                          out=self.obs_fault_buf)
-        self.obs_fault_buf.logical_not_()
-        self.extras["log"]["Sim/nonfinite_observation_worlds"] = self.obs_fault_buf.sum().float()
-        self.policy_obs.nan_to_num_(nan=0.0)
-        self.critic_obs.nan_to_num_(nan=0.0)
-        clip_obs = self.cfg.normalization.clip_observations
-        self.policy_obs.clamp_(-clip_obs, clip_obs)
-        self.critic_obs.clamp_(-clip_obs, clip_obs)
-        self._log_keys = list(self.extras["log"])
-        self._log_values = torch.stack([_log_scalar(v, self.device) for v in self.extras["log"].values()])
 
     def _step_outputs(self):
         """Copies of this step's results: a replayed graph overwrites its buffers in place, and
