@@ -57,7 +57,7 @@ def check_saved_types(cfg, saved: dict, where: str, path: str = "") -> None:
             continue
         if expected in ("none", "dict") or found == "none" and expected != "group":
             continue  # optional values, and free-form dicts (skills), take any content
-        if expected == "float" and found == "int" or expected in _FITS.get(found, ()):
+        if expected in _FITS.get(found, ()):
             continue
         if key in _NAME_OR_INDEX and found in ("int", "str"):
             continue
