@@ -174,7 +174,7 @@ def _for_training(args, task, method, skills, vision, edit_env_cfg, layers) -> R
     apply_env_flags(env_cfg, args, num_envs, args.device)
     if layers is not None:
         layers.record("command line", env_cfg, train_cfg)
-    profile = resolve_ppo_profile(train_cfg, args.device, getattr(args, "profile", None))
+    profile = resolve_ppo_profile(train_cfg, args.device, getattr(args, "profile", None), new_run=run is None)
     if layers is not None:
         if profile is not None:
             layers.record(f"PPO profile: {profile}", None, train_cfg)

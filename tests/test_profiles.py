@@ -101,3 +101,16 @@ def test_an_unknown_profile_is_one_user_error_naming_every_known_one_and_changes
     assert "'gpu'" in message and "\n" not in message
     assert all(known in message for known in ["auto", *PPO_PROFILES])
     assert to_dict(cfg) == saved  # checked before anything was reset
+
+
+def test_a_new_run_applies_the_profile_its_config_classes_name():
+    """A task whose PPO class says `runner.profile = "cpu_5x2"` gets those values on a new run (not
+    only the name), and an unknown name there is the same one-line error as on the command line."""
+    cfg = fresh()
+    cfg.runner.profile = "cpu_5x2"
+    assert resolve_ppo_profile(cfg, "cuda:0", new_run=True) == "cpu_5x2"
+    for group, values in PPO_PROFILES["cpu_5x2"].items():
+        assert all(getattr(getattr(cfg, group), key) == value for key, value in values.items())
+    cfg.runner.profile = "gpu"
+    with pytest.raises(UserError, match="unknown PPO profile 'gpu'"):
+        resolve_ppo_profile(cfg, "cuda:0", new_run=True)

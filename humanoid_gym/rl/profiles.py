@@ -25,13 +25,14 @@ PPO_PROFILES: dict[str, dict[str, dict]] = {
 }
 
 
-def resolve_ppo_profile(train_cfg, device: str, requested: str | None = None) -> str | None:
-    """Apply `requested` (or, when the config says "auto", the device's profile) to `train_cfg`
-    and record its name in runner.profile; None when nothing was applied (a resolved saved run)."""
+def resolve_ppo_profile(train_cfg, device: str, requested: str | None = None, new_run: bool = False) -> str | None:
+    """Apply `requested` (or, when the config says "auto", the device's profile; on a `new_run` the
+    profile its config classes name) to `train_cfg` and record its name in runner.profile; None
+    when nothing was applied (a resolved saved run)."""
     name = requested or train_cfg.runner.profile
     if name == "auto":
         name = "cpu" if str(device).startswith("cpu") else "reference"
-    elif requested is None:
+    elif requested is None and not new_run:
         return None  # resolved when the run started: its saved values stand
     if name not in PPO_PROFILES:
         raise UserError(f"unknown PPO profile '{name}'; known: auto, {', '.join(PPO_PROFILES)}")
