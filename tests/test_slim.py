@@ -8,7 +8,7 @@ import pytest
 import torch
 from test_task_train_play import stand_in_skill
 
-from humanoid_gym.rl.slim import DROPPED, FROZEN_PREFIX, frozen_digest, slim_checkpoint
+from humanoid_gym.rl.slim import DROPPED, FROZEN_PREFIX, LEARNING_RATE, frozen_digest, slim_checkpoint
 from humanoid_gym.utils.cli import get_args
 from humanoid_gym.utils.errors import UserError
 
@@ -72,3 +72,24 @@ def test_a_slim_blend_chunk_resumes_with_the_skills_of_its_files(blend_run):
     slim(kept)
     assert DROPPED not in torch.load(kept, weights_only=False)
     assert all(torch.equal(full[k], torch.load(kept, weights_only=False)["actor_state_dict"][k]) for k in frozen)
+
+
+def test_a_slim_chunk_resumes_at_the_learning_rate_its_run_had_adapted_to(run_copy):
+    """The adaptive schedule's learning rate outlives the optimiser state: a resume starts Adam
+    afresh there, not at the config's (whose first fresh-moment updates threw trained policies off)."""
+    from humanoid_gym.run import resolve
+    from lab.slim_chunk import slim
+
+    checkpoint = os.path.join(run_copy, "model_0.pt")
+    saved = torch.load(checkpoint, weights_only=False)
+    adapted = saved["optimizer_state_dict"]["param_groups"][0]["lr"] * 0.37  # as a long run leaves it
+    saved["optimizer_state_dict"]["param_groups"][0]["lr"] = adapted
+    torch.save(saved, checkpoint)
+    slim(checkpoint)
+    assert torch.load(checkpoint, weights_only=False)[LEARNING_RATE] == pytest.approx(adapted)
+    run = resolve(get_args(argv=["--task=h1_walking", "--device=cpu", "--num_envs=2", "--resume",
+                                 f"--load_run={os.path.basename(run_copy)}", "--checkpoint=0"]))
+    runner = run.make_runner(run.make_env())
+    assert runner.alg.learning_rate == pytest.approx(adapted)
+    assert all(g["lr"] == pytest.approx(adapted) for g in runner.alg.optimizer.param_groups)
+    assert adapted != pytest.approx(run.train_cfg.algorithm.learning_rate)

@@ -19,7 +19,7 @@ from humanoid_gym.envs.skills.contract import CLOCK_GROUP, clock_dim
 from humanoid_gym.evaluation.evaluator import EvaluatedLearner, PeriodicEvaluation
 from humanoid_gym.rl.logger import CompactLogger, StopTraining
 from humanoid_gym.rl.skills import resolve_skills
-from humanoid_gym.rl.slim import restore_frozen_skills
+from humanoid_gym.rl.slim import LEARNING_RATE, restore_frozen_skills
 from humanoid_gym.rl.symmetry import symmetry_cfg
 from humanoid_gym.sim.memory import check_fits
 from humanoid_gym.utils import runs
@@ -267,12 +267,22 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
             diffs = shape_mismatches(model.state_dict(), loaded.get(f"{part}_state_dict", {}))
             if diffs:
                 raise UserError(f"checkpoint {path} does not fit this env ({part}): " + "; ".join(diffs))
-        if load_cfg is None and "optimizer_state_dict" not in loaded:
+        fresh_optimiser = load_cfg is None and "optimizer_state_dict" not in loaded
+        if fresh_optimiser:
             # a committed chunk (lab/collect_chunks.sh) keeps the networks only: Adam starts afresh
             load_cfg = {"actor": True, "critic": True, "iteration": True, "rnd": True}
-            if for_training:
-                print(f"note: {os.path.basename(path)} holds no optimiser state; the optimiser starts afresh", flush=True)
         self.alg.load(loaded, load_cfg, strict)
+        if fresh_optimiser and for_training:
+            # at the run's adapted learning rate, not the config's: fresh moments move every weight by
+            # about the learning rate in the first updates, which at the config's 1e-3 threw trained
+            # policies off for hundreds of iterations
+            lr = loaded.get(LEARNING_RATE)
+            if lr is not None:
+                self.alg.learning_rate = float(lr)
+                for group in self.alg.optimizer.param_groups:
+                    group["lr"] = float(lr)
+            at = f" at the run's learning rate {float(lr):.2e}" if lr is not None else ""
+            print(f"note: {os.path.basename(path)} holds no optimiser state; the optimiser starts afresh{at}", flush=True)
         # model_<it>.pt is written after iteration it: the next one is it + 1
         self.current_learning_iteration = int(loaded["iter"]) + 1
         infos = loaded.get("infos") or {}

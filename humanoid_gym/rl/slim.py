@@ -1,7 +1,8 @@
 """A committed chunk's checkpoint without what a resume can read again elsewhere.
 
 Two parts of a PPO checkpoint go: the optimiser state (two thirds of a skill's file; a resume starts
-Adam afresh) and, in a blended task, the frozen skills' weights (`mlp.skills.<i>.*`, 40–50 % of what
+Adam afresh, at the learning rate the run had adapted to, which is kept) and, in a blended task, the
+frozen skills' weights (`mlp.skills.<i>.*`, 40–50 % of what
 is left), but only where they equal the skill files the run's config names: a load then reads them
 again from those files. A digest of the dropped tensors stays in the checkpoint, so a resume, play or
 evaluation that would read other files (a skill shipped again since) stops with one clear line
@@ -22,6 +23,7 @@ from humanoid_gym.utils.errors import UserError
 
 FROZEN_PREFIX = "mlp.skills."  # rl/blend.py: every frozen skill of a SkillBlend
 DROPPED = "frozen_skills_dropped"  # the checkpoint key of the digest
+LEARNING_RATE = "learning_rate"  # the optimiser's learning rate when its state was dropped
 
 
 def frozen_digest(actor_state: dict) -> str:
@@ -64,6 +66,9 @@ def slim_checkpoint(saved: dict, skill_files: Callable[[], dict] | None = None) 
     if "actor_state_dict" not in saved:
         return saved
     out = {k: v for k, v in saved.items() if k != "optimizer_state_dict"}
+    groups = (saved.get("optimizer_state_dict") or {}).get("param_groups") or []
+    if groups and "lr" in groups[0]:  # the adaptive schedule's value: a resume starts Adam there
+        out[LEARNING_RATE] = float(groups[0]["lr"])
     actor = saved["actor_state_dict"]
     if skill_files is None or not any(k.startswith(FROZEN_PREFIX) for k in actor):
         return out
