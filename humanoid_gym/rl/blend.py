@@ -167,7 +167,8 @@ class BlendActorCritic(MLPModel):
         if distribution_cfg is None:
             raise UserError("BlendActorCritic is an actor: it needs a distribution_cfg")
         # the parent's normaliser stays an identity: only the high-level branch is normalised
-        super().__init__(obs, obs_groups, obs_set, output_dim, hidden_dims, activation, False, distribution_cfg)
+        super().__init__(obs, obs_groups, obs_set, output_dim, hidden_dims, activation, False,
+                         distribution_cfg=distribution_cfg)  # by name: rsl_rl 6 put network_cfg before it
         entries = copy.deepcopy(skills or {})
         if not entries or any("arch" not in e for e in entries.values()):
             entries = resolve_skills(entries, robot, output_dim)
