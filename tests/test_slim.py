@@ -93,3 +93,17 @@ def test_a_slim_chunk_resumes_at_the_learning_rate_its_run_had_adapted_to(run_co
     assert runner.alg.learning_rate == pytest.approx(adapted)
     assert all(g["lr"] == pytest.approx(adapted) for g in runner.alg.optimizer.param_groups)
     assert adapted != pytest.approx(run.train_cfg.algorithm.learning_rate)
+
+
+def test_a_chunk_slimmed_before_the_rate_was_kept_takes_it_from_its_events(tmp_path):
+    from torch.utils.tensorboard import SummaryWriter
+
+    from lab.slim_chunk import slim
+
+    writer = SummaryWriter(str(tmp_path))
+    for step, rate in ((5, 1e-3), (9, 2e-4), (12, 7e-5)):  # 12 comes after the checkpoint's iteration
+        writer.add_scalar("Loss/learning_rate", rate, step)
+    writer.close()
+    torch.save({"actor_state_dict": {"mlp.0.weight": torch.ones(2)}, "iter": 10}, tmp_path / "model_10.pt")
+    slim(str(tmp_path / "model_10.pt"))
+    assert torch.load(tmp_path / "model_10.pt", weights_only=False)[LEARNING_RATE] == pytest.approx(2e-4)
