@@ -195,4 +195,3 @@ def row(record: RunRecord, iteration: int, summary: dict, source: str) -> list[s
 
 def markdown(rows: list[list[str]]) -> str:
     return markdown_grid(HEADER, rows)
-

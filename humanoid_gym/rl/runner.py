@@ -274,8 +274,8 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
         self.alg.load(loaded, load_cfg, strict)
         if fresh_optimiser and for_training:
             # at the run's adapted learning rate, not the config's: fresh moments move every weight by
-            # about the learning rate in the first updates, which at the config's 1e-3 threw trained
-            # policies off for hundreds of iterations
+            # about the learning rate in the first updates (two resumes at the config's 1e-3 fell for
+            # hundreds of iterations, docs/skill_training.md)
             lr = loaded.get(LEARNING_RATE)
             if lr is not None:
                 self.alg.learning_rate = float(lr)
