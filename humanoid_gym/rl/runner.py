@@ -273,9 +273,8 @@ class Runner(EvaluatedLearner, OnPolicyRunner):
             load_cfg = {"actor": True, "critic": True, "iteration": True, "rnd": True}
         self.alg.load(loaded, load_cfg, strict)
         if fresh_optimiser and for_training:
-            # at the run's adapted learning rate, not the config's: fresh moments move every weight by
-            # about the learning rate in the first updates (two resumes at the config's 1e-3 fell for
-            # hundreds of iterations, docs/skill_training.md)
+            # at the run's adapted learning rate, as a full checkpoint resumes, not the config's: fresh
+            # moments move every weight by about the learning rate in the first updates
             lr = loaded.get(LEARNING_RATE)
             if lr is not None:
                 self.alg.learning_rate = float(lr)
