@@ -187,3 +187,13 @@ def test_squat_targets_are_reachable(robot):
     lowest = lowest_squat(mujoco.MjModel.from_xml_path(robot_file(robot)))
     assert lowest - 0.005 <= low, f"targets from {low} m, but the lowest squat found is {lowest:.3f} m"
     assert high <= ROBOTS[robot][2]
+
+
+@pytest.mark.parametrize("robot", sorted(ROBOTS))
+def test_the_actuator_count_read_without_compiling_is_the_envs_joint_targets(robot, skill_env):
+    """run.resolve checks a blend's skills against sim/scene.actuator_count before any env exists:
+    it must be what the built env (robot, ground, a task's objects) actuates."""
+    from humanoid_gym.sim.scene import actuator_count
+
+    env = skill_env(f"{robot}_buttonpress")
+    assert actuator_count(env.cfg.asset.file) == env.num_actions == env.sim.mj_model.nu
