@@ -34,14 +34,17 @@ def test_a_plain_ppo_checkpoint_keeps_its_actor():
 
 @pytest.fixture()
 def blend_run(tmp_path, monkeypatch):
+    import humanoid_gym.rl.slim as slim_module
     from humanoid_gym.scripts.train import EXTRA, train
 
+    # the skills as the project ships them (resources/checkpoints/), here of a tree of the test's own
+    monkeypatch.setattr(slim_module, "RESOURCES_DIR", str(tmp_path / "resources"))
     monkeypatch.setenv("HUMANOID_GYM_LOGS", str(tmp_path / "logs"))
-    monkeypatch.setenv("HUMANOID_GYM_SKILLS", str(tmp_path / "skills"))
-    stand_in_skill("walking", 3, tmp_path / "skills" / "h1" / "walking.pt")
-    stand_in_skill("reaching", 6, tmp_path / "skills" / "h1" / "reaching.pt")
+    monkeypatch.setenv("HUMANOID_GYM_SKILLS", str(tmp_path / "resources" / "checkpoints"))
+    stand_in_skill("walking", 3, tmp_path / "resources" / "checkpoints" / "h1" / "walking.pt")
+    stand_in_skill("reaching", 6, tmp_path / "resources" / "checkpoints" / "h1" / "reaching.pt")
     run = train(get_args(argv=FAST + ["--max_iterations=1"], extra=EXTRA))
-    return run, tmp_path
+    return run, tmp_path / "resources" / "checkpoints"
 
 
 def test_a_slim_blend_chunk_resumes_with_the_skills_of_its_files(blend_run):
@@ -62,8 +65,8 @@ def test_a_slim_blend_chunk_resumes_with_the_skills_of_its_files(blend_run):
     frozen = [k for k in full if k.startswith(FROZEN_PREFIX)]
     assert all(torch.equal(full[k], again[k]) for k in frozen)  # the skills it trained with, read from the files
     # a skill shipped again since: the resume refuses, in one line, before training anything
-    shutil.move(str(tmp / "skills" / "h1" / "reaching.pt"), str(tmp / "reaching_before.pt"))
-    stand_in_skill("reaching", 6, tmp / "skills" / "h1" / "reaching.pt")
+    shutil.move(str(tmp / "h1" / "reaching.pt"), str(tmp / "reaching_before.pt"))
+    stand_in_skill("reaching", 6, tmp / "h1" / "reaching.pt")
     with pytest.raises(UserError, match="not the ones it trained with"):
         train(get_args(argv=FAST + ["--max_iterations=1", "--resume", f"--load_run={os.path.basename(run)}",
                                     "--checkpoint=0"], extra=EXTRA))
@@ -107,3 +110,18 @@ def test_a_chunk_slimmed_before_the_rate_was_kept_takes_it_from_its_events(tmp_p
     torch.save({"actor_state_dict": {"mlp.0.weight": torch.ones(2)}, "iter": 10}, tmp_path / "model_10.pt")
     slim(str(tmp_path / "model_10.pt"))
     assert torch.load(tmp_path / "model_10.pt", weights_only=False)[LEARNING_RATE] == pytest.approx(2e-4)
+
+
+def test_a_chunk_on_skills_the_project_does_not_ship_keeps_them(blend_run, monkeypatch):
+    """A provisional skill (HUMANOID_GYM_SKILLS elsewhere, as FootballShoot's stepping on the GPU) is no
+    file of the tree: the committed chunk keeps its copy, even where the files are equal."""
+    from lab.slim_chunk import slim
+
+    run, shipped = blend_run
+    elsewhere = shipped.parent.parent / "provisional"
+    shutil.copytree(shipped, elsewhere)
+    monkeypatch.setenv("HUMANOID_GYM_SKILLS", str(elsewhere))
+    checkpoint = os.path.join(run, "model_0.pt")
+    slim(checkpoint)
+    kept = torch.load(checkpoint, weights_only=False)
+    assert DROPPED not in kept and any(k.startswith(FROZEN_PREFIX) for k in kept["actor_state_dict"])

@@ -17,6 +17,7 @@ from typing import Callable
 
 import torch
 
+from humanoid_gym import RESOURCES_DIR
 from humanoid_gym.rl.skills import load_skill, skill_source
 from humanoid_gym.utils import runs
 from humanoid_gym.utils.errors import UserError
@@ -50,12 +51,21 @@ def frozen_state_from_files(specs: dict, robot: str) -> dict:
 
 
 def run_skill_files(checkpoint: str) -> Callable[[], dict] | None:
-    """What the skill files of the run beside `checkpoint` hold, as `frozen_state_from_files` gives it
-    (None for a run that blends no skills)."""
+    """What the skill files of the run beside `checkpoint` hold, as `frozen_state_from_files` gives it;
+    None for a run that blends no skills, or one whose files are not all the project's shipped ones
+    (resources/checkpoints/: a provisional skill under HUMANOID_GYM_SKILLS is not committed, so the
+    chunk must keep its copy)."""
     saved = runs.load_config(os.path.dirname(os.path.abspath(checkpoint)))
     specs = ((saved.get("train") or {}).get("policy") or {}).get("skills")
     robot = ((saved.get("env") or {}).get("asset") or {}).get("name")
     if not specs or not robot:
+        return None
+    shipped = os.path.join(os.path.abspath(RESOURCES_DIR), "checkpoints") + os.sep
+    try:
+        paths = [os.path.abspath(skill_source(spec, robot, name)) for name, spec in specs.items()]
+    except UserError:
+        return None
+    if not all(path.startswith(shipped) for path in paths):
         return None
     return lambda: frozen_state_from_files(specs, robot)
 
