@@ -82,12 +82,13 @@ def slim_checkpoint(saved: dict, skill_files: Callable[[], dict] | None = None) 
     actor = saved["actor_state_dict"]
     if skill_files is None or not any(k.startswith(FROZEN_PREFIX) for k in actor):
         return out
+    digest = frozen_digest(actor)
     try:
-        same = frozen_digest(skill_files()) == frozen_digest(actor)
+        same = frozen_digest(skill_files()) == digest
     except UserError:  # a skill file that is not there: the chunk keeps its own copy
         same = False
     if same:
-        out[DROPPED] = frozen_digest(actor)
+        out[DROPPED] = digest
         out["actor_state_dict"] = type(actor)((k, v) for k, v in actor.items() if not k.startswith(FROZEN_PREFIX))
     return out
 
